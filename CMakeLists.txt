@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.18)
+project(beamrider VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "build type" FORCE)
+endif()
+
+option(BR_NATIVE "tune the force kernel for this machine's instruction set (-march=native)" ON)
+option(BR_WERROR "treat warnings as errors" OFF)
+option(BR_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+include(GNUInstallDirs)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+add_compile_definitions(_DEFAULT_SOURCE)
+if(BR_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(BR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# the hot loop: vectorised with OpenMP SIMD, contracted to FMA; never fast-math
+set(BR_KERNEL_FLAGS -O3 -fopenmp-simd -ffp-contract=fast)
+if(BR_NATIVE)
+  list(APPEND BR_KERNEL_FLAGS -march=native)
+endif()
+
+set(BR_SOURCES
+  src/core/status.c src/core/params.c
+  src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
+  src/physics/dynamics.c src/physics/bounce.c src/physics/model.c
+  src/analysis/integrator.c src/analysis/simulate.c
+  src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c)
+
+add_library(beamrider ${BR_SOURCES})
+target_include_directories(beamrider
+  PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(beamrider PUBLIC PkgConfig::GSL m)
+set_source_files_properties(src/physics/radiation.c PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
+set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
+
+add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c)
+set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
+target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
+target_link_libraries(beamrider-cli PRIVATE beamrider)
+
+install(TARGETS beamrider beamrider-cli
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  PUBLIC_HEADER DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+configure_file(beamrider.pc.in beamrider.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/beamrider.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

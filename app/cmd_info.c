@@ -1,0 +1,118 @@
+/* beamrider info: what the model is made of */
+#include <getopt.h>
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static const char help[] =
+    "usage: beamrider info [CASE_DIR] [--case NAME] [--set NAME=VALUE]...\n"
+    "\n"
+    "Prints the mass (g), CM (m, frame A from the reflector CM) and inertia about the CM\n"
+    "(kg m^2, frame A axes) of each body and of the vehicle; the element count and true area;\n"
+    "the levitation power; the memo's hopping-frequency estimate; and the multiple-reflection\n"
+    "margin: the cone height h against tan 30 deg * b = 0.577 b, and the per-element\n"
+    "single-bounce check at the null state.\n";
+
+static int is_cone(const struct br_params *p)
+{
+    for (int k = 2; k < p->shape_terms; k++)
+        if (p->shape[k] != 0.0) return 0;
+    return p->shape[1] < 0.0;
+}
+
+static void report(const char *name, const struct br_model *m)
+{
+    const struct br_params *p = br_model_params(m);
+    printf("beamrider info: %s\n\n", name);
+    if (p->quadrature == BR_QUAD_MEMO_GRID)
+        printf("elements: %d (memo grid, %d x %d per half-span), true area %.4f cm^2\n",
+               br_model_element_count(m), p->elements[0], p->elements[1], br_model_area(m) * 1e4);
+    else
+        printf("elements: %d (polar Gauss, N_r = %d, N_t = %d), true area %.4f cm^2\n",
+               br_model_element_count(m), p->gauss_radial, p->gauss_angular,
+               br_model_area(m) * 1e4);
+    printf("\n%-15s %10s %30s   %s\n", "body", "mass (g)", "CM x, y, z (m)",
+           "inertia about CM: Jxx Jyy Jzz Jxy Jxz Jyz (kg m^2)");
+    for (int b = 0; b < BR_BODY_COUNT; b++) {
+        struct br_mass_props mp;
+        br_model_mass_props(m, (enum br_body)b, &mp);
+        printf("%-15s %10.5f %10.5f%10.5f%10.5f   %10.4e %10.4e %10.4e %10.3e %10.3e %10.3e\n",
+               br_body_name((enum br_body)b), mp.mass * 1e3, mp.cm[0], mp.cm[1], mp.cm[2],
+               mp.inertia[0][0], mp.inertia[1][1], mp.inertia[2][2], mp.inertia[0][1],
+               mp.inertia[0][2], mp.inertia[1][2]);
+    }
+    printf("\nlevitation power: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
+           br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
+           p->power_index[0], p->power_index[1]);
+    if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
+        p->source[0] == 0 && p->source[1] == 0) {
+        double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1] +
+                        p->gravity[2] * p->gravity[2]);
+        double w = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0], g);
+        printf("hopping frequency estimate: %.4f rad/s (%.4f Hz; nearly flat reflector)\n", w,
+               w / (2 * M_PI));
+    } else {
+        printf("hopping frequency estimate: only for a circular reflector in a circular beam\n");
+    }
+    double b = fmin(p->half_span[0], p->half_span[1]), limit = tan(M_PI / 6) * b;
+    if (is_cone(p))
+        printf("multiple reflections: cone height h = %.4g m against 0.577 b = %.4g m: %s "
+               "(margin %+.4g m)\n",
+               -p->shape[1], limit, -p->shape[1] < limit ? "single bounce" : "VIOLATED",
+               limit + p->shape[1]);
+    else
+        printf("multiple reflections: not a cone, the planar condition h < 0.577 b does not "
+               "apply\n");
+    struct br_state s;
+    br_state_from_initial(m, NULL, &s);
+    int first, n = br_model_bounce_check(m, &s, &first);
+    if (n == 0)
+        printf("  per-element check at the null state: no reflected ray meets the reflector "
+               "again (%d elements)\n",
+               br_model_element_count(m));
+    else
+        printf("  per-element check at the null state: %d of %d reflected rays meet the "
+               "reflector again (first: element %d)\n",
+               n, br_model_element_count(m), first);
+}
+
+int cmd_info(int argc, char **argv)
+{
+    static const struct option opts[] = {{"set", required_argument, 0, 's'},
+                                         {"case", required_argument, 0, 'c'},
+                                         {"help", no_argument, 0, 'h'},
+                                         {0, 0, 0, 0}};
+    struct cli_case c = {0};
+    int opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "s:c:h", opts, NULL)) != -1) {
+        int used = cli_common_option(&c, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        if (opt == 'h') {
+            fputs(help, stdout);
+            return EXIT_OK;
+        }
+        fputs(help, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    if (optind < argc) c.dir = argv[optind++];
+    if (optind < argc || (c.dir && c.builtin)) {
+        fputs(help, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    int rc = cli_load(&c);
+    struct br_model *m = NULL;
+    if (!rc) rc = cli_model(&c, &m);
+    if (!rc) {
+        char name[300];
+        snprintf(name, sizeof name, "%s %s", c.dir ? "case" : "built-in case",
+                 c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"));
+        report(name, m);
+    }
+    br_model_free(m);
+    cli_case_free(&c);
+    return rc;
+}

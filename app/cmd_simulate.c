@@ -1,0 +1,189 @@
+/* beamrider simulate: the time simulation */
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static const char help[] =
+    "usage: beamrider simulate [CASE_DIR] [--out DIR] [--set NAME=VALUE]... [options]\n"
+    "\n"
+    "Integrates the vehicle's motion with fixed-step RK4 from the case's \"Reflector Initial\n"
+    "State\" for the final time of param_sim, and writes, into the output directory:\n"
+    "  pos_data        t, vehicle CM x y z (m), quaternion q1..q4 (scalar last), hinge (rad)\n"
+    "  vel_data        t, reflector CM velocity (m/s), body rate (rad/s), hinge rates (rad/s),\n"
+    "                  beam flux at the reflector CM (W/m^2)\n"
+    "  simulation.csv  all of it with a header naming each column and its unit\n"
+    "  simulation.png  the memo's Figure-18 layout (simulation.gp redraws it)\n"
+    "Each file is written whole or not at all. Without CASE_DIR the built-in Figure-18 case\n"
+    "runs (or the one --case names).\n"
+    "\n"
+    "options:\n"
+    "  --out DIR          output directory (default: CASE_DIR, or ./beamrider-out)\n"
+    "  --case NAME        built-in case: fig18 (default), p-star, damped34\n"
+    "  --set NAME=VALUE   change one parameter (see 'beamrider help params')\n"
+    "  --stop-on-bounce   stop when a reflected ray meets the reflector again (status 3)\n"
+    "  --no-plot          skip the figure\n"
+    "  --quiet            no echo of inputs, no progress\n"
+    "\n"
+    "The single-bounce check runs every bounce_check_dt (default: each output time) and its\n"
+    "violations are reported at the end. Ctrl-C stops the run and keeps the rows computed.\n"
+    "Exit status: 0 done, 2 bad input, 3 physical outcome, 130 interrupted.\n";
+
+static volatile sig_atomic_t interrupted;
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+struct progress {
+    double start, last;
+    int quiet, shown;
+};
+
+static void show_progress(void *ctx, double t, double tf)
+{
+    struct progress *pg = ctx;
+    double now = cli_now(), elapsed = now - pg->start;
+    if (pg->quiet || elapsed < 1.0 || now - pg->last < 0.5) return;
+    pg->last = now;
+    pg->shown = 1;
+    double left = t > 0 ? elapsed * (tf - t) / t : 0.0;
+    fprintf(stderr, "\rsimulate: t = %.1f of %.1f s (%3.0f%%), about %.0f s left   ", t, tf,
+            100.0 * t / tf, left);
+}
+
+/* the writer's sample callback with progress on top */
+struct sink {
+    struct br_sim_writer *writer;
+    struct progress progress;
+};
+static int sink_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
+{
+    return br_sim_writer_sample(((struct sink *)ctx)->writer, m, s);
+}
+static void sink_progress(void *ctx, double t, double tf)
+{
+    show_progress(&((struct sink *)ctx)->progress, t, tf);
+}
+
+static void summary(const struct br_model *m, const struct br_sim_report *r, double wall,
+                    const char *out)
+{
+    const struct br_params *p = br_model_params(m);
+    printf("simulate: %s at t = %.6g s after %ld steps (%.3f s wall), %ld output rows in %s\n",
+           br_status_string(r->status), r->t_end, r->steps, wall, r->samples, out);
+    if (r->bounce_violations == 0)
+        printf("single-bounce check: %ld checks, no reflected ray meets the reflector again\n",
+               r->bounce_checks);
+    else
+        printf("single-bounce check: WARNING %ld violations in %ld checks; first at t = %.6g s, "
+               "element %d%s\n",
+               r->bounce_violations, r->bounce_checks, r->first_violation_t,
+               r->first_violation_element,
+               p->stop_on_multiple_reflection ? "" : " (--stop-on-bounce stops the run there)");
+    if (r->status == BR_FELL_OVER)
+        printf("simulate: the reflector axis tipped below the horizon: the vehicle fell over\n");
+    if (r->status == BR_DIVERGED)
+        printf("simulate: the state became non-finite; the last finite rows are kept\n");
+}
+
+int cmd_simulate(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'},   {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'},  {"quiet", no_argument, 0, 'q'},
+        {"no-plot", no_argument, 0, 'P'},     {"stop-on-bounce", no_argument, 0, 'B'},
+        {"help", no_argument, 0, 'h'},        {0, 0, 0, 0}};
+    struct cli_case c = {0};
+    const char *out = NULL;
+    int quiet = 0, plot = 1, stop_bounce = 0, opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:qh", opts, NULL)) != -1) {
+        int used = cli_common_option(&c, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        switch (opt) {
+        case 'o': out = optarg; break;
+        case 'q': quiet = 1; break;
+        case 'P': plot = 0; break;
+        case 'B': stop_bounce = 1; break;
+        case 'h': fputs(help, stdout); return EXIT_OK;
+        default: fputs(help, stderr); return EXIT_BAD_INPUT;
+        }
+    }
+    if (optind < argc) c.dir = argv[optind++];
+    if (optind < argc) {
+        fprintf(stderr, "beamrider simulate: unexpected argument '%s'\n", argv[optind]);
+        return EXIT_BAD_INPUT;
+    }
+    if (c.dir && c.builtin) {
+        fprintf(stderr, "beamrider simulate: give a CASE_DIR or --case, not both\n");
+        return EXIT_BAD_INPUT;
+    }
+    int rc = cli_load(&c);
+    if (rc) goto done;
+    if (stop_bounce) c.p.stop_on_multiple_reflection = 1;
+    struct br_model *m = NULL;
+    if ((rc = cli_model(&c, &m))) goto done;
+    if (!out) out = c.dir ? c.dir : "beamrider-out";
+
+    if (!quiet) {
+        printf("beamrider simulate: %s%s\n", c.dir ? "case " : "built-in case ",
+               c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"));
+        cli_echo_params(stdout, &c.p);
+        struct br_mass_props v;
+        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+        printf("  vehicle mass %.6g g, CM z %.6g m; %d elements, area %.6g cm^2; "
+               "levitation power %.6g MW\n",
+               v.mass * 1e3, v.cm[2], br_model_element_count(m), br_model_area(m) * 1e4,
+               br_model_power(m) * 1e-6);
+        fflush(stdout);
+    }
+    if (cli_mkdirs(out)) {
+        rc = EXIT_FAILURE_IO;
+        goto free_model;
+    }
+    struct br_error err = {0};
+    struct sink sink = {0};
+    if (br_sim_writer_open(out, &sink.writer, &err)) {
+        cli_report(&err);
+        rc = EXIT_FAILURE_IO;
+        goto free_model;
+    }
+    sink.progress.start = sink.progress.last = cli_now();
+    sink.progress.quiet = quiet;
+    struct sigaction sa = {0}, old_int, old_term;
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    struct br_state s;
+    br_state_from_initial(m, &c.p.initial, &s);
+    struct br_sim_observer obs = {&sink, sink_sample, sink_progress, &interrupted};
+    struct br_sim_report report;
+    enum br_status st = br_simulate(m, &br_rk4, &s, &obs, &report, &err);
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+    if (sink.progress.shown) fputc('\n', stderr);
+    if (st || br_sim_writer_commit(sink.writer, &err)) {
+        cli_report(&err);
+        br_sim_writer_free(sink.writer);
+        rc = EXIT_FAILURE_IO;
+        goto free_model;
+    }
+    br_sim_writer_free(sink.writer);
+    double wall = cli_now() - sink.progress.start;
+    if (plot && br_plot_simulation(out, m, &err)) {
+        fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
+    }
+    if (!quiet || report.status) summary(m, &report, wall, out);
+    rc = cli_exit_code(report.status);
+free_model:
+    br_model_free(m);
+done:
+    cli_case_free(&c);
+    return rc;
+}

@@ -1,0 +1,9 @@
+/* the subcommands */
+#ifndef BR_COMMANDS_H
+#define BR_COMMANDS_H
+
+int cmd_simulate(int argc, char **argv);
+int cmd_info(int argc, char **argv);
+int cmd_init(int argc, char **argv);
+
+#endif

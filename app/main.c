@@ -1,0 +1,54 @@
+/* beamrider: the command-line program, one more client of the library */
+#include <stdio.h>
+#include <string.h>
+
+#include "beamrider.h"
+#include "cli.h"
+#include "commands.h"
+
+static const char usage[] =
+    "beamrider " BR_VERSION " - passive dynamic stability of beam-riding microwave sails\n"
+    "\n"
+    "usage: beamrider COMMAND [ARGS]\n"
+    "\n"
+    "commands:\n"
+    "  simulate [CASE_DIR]   time simulation (the memo's mode 1): pos_data, vel_data,\n"
+    "                        simulation.csv and simulation.png; no CASE_DIR: the built-in\n"
+    "                        Figure-18 case\n"
+    "  info [CASE_DIR]       masses, CM and inertia of each body, elements and area,\n"
+    "                        levitation power, hopping estimate, multiple-reflection margin\n"
+    "  init DIR              write the memo's three case files for a built-in case\n"
+    "  help [params]         this text, or the parameter table that --set takes\n"
+    "\n"
+    "A case directory holds the memo's param_inputs, param_sim and param_ic. Every command\n"
+    "takes --set NAME=VALUE (repeatable; see 'beamrider help params') and --case NAME\n"
+    "(a built-in case: fig18, p-star, damped34). 'beamrider COMMAND --help' tells more.\n"
+    "\n"
+    "Exit status: 0 done; 1 a file could not be written; 2 bad usage or input (nothing\n"
+    "written); 3 the run ended on a physical outcome (fell over, diverged, multiple\n"
+    "reflection); 130 interrupted (finished output kept).\n";
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        fputs(usage, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "simulate")) return cmd_simulate(argc - 1, argv + 1);
+    if (!strcmp(cmd, "info")) return cmd_info(argc - 1, argv + 1);
+    if (!strcmp(cmd, "init")) return cmd_init(argc - 1, argv + 1);
+    if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
+        if (argc > 2 && !strcmp(argv[2], "params"))
+            cli_help_params(stdout);
+        else
+            fputs(usage, stdout);
+        return EXIT_OK;
+    }
+    if (!strcmp(cmd, "--version")) {
+        printf("beamrider %s\n", BR_VERSION);
+        return EXIT_OK;
+    }
+    fprintf(stderr, "beamrider: unknown command '%s'\n\n%s", cmd, usage);
+    return EXIT_BAD_INPUT;
+}

@@ -1,0 +1,9 @@
+# benchmarks: built with the project, run by bench/run.sh (not part of the test suite)
+add_library(radiation_scalar OBJECT ${PROJECT_SOURCE_DIR}/src/physics/radiation.c)
+target_include_directories(radiation_scalar PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(radiation_scalar PRIVATE BR_KERNEL_NAME=br_radiation_kernel_scalar)
+target_compile_options(radiation_scalar PRIVATE -O2 -fno-tree-vectorize -fno-openmp-simd -ffp-contract=off -Wno-unknown-pragmas)
+
+add_executable(bench_kernel bench_kernel.c $<TARGET_OBJECTS:radiation_scalar>)
+target_include_directories(bench_kernel PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_kernel PRIVATE beamrider)

@@ -1,0 +1,334 @@
+/* beamrider: passive dynamic stability of beam-riding microwave sails.
+ *
+ * One public header. A `struct br_params` holds every input (the memo's three case files plus
+ * beamrider's numerics); `br_model_create` turns it into a constant `struct br_model` (elements,
+ * bodies, beam, trimmed power); a `struct br_state` is what changes during a run. Functions
+ * return an `enum br_status` and, on failure, fill a caller-owned `struct br_error`. The
+ * library never prints and never exits.
+ *
+ * Units are SI unless a name says otherwise (`_deg`, `_g_m2`, `_hz`). Frames: inertial I with
+ * +Z along the beam axis; reflector body frame A with its origin at the reflector CM and z_A
+ * pointing away from the concave side. Attitude quaternions are scalar last. */
+#ifndef BEAMRIDER_H
+#define BEAMRIDER_H
+
+#include <signal.h>
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define BR_VERSION "0.1.0"
+
+/* Largest number of shape polynomial coefficients c0..c(N-1). */
+#define BR_SHAPE_MAX 9
+/* Largest state vector: 13 rigid components plus room for joint coordinates and rates. */
+#define BR_STATE_MAX 21
+
+/* ---- status and errors ---------------------------------------------------------------------- */
+
+enum br_status {
+    BR_OK = 0,
+    BR_ERR_INPUT,           /* an input value or file is malformed or physically impossible */
+    BR_ERR_CANNOT_LEVITATE, /* the beam cannot hold the vehicle up at the null state */
+    BR_ERR_UNSUPPORTED,     /* a valid input this version does not handle yet */
+    BR_ERR_IO,              /* a file could not be read or written */
+    BR_ERR_NOMEM,           /* an allocation failed */
+    BR_FELL_OVER,           /* physical outcome: the reflector axis tipped below the horizon */
+    BR_DIVERGED,            /* physical outcome: the state became non-finite */
+    BR_MULTIPLE_REFLECTION, /* physical outcome: a reflected ray hit the reflector again */
+    BR_INTERRUPTED          /* the caller's cancel flag was raised */
+};
+
+/* A caller-owned error record. `field` names the input (a memo label or a parameter name);
+ * `file` and `line` are filled by whoever knows where the input came from (0 = unknown). */
+struct br_error {
+    enum br_status status;
+    char file[1024];
+    int line;
+    char field[64];
+    char message[512];
+};
+
+/* A short English name for a status ("ok", "fell over", ...). */
+const char *br_status_string(enum br_status s);
+
+/* ---- inputs --------------------------------------------------------------------------------- */
+
+enum br_quadrature {
+    BR_QUAD_MEMO_GRID,  /* the memo's rectangular node grid, first order at the rim */
+    BR_QUAD_POLAR_GAUSS /* Gauss-Legendre in radius times midpoint rule in angle */
+};
+
+/* One rigid state as the memo's param_ic gives it. */
+struct br_initial {
+    double position[3];     /* reflector CM, inertial, m */
+    double velocity[3];     /* reflector CM, inertial, m/s */
+    double attitude_deg[3]; /* 3-2-1 Euler angles (phi_x, theta_y, psi_z), deg */
+    double rate_deg_s[3];   /* reflector angular rate in frame A, deg/s */
+};
+
+struct br_params {
+    /* reflector (param_inputs "Reflector Data") */
+    double areal_density_g_m2;
+    double half_span[2]; /* a along x_A, b along y_A, m */
+    int elements[2];     /* memo grid elements per half-span */
+    int shape_terms;     /* number of polynomial coefficients in use */
+    double shape[BR_SHAPE_MAX]; /* z = sum c_k u^k, m */
+
+    /* mast ("Mast Data") */
+    double r1[3]; /* reflector CM -> hinge, frame A, m */
+    double r2[3]; /* ball centre -> hinge, frame A, m */
+    double tube_density, tube_radius, tube_thickness; /* kg/m^3, m, m */
+    double ball_density, ball_radius;                 /* kg/m^3, m */
+
+    /* hinge ("Hinge Joint Properties") */
+    int hinge_locked[2];
+    double joint_axis[2][3];
+    double hinge_freq_hz[2];
+    double hinge_damping_ratio[2];
+
+    /* environment ("Gravity Field", "Beam Data") */
+    double gravity[3];      /* m/s^2, inertial */
+    double source[3];       /* reflector CM (nominal) -> source, inertial, m */
+    double power_index[2];  /* n_x, n_y */
+    double reflectivity;    /* 1 = perfect specular reflector */
+    int power_trim;         /* 1: power = levitation power at the null state */
+    double power_w;         /* transmitted power when power_trim == 0, W */
+
+    /* numerics */
+    enum br_quadrature quadrature;
+    int gauss_radial, gauss_angular; /* polar Gauss nodes N_r, N_t */
+    double step, final_time, output_dt; /* s (param_sim) */
+    double bounce_check_dt;             /* s between single-bounce checks; 0 = every output */
+    int stop_on_multiple_reflection;
+
+    /* initial conditions (param_ic) */
+    struct br_initial linearization; /* "Inputs for linearization" */
+    struct br_initial initial;       /* "Reflector Initial State" */
+    double hinge_angle_deg[2], hinge_rate_deg_s[2];
+    double boundary_start[2], boundary_increment[2]; /* "Inputs for stability analysis", m */
+};
+
+/* The memo's nominal configuration P*: 22 cm cone, 6 cm high, 33 cm mast, n = 2.5, source
+ * 40 cm below, hinge locked; memo grid N = 25; RK4 at 5 ms for 100 s with 0.1 s output. */
+struct br_params br_params_default(void);
+
+/* Fill `p` with a named built-in case: "p-star", "fig18" or "damped34". */
+enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err);
+
+/* The names of the built-in cases, NULL-terminated, and a one-line description of each. */
+extern const char *const br_case_names[];
+const char *br_case_description(const char *name);
+
+/* Checks that every input is possible on its own (positive radii, whole element counts, an
+ * output interval that is a multiple of the step, ...). The model checks the rest. */
+enum br_status br_params_check(const struct br_params *p, struct br_error *err);
+
+/* ---- the parameter table -------------------------------------------------------------------- */
+
+/* One named parameter, as `--set`, sweeps, the echo of inputs and the help text see it. */
+struct br_param_info {
+    const char *name;  /* e.g. "span" */
+    const char *unit;  /* e.g. "m", "deg/s", "" */
+    const char *help;  /* one line */
+};
+
+int br_param_count(void);
+const struct br_param_info *br_param_at(int index);
+const struct br_param_info *br_param_find(const char *name);
+
+/* Set a parameter from text ("0.24", "gauss"); an error names the parameter. */
+enum br_status br_params_set(struct br_params *p, const char *name, const char *value,
+                             struct br_error *err);
+/* Set a numeric parameter. */
+enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
+                                   struct br_error *err);
+/* Write the parameter's current value as text into `buf`. */
+void br_params_format(const struct br_params *p, const char *name, char *buf, size_t size);
+
+/* ---- the model ------------------------------------------------------------------------------ */
+
+struct br_model;
+
+/* Build the constant model: element set, bodies, beam, and the levitation trim. Fails with
+ * BR_ERR_INPUT (source inside the reflector, ...) or BR_ERR_CANNOT_LEVITATE, naming the field. */
+enum br_status br_model_create(const struct br_params *p, struct br_model **out,
+                               struct br_error *err);
+void br_model_free(struct br_model *m);
+
+const struct br_params *br_model_params(const struct br_model *m);
+
+enum br_body {
+    BR_BODY_REFLECTOR,       /* the reflecting surface alone */
+    BR_BODY_TUBE_A,          /* tube from the reflector CM to the hinge */
+    BR_BODY_SUBSTRUCTURE_A,  /* reflector + tube A */
+    BR_BODY_BALL,
+    BR_BODY_TUBE_B,          /* tube from the hinge to the ball */
+    BR_BODY_SUBSTRUCTURE_B,  /* ball + tube B */
+    BR_BODY_VEHICLE,
+    BR_BODY_COUNT
+};
+
+struct br_mass_props {
+    double mass;          /* kg */
+    double cm[3];         /* frame A relative to the reflector CM, m */
+    double inertia[3][3]; /* about the body's own CM, frame A axes, kg m^2 */
+};
+
+const char *br_body_name(enum br_body b);
+void br_model_mass_props(const struct br_model *m, enum br_body b, struct br_mass_props *out);
+
+int br_model_element_count(const struct br_model *m);
+double br_model_area(const struct br_model *m);  /* true (surface) area, m^2 */
+double br_model_power(const struct br_model *m); /* transmitted power in use, W */
+
+/* Height z of the surface in frame A over (x, y) of frame A; NaN outside the rim. */
+double br_model_surface_height(const struct br_model *m, double x, double y);
+
+/* Beam flux at an inertial point, W/m^2. */
+double br_model_flux(const struct br_model *m, const double r[3]);
+
+/* The memo's hopping-frequency estimate for a nearly flat circular reflector in a circular
+ * beam: span w, source distance D, power index n, gravity g; rad/s. */
+double br_hop_estimate(double w, double D, double n, double g);
+
+/* ---- the state ------------------------------------------------------------------------------ */
+
+/* State vector layout: reflector CM position r_O (3, inertial), attitude q (4, scalar last),
+ * r_O velocity (3, inertial), angular rate of A (3, frame A), then joint coordinates and rates. */
+enum { BR_X_POS = 0, BR_X_QUAT = 3, BR_X_VEL = 7, BR_X_RATE = 10, BR_X_RIGID = 13 };
+
+struct br_state {
+    double t;
+    int n;                  /* components in use */
+    double x[BR_STATE_MAX];
+};
+
+/* The state a memo-style initial condition describes (null spin when `ic` is NULL). */
+void br_state_from_initial(const struct br_model *m, const struct br_initial *ic,
+                           struct br_state *s);
+
+/* Vehicle CM position (inertial), hinge deflections (rad) and rates, the tilt of z_A from +Z. */
+void br_state_vehicle_cm(const struct br_model *m, const struct br_state *s, double out[3]);
+void br_state_hinge(const struct br_model *m, const struct br_state *s, double angle[2],
+                    double rate[2]);
+double br_state_tilt(const struct br_state *s);
+
+/* Radiation force and torque on the reflector: frame A, torque about the reflector CM. */
+void br_model_radiation(const struct br_model *m, const struct br_state *s, double force[3],
+                        double torque[3]);
+
+/* Time derivative of the state vector. Returns BR_DIVERGED for a non-finite result. */
+enum br_status br_model_derivative(const struct br_model *m, double t, const double *x,
+                                   double *dxdt);
+
+/* Linear momentum (inertial), angular momentum about the vehicle CM (inertial) and kinetic
+ * energy; potential energy of gravity. For conservation checks. */
+void br_state_momentum(const struct br_model *m, const struct br_state *s, double p[3],
+                       double h[3], double *kinetic);
+
+/* Single-bounce check (MODEL.md section 10 of the project docs): the number of lit elements
+ * whose reflected ray meets the surface again; `first` gets the lowest such element (or -1). */
+int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first);
+
+/* ---- integrators ---------------------------------------------------------------------------- */
+
+struct br_integrator;
+
+struct br_integrator_type {
+    const char *name;
+    int order;
+    size_t (*work_size)(int n); /* doubles of workspace for an n-component state */
+    enum br_status (*step)(const struct br_model *m, double *work, struct br_state *s,
+                           double h);
+};
+
+extern const struct br_integrator_type br_rk4;
+
+struct br_integrator *br_integrator_create(const struct br_integrator_type *type, int n);
+void br_integrator_free(struct br_integrator *it);
+/* One step of size h; the quaternion is renormalised afterwards. */
+enum br_status br_integrator_step(struct br_integrator *it, const struct br_model *m,
+                                  struct br_state *s, double h);
+
+/* ---- time simulation ------------------------------------------------------------------------ */
+
+/* What a simulation hands its caller at each output time. */
+struct br_sample {
+    double t;
+    const struct br_state *state;
+    double vehicle_cm[3];
+    double hinge[2], hinge_rate[2];
+    double flux;       /* beam flux at the reflector CM, W/m^2 */
+    double tilt;       /* rad */
+};
+
+struct br_sim_observer {
+    void *ctx;
+    /* called at t = 0 and every output interval; a non-zero return stops the run */
+    int (*sample)(void *ctx, const struct br_model *m, const struct br_sample *s);
+    /* called now and then with the time reached; may be NULL */
+    void (*progress)(void *ctx, double t, double final_time);
+    /* checked every step; when it becomes non-zero the run stops with BR_INTERRUPTED */
+    const volatile sig_atomic_t *cancel;
+};
+
+struct br_sim_report {
+    enum br_status status; /* BR_OK or a physical outcome or BR_INTERRUPTED */
+    double t_end;          /* time reached */
+    long steps;
+    long samples;
+    long bounce_checks;      /* single-bounce checks made */
+    long bounce_violations;  /* (check, element) pairs that failed */
+    double first_violation_t;
+    int first_violation_element; /* -1 when none */
+};
+
+/* Integrate from `s` (updated in place) with the model's step, final time and output interval. */
+enum br_status br_simulate(const struct br_model *m, const struct br_integrator_type *type,
+                           struct br_state *s, const struct br_sim_observer *obs,
+                           struct br_sim_report *report, struct br_error *err);
+
+/* ---- the memo's case files ------------------------------------------------------------------ */
+
+/* Where each input came from, so that model errors can name a file and line. */
+struct br_provenance;
+
+struct br_provenance *br_provenance_create(void);
+void br_provenance_free(struct br_provenance *pv);
+/* Fill err->file and err->line from where err->field was read (if known). */
+void br_provenance_locate(const struct br_provenance *pv, struct br_error *err);
+
+/* Read param_inputs, param_sim and param_ic from `dir` (rules in docs/files.md). Quadrature is
+ * set to the memo grid. `pv` may be NULL. */
+enum br_status br_case_read(const char *dir, struct br_params *p, struct br_provenance *pv,
+                            struct br_error *err);
+/* Write the three files into `dir` (which must exist), each atomically. */
+enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err);
+
+/* ---- simulation outputs -------------------------------------------------------------------- */
+
+/* Writes pos_data, vel_data and simulation.csv into a directory. Rows go to temporary files;
+ * commit renames them into place, so a file is complete or absent. */
+struct br_sim_writer;
+
+enum br_status br_sim_writer_open(const char *dir, struct br_sim_writer **out,
+                                  struct br_error *err);
+/* An observer's `sample` callback; ctx is the writer. Returns non-zero on a write error. */
+int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
+enum br_status br_sim_writer_commit(struct br_sim_writer *w, struct br_error *err);
+/* Remove the temporary files and free the writer (after a commit: just free). */
+void br_sim_writer_free(struct br_sim_writer *w);
+
+/* Draw the time simulation in `dir` (simulation.csv must be there) as a figure laid out like
+ * the memo's Figure 18: writes simulation.gp and runs gnuplot to make simulation.png. */
+enum br_status br_plot_simulation(const char *dir, const struct br_model *m,
+                                  struct br_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

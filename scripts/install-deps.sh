@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs what beamrider needs to build, test and plot, from Debian's packages.
+# Idempotent: packages already present are left as they are. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config  # compiler and build
+  libgsl-dev                        # integration tables, root finding, ODE steppers
+  liblapacke-dev liblapack-dev      # eigenvalues
+  gnuplot-nox                       # figures
+  libopenmpi-dev openmpi-bin        # parallel runs on a cluster
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,436 @@
+/* default inputs, the built-in cases, the parameter table and the input checks */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "error.h"
+
+struct br_params br_params_default(void)
+{
+    struct br_params p;
+    memset(&p, 0, sizeof p);
+    p.areal_density_g_m2 = 5.0;
+    p.half_span[0] = p.half_span[1] = 0.11;
+    p.elements[0] = p.elements[1] = 25;
+    p.shape_terms = 5;
+    p.shape[1] = -0.06;
+    p.r1[2] = -0.33;
+    p.tube_density = 4510.0;
+    p.tube_radius = 0.5e-3;
+    p.tube_thickness = 0.2e-3;
+    p.ball_density = 11300.0;
+    p.ball_radius = 5.0e-3;
+    p.hinge_locked[0] = p.hinge_locked[1] = 1;
+    p.joint_axis[0][0] = 1.0;
+    p.joint_axis[1][1] = 1.0;
+    p.hinge_freq_hz[0] = p.hinge_freq_hz[1] = 0.008;
+    p.hinge_damping_ratio[0] = p.hinge_damping_ratio[1] = 0.006;
+    p.gravity[2] = -9.807;
+    p.source[2] = -0.4;
+    p.power_index[0] = p.power_index[1] = 2.5;
+    p.reflectivity = 1.0;
+    p.power_trim = 1;
+    p.quadrature = BR_QUAD_MEMO_GRID;
+    p.gauss_radial = 8;
+    p.gauss_angular = 32;
+    p.step = 0.005;
+    p.final_time = 100.0;
+    p.output_dt = 0.1;
+    p.initial.position[0] = 0.04;
+    p.initial.position[1] = 0.02;
+    p.boundary_start[0] = 0.055;
+    p.boundary_increment[0] = p.boundary_increment[1] = 0.002;
+    return p;
+}
+
+const char *const br_case_names[] = {"fig18", "p-star", "damped34", NULL};
+
+const char *br_case_description(const char *name)
+{
+    if (!strcmp(name, "p-star"))
+        return "the nominal 22 cm cone, 6 cm high, 33 cm mast, n = 2.5 (neutrally stable)";
+    if (!strcmp(name, "fig18"))
+        return "P* at n = 2.3 started 4 cm, 2 cm off the beam axis, 100 s (memo Figure 18)";
+    if (!strcmp(name, "damped34"))
+        return "34 cm cone, 9 cm high, hinge locked, 0.008 Hz / 0.006 springs, 4560 s";
+    return NULL;
+}
+
+enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err)
+{
+    *p = br_params_default();
+    if (!strcmp(name, "p-star")) return BR_OK;
+    if (!strcmp(name, "fig18")) {
+        p->power_index[0] = p->power_index[1] = 2.3;
+        return BR_OK;
+    }
+    if (!strcmp(name, "damped34")) {
+        p->half_span[0] = p->half_span[1] = 0.17;
+        p->shape[1] = -0.09;
+        p->output_dt = 1.0;
+        p->final_time = 4560.0;
+        return BR_OK;
+    }
+    return br_fail(err, BR_ERR_INPUT, "case", "unknown case '%s' (known: fig18, p-star, damped34)",
+                   name);
+}
+
+/* ---- the parameter table ----------------------------------------------------------------- */
+
+enum kind { REAL, INTEGER, FLAG, CHOICE };
+
+struct entry {
+    struct br_param_info info;
+    enum kind kind;
+    double (*get)(const struct br_params *);
+    void (*set)(struct br_params *, double);
+};
+
+/* name, unit, help, lvalue in terms of p: one row per directly stored parameter */
+#define DIRECT_PARAMS(X)                                                                        \
+    X(REAL, areal_density, "g/m^2", "areal density of the reflector", p->areal_density_g_m2)   \
+    X(REAL, half_span_x, "m", "semi-axis a of the reflector base along x", p->half_span[0])     \
+    X(REAL, half_span_y, "m", "semi-axis b of the reflector base along y", p->half_span[1])     \
+    X(INTEGER, elements_x, "", "memo grid elements per half-span along x", p->elements[0])      \
+    X(INTEGER, elements_y, "", "memo grid elements per half-span along y", p->elements[1])      \
+    X(REAL, shape_c0, "m", "shape coefficient c0 of z = sum c_k u^k", p->shape[0])              \
+    X(REAL, shape_c1, "m", "shape coefficient c1 (cone: -height)", p->shape[1])                 \
+    X(REAL, shape_c2, "m", "shape coefficient c2", p->shape[2])                                 \
+    X(REAL, shape_c3, "m", "shape coefficient c3", p->shape[3])                                 \
+    X(REAL, shape_c4, "m", "shape coefficient c4", p->shape[4])                                 \
+    X(REAL, tube_density, "kg/m^3", "density of the mast tube", p->tube_density)                \
+    X(REAL, tube_radius, "m", "mean radius of the mast tube", p->tube_radius)                   \
+    X(REAL, tube_thickness, "m", "wall thickness of the mast tube", p->tube_thickness)          \
+    X(REAL, ball_density, "kg/m^3", "density of the ballast ball", p->ball_density)             \
+    X(REAL, ball_radius, "m", "radius of the ballast ball", p->ball_radius)                     \
+    X(FLAG, hinge_locked_1, "", "1: hinge axis 1 locked", p->hinge_locked[0])                   \
+    X(FLAG, hinge_locked_2, "", "1: hinge axis 2 locked", p->hinge_locked[1])                   \
+    X(REAL, hinge_freq_1, "Hz", "hinge axis 1 spring as a natural frequency", p->hinge_freq_hz[0]) \
+    X(REAL, hinge_freq_2, "Hz", "hinge axis 2 spring as a natural frequency", p->hinge_freq_hz[1]) \
+    X(REAL, hinge_damping_1, "", "hinge axis 1 damping ratio", p->hinge_damping_ratio[0])       \
+    X(REAL, hinge_damping_2, "", "hinge axis 2 damping ratio", p->hinge_damping_ratio[1])       \
+    X(REAL, source_x, "m", "source offset from the beam's nominal axis along X", p->source[0])  \
+    X(REAL, source_y, "m", "source offset along Y", p->source[1])                               \
+    X(REAL, power_index_x, "", "beam power index n_x", p->power_index[0])                       \
+    X(REAL, power_index_y, "", "beam power index n_y", p->power_index[1])                       \
+    X(REAL, reflectivity, "", "fraction reflected specularly (1 = perfect)", p->reflectivity)   \
+    X(INTEGER, gauss_radial, "", "polar Gauss nodes in radius N_r", p->gauss_radial)            \
+    X(INTEGER, gauss_angular, "", "polar Gauss nodes in angle N_t", p->gauss_angular)           \
+    X(REAL, step, "s", "integration step", p->step)                                             \
+    X(REAL, final_time, "s", "simulation final time", p->final_time)                            \
+    X(REAL, output_dt, "s", "output interval (a multiple of the step)", p->output_dt)           \
+    X(REAL, bounce_check_dt, "s", "interval of the single-bounce check (0: every output)",      \
+      p->bounce_check_dt)                                                                       \
+    X(FLAG, stop_on_bounce, "", "1: a multiple reflection stops the run",                      \
+      p->stop_on_multiple_reflection)                                                           \
+    X(REAL, x0, "m", "initial reflector CM x", p->initial.position[0])                          \
+    X(REAL, y0, "m", "initial reflector CM y", p->initial.position[1])                          \
+    X(REAL, z0, "m", "initial reflector CM z", p->initial.position[2])                          \
+    X(REAL, vx0, "m/s", "initial reflector CM velocity x", p->initial.velocity[0])              \
+    X(REAL, vy0, "m/s", "initial reflector CM velocity y", p->initial.velocity[1])              \
+    X(REAL, vz0, "m/s", "initial reflector CM velocity z", p->initial.velocity[2])              \
+    X(REAL, roll0, "deg", "initial attitude phi_x (3-2-1 Euler)", p->initial.attitude_deg[0])   \
+    X(REAL, pitch0, "deg", "initial attitude theta_y", p->initial.attitude_deg[1])              \
+    X(REAL, yaw0, "deg", "initial attitude psi_z", p->initial.attitude_deg[2])                  \
+    X(REAL, wx0, "deg/s", "initial body rate about x_A", p->initial.rate_deg_s[0])              \
+    X(REAL, wy0, "deg/s", "initial body rate about y_A", p->initial.rate_deg_s[1])              \
+    X(REAL, boundary_x0, "m", "boundary search: initial x", p->boundary_start[0])               \
+    X(REAL, boundary_dx, "m", "boundary search: x increment", p->boundary_increment[0])         \
+    X(REAL, boundary_dy, "m", "boundary search: y increment", p->boundary_increment[1])
+
+#define ACCESSORS(kind, name, unit, help, lv)                                                  \
+    static double get_##name(const struct br_params *p) { return (double)(lv); }              \
+    static void set_##name(struct br_params *p, double v) { (lv) = v; }
+DIRECT_PARAMS(ACCESSORS)
+#undef ACCESSORS
+
+/* parameters that set several stored values at once */
+static double get_span(const struct br_params *p) { return 2.0 * p->half_span[0]; }
+static void set_span(struct br_params *p, double v) { p->half_span[0] = p->half_span[1] = v / 2; }
+static double get_height(const struct br_params *p) { return -p->shape[1]; }
+static void set_height(struct br_params *p, double v) { p->shape[1] = -v; }
+static double get_elements(const struct br_params *p) { return p->elements[0]; }
+static void set_elements(struct br_params *p, double v)
+{
+    p->elements[0] = p->elements[1] = (int)v;
+}
+static double get_distance(const struct br_params *p) { return -p->source[2]; }
+static void set_distance(struct br_params *p, double v) { p->source[2] = -v; }
+static double get_mast_length(const struct br_params *p) { return -p->r1[2]; }
+static void set_mast_length(struct br_params *p, double v)
+{
+    p->r1[0] = p->r1[1] = 0.0;
+    p->r1[2] = -v;
+}
+static double get_power_index(const struct br_params *p) { return p->power_index[0]; }
+static void set_power_index(struct br_params *p, double v)
+{
+    p->power_index[0] = p->power_index[1] = v;
+}
+static double get_spin(const struct br_params *p) { return p->initial.rate_deg_s[2]; }
+static void set_spin(struct br_params *p, double v)
+{
+    p->initial.rate_deg_s[2] = p->linearization.rate_deg_s[2] = v;
+}
+static double get_gravity(const struct br_params *p) { return -p->gravity[2]; }
+static void set_gravity(struct br_params *p, double v)
+{
+    p->gravity[0] = p->gravity[1] = 0.0;
+    p->gravity[2] = -v;
+}
+static double get_power(const struct br_params *p) { return p->power_trim ? NAN : p->power_w / 1e6; }
+static void set_power(struct br_params *p, double v)
+{
+    p->power_trim = isnan(v);
+    p->power_w = isnan(v) ? 0.0 : v * 1e6;
+}
+static double get_quadrature(const struct br_params *p) { return p->quadrature; }
+static void set_quadrature(struct br_params *p, double v) { p->quadrature = (enum br_quadrature)v; }
+
+#define ROW(kind, name, unit, help, lv) {{#name, unit, help}, kind, get_##name, set_##name},
+static const struct entry table[] = {
+    {{"span", "m", "reflector span w = 2a = 2b (circular base)"}, REAL, get_span, set_span},
+    {{"height", "m", "cone height h (sets shape_c1 = -h)"}, REAL, get_height, set_height},
+    {{"elements", "", "memo grid elements per half-span, both axes"}, INTEGER, get_elements,
+     set_elements},
+    {{"quadrature", "", "element set: memo (memo grid) or gauss (polar Gauss)"}, CHOICE,
+     get_quadrature, set_quadrature},
+    {{"distance", "m", "source distance D below the reflector CM"}, REAL, get_distance,
+     set_distance},
+    {{"mast_length", "m", "mast length L: hinge at (0, 0, -L) in frame A"}, REAL,
+     get_mast_length, set_mast_length},
+    {{"power_index", "", "beam power index n = n_x = n_y"}, REAL, get_power_index,
+     set_power_index},
+    {{"spin", "deg/s", "spin about z_A, initial and linearization states"}, REAL, get_spin,
+     set_spin},
+    {{"gravity", "m/s^2", "gravity g along -Z"}, REAL, get_gravity, set_gravity},
+    {{"power", "MW", "transmitted power, or 'trim' for the levitation power"}, CHOICE, get_power,
+     set_power},
+    DIRECT_PARAMS(ROW)
+};
+#undef ROW
+
+enum { TABLE_SIZE = sizeof table / sizeof table[0] };
+
+int br_param_count(void) { return TABLE_SIZE; }
+
+const struct br_param_info *br_param_at(int index)
+{
+    return index >= 0 && index < TABLE_SIZE ? &table[index].info : NULL;
+}
+
+static const struct entry *find(const char *name)
+{
+    for (int i = 0; i < TABLE_SIZE; i++)
+        if (!strcmp(table[i].info.name, name)) return &table[i];
+    return NULL;
+}
+
+const struct br_param_info *br_param_find(const char *name)
+{
+    const struct entry *e = find(name);
+    return e ? &e->info : NULL;
+}
+
+static void track_shape_terms(struct br_params *p)
+{
+    for (int k = BR_SHAPE_MAX - 1; k >= 0; k--)
+        if (p->shape[k] != 0.0 && k + 1 > p->shape_terms) {
+            p->shape_terms = k + 1;
+            break;
+        }
+}
+
+enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
+                                   struct br_error *err)
+{
+    const struct entry *e = find(name);
+    if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
+    if (!isfinite(value) && !(e->set == set_power && isnan(value)))
+        return br_fail(err, BR_ERR_INPUT, name, "%s: value must be finite", name);
+    if ((e->kind == INTEGER || e->kind == FLAG) && value != floor(value))
+        return br_fail(err, BR_ERR_INPUT, name, "%s: expected a whole number, got %g", name,
+                       value);
+    if (e->kind == INTEGER && fabs(value) > 1e6)
+        return br_fail(err, BR_ERR_INPUT, name, "%s: %g is out of range", name, value);
+    if (e->kind == FLAG && value != 0 && value != 1)
+        return br_fail(err, BR_ERR_INPUT, name, "%s: expected 0 or 1, got %g", name, value);
+    e->set(p, value);
+    track_shape_terms(p);
+    return BR_OK;
+}
+
+enum br_status br_params_set(struct br_params *p, const char *name, const char *text,
+                             struct br_error *err)
+{
+    const struct entry *e = find(name);
+    if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
+    double v;
+    if (e->set == set_quadrature) {
+        if (!strcmp(text, "memo")) v = BR_QUAD_MEMO_GRID;
+        else if (!strcmp(text, "gauss")) v = BR_QUAD_POLAR_GAUSS;
+        else
+            return br_fail(err, BR_ERR_INPUT, name,
+                           "quadrature: expected 'memo' or 'gauss', got '%s'", text);
+        return br_params_set_value(p, name, v, err);
+    }
+    if (e->set == set_power && !strcmp(text, "trim")) return br_params_set_value(p, name, NAN, err);
+    char *end;
+    v = strtod(text, &end);
+    if (end == text || *end != '\0')
+        return br_fail(err, BR_ERR_INPUT, name, "%s: '%s' is not a number", name, text);
+    return br_params_set_value(p, name, v, err);
+}
+
+void br_params_format(const struct br_params *p, const char *name, char *buf, size_t size)
+{
+    const struct entry *e = find(name);
+    if (!e) {
+        snprintf(buf, size, "?");
+        return;
+    }
+    double v = e->get(p);
+    if (e->set == set_quadrature)
+        snprintf(buf, size, "%s", p->quadrature == BR_QUAD_MEMO_GRID ? "memo" : "gauss");
+    else if (e->set == set_power && isnan(v))
+        snprintf(buf, size, "trim");
+    else if (e->kind != REAL)
+        snprintf(buf, size, "%.0f", v);
+    else
+        snprintf(buf, size, "%.10g", v);
+}
+
+/* ---- input checks ------------------------------------------------------------------------ */
+
+static int finite_all(const double *a, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (!isfinite(a[i])) return 0;
+    return 1;
+}
+
+/* is a a whole multiple of b (to round-off)? */
+static int is_multiple(double a, double b)
+{
+    double k = a / b;
+    return k >= 1.0 - 1e-9 && fabs(k - nearbyint(k)) <= 1e-9 * fmax(1.0, k);
+}
+
+static enum br_status check_initial(const struct br_initial *ic, const char *group,
+                                    struct br_error *err)
+{
+    char field[64];
+    const struct { const char *label; const double *v; } parts[] = {
+        {"Position", ic->position}, {"Velocity", ic->velocity},
+        {"Attitude[x,y,z]", ic->attitude_deg}, {"Angular Rate", ic->rate_deg_s}};
+    for (int i = 0; i < 4; i++)
+        if (!finite_all(parts[i].v, 3)) {
+            snprintf(field, sizeof field, "%s: %s", group, parts[i].label);
+            return br_fail(err, BR_ERR_INPUT, field, "values must be finite");
+        }
+    return BR_OK;
+}
+
+enum br_status br_params_check(const struct br_params *p, struct br_error *err)
+{
+    const enum br_status bad = BR_ERR_INPUT;
+    if (!(p->areal_density_g_m2 > 0) || !isfinite(p->areal_density_g_m2))
+        return br_fail(err, bad, "Mass / Area", "areal density must be positive, got %g g/m^2",
+                       p->areal_density_g_m2);
+    for (int i = 0; i < 2; i++) {
+        if (!(p->half_span[i] > 0) || !isfinite(p->half_span[i]))
+            return br_fail(err, bad, "Half-Span X,Y", "half-spans must be positive, got %g m",
+                           p->half_span[i]);
+        if (p->elements[i] < 1 || p->elements[i] > 2000)
+            return br_fail(err, bad, "Number Of X,Y Elements",
+                           "elements per half-span must be 1 to 2000, got %d", p->elements[i]);
+    }
+    if (p->shape_terms < 1 || p->shape_terms > BR_SHAPE_MAX)
+        return br_fail(err, bad, "Shape Coeff 0", "shape needs 1 to %d coefficients",
+                       BR_SHAPE_MAX);
+    if (!finite_all(p->shape, BR_SHAPE_MAX))
+        return br_fail(err, bad, "Shape Coeff 0", "shape coefficients must be finite");
+    if (!finite_all(p->r1, 3)) return br_fail(err, bad, "vector r1", "values must be finite");
+    if (!finite_all(p->r2, 3)) return br_fail(err, bad, "vector r2", "values must be finite");
+    const struct { const char *label; double v; } nonneg[] = {
+        {"tube density", p->tube_density}, {"tube radius", p->tube_radius},
+        {"tube thickness", p->tube_thickness}, {"ball density", p->ball_density},
+        {"ball radius", p->ball_radius}};
+    for (int i = 0; i < 5; i++)
+        if (!(nonneg[i].v >= 0) || !isfinite(nonneg[i].v))
+            return br_fail(err, bad, nonneg[i].label, "must be zero or positive, got %g",
+                           nonneg[i].v);
+    if (p->tube_thickness > 2.0 * p->tube_radius)
+        return br_fail(err, bad, "tube thickness",
+                       "wall thickness %g m exceeds the tube's diameter %g m", p->tube_thickness,
+                       2.0 * p->tube_radius);
+    for (int i = 0; i < 2; i++) {
+        if (p->hinge_locked[i] != 0 && p->hinge_locked[i] != 1)
+            return br_fail(err, bad, "Prescribed Motion Flag", "flags must be 0 or 1, got %d",
+                           p->hinge_locked[i]);
+        const double *j = p->joint_axis[i];
+        if (!finite_all(j, 3) || j[0] * j[0] + j[1] * j[1] + j[2] * j[2] == 0)
+            return br_fail(err, bad, i == 0 ? "Joint1Orientation" : "Joint2Orientation",
+                           "the joint axis must be a finite non-zero vector");
+        if (!(p->hinge_freq_hz[i] >= 0) || !isfinite(p->hinge_freq_hz[i]))
+            return br_fail(err, bad, "Stiffness", "frequencies must be zero or positive, got %g",
+                           p->hinge_freq_hz[i]);
+        if (!(p->hinge_damping_ratio[i] >= 0) || !isfinite(p->hinge_damping_ratio[i]))
+            return br_fail(err, bad, "Damping", "damping ratios must be zero or positive, got %g",
+                           p->hinge_damping_ratio[i]);
+    }
+    if (!finite_all(p->gravity, 3))
+        return br_fail(err, bad, "Accel Vector", "values must be finite");
+    if (!finite_all(p->source, 3))
+        return br_fail(err, bad, "ReflectorCM2Source", "values must be finite");
+    for (int i = 0; i < 2; i++)
+        if (!(p->power_index[i] >= 0 && p->power_index[i] <= 1000))
+            return br_fail(err, bad, "Power Index", "power indices must be 0 to 1000, got %g",
+                           p->power_index[i]);
+    if (!(p->reflectivity >= 0 && p->reflectivity <= 1))
+        return br_fail(err, bad, "reflectivity", "must be between 0 and 1, got %g",
+                       p->reflectivity);
+    if (!p->power_trim && !(p->power_w >= 0 && isfinite(p->power_w)))
+        return br_fail(err, bad, "power", "power must be zero or positive, got %g W", p->power_w);
+    if (p->quadrature != BR_QUAD_MEMO_GRID && p->quadrature != BR_QUAD_POLAR_GAUSS)
+        return br_fail(err, bad, "quadrature", "unknown quadrature %d", (int)p->quadrature);
+    if (p->gauss_radial < 1 || p->gauss_radial > 1000 || p->gauss_angular < 1 ||
+        p->gauss_angular > 100000)
+        return br_fail(err, bad, "gauss_radial", "polar Gauss node counts out of range");
+    if (!(p->step > 0) || !isfinite(p->step))
+        return br_fail(err, bad, "Integration Step Size", "the step must be positive, got %g s",
+                       p->step);
+    if (!(p->final_time > 0) || !isfinite(p->final_time))
+        return br_fail(err, bad, "Simulation Final Time",
+                       "the final time must be positive, got %g s", p->final_time);
+    if (p->final_time / p->step > 1e10)
+        return br_fail(err, bad, "Simulation Final Time", "%g steps are too many",
+                       p->final_time / p->step);
+    if (!(p->output_dt > 0) || !isfinite(p->output_dt) || !is_multiple(p->output_dt, p->step))
+        return br_fail(err, bad, "Simulation Output dt",
+                       "the output interval %g s must be a whole multiple of the step %g s",
+                       p->output_dt, p->step);
+    if (!(p->bounce_check_dt >= 0) || !isfinite(p->bounce_check_dt) ||
+        (p->bounce_check_dt > 0 && !is_multiple(p->bounce_check_dt, p->step)))
+        return br_fail(err, bad, "bounce_check_dt",
+                       "the check interval %g s must be 0 or a whole multiple of the step",
+                       p->bounce_check_dt);
+    enum br_status s = check_initial(&p->linearization, "Inputs for linearization", err);
+    if (s) return s;
+    s = check_initial(&p->initial, "Reflector Initial State", err);
+    if (s) return s;
+    if (!finite_all(p->hinge_angle_deg, 2))
+        return br_fail(err, bad, "Pendulum Angles Initial State: Hinge", "values must be finite");
+    if (!finite_all(p->hinge_rate_deg_s, 2))
+        return br_fail(err, bad, "Pendulum Angles Initial State: Hinge Rates",
+                       "values must be finite");
+    if (!finite_all(p->boundary_start, 2))
+        return br_fail(err, bad, "Inputs for stability analysis: Initial value",
+                       "values must be finite");
+    if (!finite_all(p->boundary_increment, 2) || p->boundary_increment[0] < 0 ||
+        p->boundary_increment[1] < 0)
+        return br_fail(err, bad, "Inputs for stability analysis: Increment",
+                       "increments must be zero or positive");
+    return BR_OK;
+}

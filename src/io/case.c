@@ -1,0 +1,399 @@
+/* the memo's three case files: param_inputs, param_sim, param_ic (docs/files.md) */
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <stdarg.h>
+#include <math.h>
+#include <stddef.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "io.h"
+
+enum file_id { INPUTS, SIM, IC, FILE_COUNT };
+static const char *const file_names[FILE_COUNT] = {"param_inputs", "param_sim", "param_ic"};
+
+enum vtype { REAL, INT };
+
+/* One line of a case file. `label` is written as is; reading folds it (see fold()). */
+struct field {
+    enum file_id file;
+    const char *group; /* group header without the colon; NULL in param_sim */
+    const char *label;
+    int count;
+    enum vtype type;
+    size_t offset; /* into struct br_params: the first of `count` doubles or ints */
+    int optional;
+};
+
+#define AT(member) offsetof(struct br_params, member)
+#define INIT_FIELDS(group, member)                                                              \
+    {IC, group, "Position (m)", 3, REAL, AT(member.position), 0},                               \
+    {IC, group, "Velocity (m/s)", 3, REAL, AT(member.velocity), 0},                             \
+    {IC, group, "Attitude[x,y,z] (deg)", 3, REAL, AT(member.attitude_deg), 0},                  \
+    {IC, group, "Angular Rate (deg/s)", 3, REAL, AT(member.rate_deg_s), 0}
+#define SHAPE(k, label, opt)                                                                    \
+    {INPUTS, "Reflector Data", label, 1, REAL, AT(shape) + (k) * sizeof(double), opt}
+
+static const struct field fields[] = {
+    {INPUTS, "Reflector Data", "Mass / Area      (gm/m2)   ", 1, REAL, AT(areal_density_g_m2), 0},
+    {INPUTS, "Reflector Data", "Half-Span X,Y    (m)       ", 2, REAL, AT(half_span), 0},
+    {INPUTS, "Reflector Data", "Number Of X,Y Elements", 2, INT, AT(elements), 0},
+    SHAPE(0, "Shape Coeff 0   ", 0), SHAPE(1, "Shape Coeff 1   ", 0),
+    SHAPE(2, "Shape Coeff 2   ", 0), SHAPE(3, "Shape Coeff 3   ", 0),
+    SHAPE(4, "Shape Coeff 4   ", 0), SHAPE(5, "Shape Coeff 5   ", 1),
+    SHAPE(6, "Shape Coeff 6   ", 1), SHAPE(7, "Shape Coeff 7   ", 1),
+    SHAPE(8, "Shape Coeff 8   ", 1),
+    {INPUTS, "Mast Data", "vector r1          (m)     ", 3, REAL, AT(r1), 0},
+    {INPUTS, "Mast Data", "vector r2          (m)     ", 3, REAL, AT(r2), 0},
+    {INPUTS, "Mast Data", "tube density       (kg/m3) ", 1, REAL, AT(tube_density), 0},
+    {INPUTS, "Mast Data", "tube radius        (m)     ", 1, REAL, AT(tube_radius), 0},
+    {INPUTS, "Mast Data", "tube thickness     (m)     ", 1, REAL, AT(tube_thickness), 0},
+    {INPUTS, "Mast Data", "ball density       (kg/m3) ", 1, REAL, AT(ball_density), 0},
+    {INPUTS, "Mast Data", "ball radius        (m)     ", 1, REAL, AT(ball_radius), 0},
+    {INPUTS, "Hinge Joint Properties", "Prescribed Motion Flag", 2, INT, AT(hinge_locked), 0},
+    {INPUTS, "Hinge Joint Properties", "Joint1Orientation     ", 3, REAL, AT(joint_axis[0]), 0},
+    {INPUTS, "Hinge Joint Properties", "Joint2Orientation     ", 3, REAL, AT(joint_axis[1]), 0},
+    {INPUTS, "Hinge Joint Properties", "Stiffness              (Hz)", 2, REAL, AT(hinge_freq_hz), 0},
+    {INPUTS, "Hinge Joint Properties", "Damping               ", 2, REAL,
+     AT(hinge_damping_ratio), 0},
+    {INPUTS, "Gravity Field", "Accel Vector          (m/s2)", 3, REAL, AT(gravity), 0},
+    {INPUTS, "Beam Data", "ReflectorCM2Source   (m)     ", 3, REAL, AT(source), 0},
+    {INPUTS, "Beam Data", "Power Index          (x, y)  ", 2, REAL, AT(power_index), 0},
+    {SIM, NULL, "Integration Step Size (sec)", 1, REAL, AT(step), 0},
+    {SIM, NULL, "Simulation Final Time (sec)", 1, REAL, AT(final_time), 0},
+    {SIM, NULL, "Simulation Output dt (sec)", 1, REAL, AT(output_dt), 0},
+    INIT_FIELDS("Inputs for linearization", linearization),
+    INIT_FIELDS("Reflector Initial State", initial),
+    {IC, "Pendulum Angles Initial State", "Hinge (deg)", 2, REAL, AT(hinge_angle_deg), 0},
+    {IC, "Pendulum Angles Initial State", "Hinge Rates (deg/s)", 2, REAL, AT(hinge_rate_deg_s), 0},
+    {IC, "Inputs for stability analysis", "Initial value (x,y)", 2, REAL, AT(boundary_start), 0},
+    {IC, "Inputs for stability analysis", "Increment (x,y)", 2, REAL, AT(boundary_increment), 0},
+};
+enum { FIELD_COUNT = sizeof fields / sizeof fields[0] };
+
+/* A label's identity: case, white space, underscores, a trailing colon and parenthesised
+ * units are folded away, so "Prescribed_Motion_Flag" and "Power Index (x, y)" match. */
+static void fold(const char *s, char *out, size_t size)
+{
+    size_t n = 0;
+    int depth = 0;
+    for (; *s && n + 1 < size; s++) {
+        if (*s == '(') depth++;
+        else if (*s == ')' && depth > 0) depth--;
+        else if (depth == 0 && !isspace((unsigned char)*s) && *s != '_')
+            out[n++] = (char)tolower((unsigned char)*s);
+    }
+    while (n > 0 && out[n - 1] == ':') n--;
+    out[n] = '\0';
+}
+
+/* the key errors and provenance use: "label" or, in param_ic, "group: label" */
+static void field_key(const struct field *f, char *out, size_t size)
+{
+    char text[160];
+    if (f->file == IC)
+        snprintf(text, sizeof text, "%s: %s", f->group, f->label);
+    else
+        snprintf(text, sizeof text, "%s", f->label);
+    fold(text, out, size);
+}
+
+/* the field's name as a person reads it: label without units and padding */
+static void field_name(const struct field *f, char *out, size_t size)
+{
+    char label[96];
+    snprintf(label, sizeof label, "%s", f->label);
+    char *paren = strchr(label, '(');
+    if (paren) *paren = '\0';
+    size_t n = strlen(label);
+    while (n > 0 && label[n - 1] == ' ') label[--n] = '\0';
+    if (f->file == IC)
+        snprintf(out, size, "%s: %s", f->group, label);
+    else
+        snprintf(out, size, "%s", label);
+}
+
+/* ---- provenance ---------------------------------------------------------------------------- */
+
+struct br_provenance {
+    char file[FIELD_COUNT][1024];
+    int line[FIELD_COUNT];
+};
+
+struct br_provenance *br_provenance_create(void) { return calloc(1, sizeof(struct br_provenance)); }
+void br_provenance_free(struct br_provenance *pv) { free(pv); }
+
+void br_provenance_locate(const struct br_provenance *pv, struct br_error *err)
+{
+    if (!pv || !err) return;
+    char want[160], key[160];
+    fold(err->field, want, sizeof want);
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        field_key(&fields[i], key, sizeof key);
+        if (strcmp(key, want) == 0 && pv->line[i] > 0) {
+            snprintf(err->file, sizeof err->file, "%s", pv->file[i]);
+            err->line = pv->line[i];
+            return;
+        }
+    }
+}
+
+/* ---- reading ------------------------------------------------------------------------------- */
+
+struct reader {
+    const char *path;
+    enum file_id file;
+    int line;
+    struct br_error *err;
+};
+
+static enum br_status fail_at(struct reader *r, int line, const char *field, const char *fmt,
+                              ...) __attribute__((format(printf, 4, 5)));
+static enum br_status fail_at(struct reader *r, int line, const char *field, const char *fmt, ...)
+{
+    char msg[400];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    br_fail(r->err, BR_ERR_INPUT, field, "%s", msg);
+    if (r->err) {
+        snprintf(r->err->file, sizeof r->err->file, "%s", r->path);
+        r->err->line = line;
+    }
+    return BR_ERR_INPUT;
+}
+
+static void trim(char *s)
+{
+    size_t n = strlen(s);
+    while (n > 0 && isspace((unsigned char)s[n - 1])) s[--n] = '\0';
+    size_t k = 0;
+    while (isspace((unsigned char)s[k])) k++;
+    memmove(s, s + k, n - k + 1);
+}
+
+static enum br_status parse_values(struct reader *r, const struct field *f, char *text,
+                                   struct br_params *p)
+{
+    char name[128];
+    field_name(f, name, sizeof name);
+    double v[8];
+    int n = 0;
+    for (char *tok = strtok(text, " \t"); tok; tok = strtok(NULL, " \t")) {
+        if (n == f->count)
+            return fail_at(r, r->line, name, "expected %d value%s, found more", f->count,
+                           f->count > 1 ? "s" : "");
+        char *end;
+        errno = 0;
+        double x = strtod(tok, &end);
+        if (end == tok || *end != '\0')
+            return fail_at(r, r->line, name, "'%s' is not a number", tok);
+        if (!isfinite(x)) return fail_at(r, r->line, name, "'%s' is not a finite number", tok);
+        if (f->type == INT && (x != floor(x) || fabs(x) > INT_MAX))
+            return fail_at(r, r->line, name, "'%s' is not a whole number", tok);
+        v[n++] = x;
+    }
+    if (n != f->count)
+        return fail_at(r, r->line, name, "expected %d value%s, found %d", f->count,
+                       f->count > 1 ? "s" : "", n);
+    for (int i = 0; i < n; i++) {
+        if (f->type == REAL)
+            ((double *)((char *)p + f->offset))[i] = v[i];
+        else
+            ((int *)((char *)p + f->offset))[i] = (int)v[i];
+    }
+    return BR_OK;
+}
+
+static const struct field *find_field(enum file_id file, const char *group, const char *label)
+{
+    char want[128], key[128];
+    fold(label, want, sizeof want);
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        const struct field *f = &fields[i];
+        if (f->file != file) continue;
+        if (group && f->group) {
+            fold(f->group, key, sizeof key);
+            if (strcmp(key, group) != 0) continue;
+        }
+        fold(f->label, key, sizeof key);
+        if (strcmp(key, want) == 0) return f;
+    }
+    return NULL;
+}
+
+static int known_group(enum file_id file, const char *group)
+{
+    char key[128];
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        if (fields[i].file != file || !fields[i].group) continue;
+        fold(fields[i].group, key, sizeof key);
+        if (strcmp(key, group) == 0) return 1;
+    }
+    return 0;
+}
+
+static enum br_status read_file(const char *dir, enum file_id file, struct br_params *p,
+                                struct br_provenance *pv, int seen[], struct br_error *err)
+{
+    char path[1024];
+    snprintf(path, sizeof path, "%s/%s", dir, file_names[file]);
+    struct reader r = {path, file, 0, err};
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return fail_at(&r, 0, file_names[file], "cannot open: %s", strerror(errno));
+    char line[1024], group[128] = "", group_text[128] = "";
+    int group_line = 0;
+    enum br_status s = BR_OK;
+    while (!s && fgets(line, sizeof line, fp)) {
+        r.line++;
+        size_t len = strlen(line);
+        if (len == sizeof line - 1 && line[len - 1] != '\n') {
+            s = fail_at(&r, r.line, file_names[file], "line longer than %d characters",
+                        (int)sizeof line - 2);
+            break;
+        }
+        for (size_t i = 0; i < len; i++) {
+            unsigned char c = (unsigned char)line[i];
+            if ((c < 0x20 && c != '\t' && c != '\n' && c != '\r') || c >= 0x7f) {
+                s = fail_at(&r, r.line, file_names[file],
+                            "not a text line (byte 0x%02x at column %zu)", c, i + 1);
+                break;
+            }
+        }
+        if (s) break;
+        if (strlen(line) < len) { /* an embedded NUL */
+            s = fail_at(&r, r.line, file_names[file], "not a text line (byte 0x00)");
+            break;
+        }
+        trim(line);
+        if (!line[0]) continue;
+        char *sep = file == SIM ? strchr(line, ':') : strchr(line, '=');
+        if (file == SIM && sep && sep[1] == '\0') sep = NULL; /* a header, not a value */
+        if (!sep) {
+            size_t n = strlen(line);
+            if (n > 0 && line[n - 1] == ':' && file != SIM) {
+                fold(line, group, sizeof group);
+                snprintf(group_text, sizeof group_text, "%.*s", (int)(n - 1), line);
+                if (!known_group(file, group)) {
+                    s = fail_at(&r, r.line, group_text, "unknown group '%s'", line);
+                    break;
+                }
+                group_line = r.line;
+                continue;
+            }
+            s = fail_at(&r, r.line, file_names[file], "expected 'label %s value', got '%s'",
+                        file == SIM ? ":" : "=", line);
+            break;
+        }
+        *sep = '\0';
+        char *label = line, *values = sep + 1;
+        trim(label);
+        if (file != SIM && !group[0]) {
+            s = fail_at(&r, r.line, label, "'%s' comes before any group header", label);
+            break;
+        }
+        const struct field *f = find_field(file, file == SIM ? NULL : group, label);
+        if (!f) {
+            s = fail_at(&r, r.line, label, "unknown label '%s'%s%s", label,
+                        group_text[0] ? " in group " : "", group_text);
+            break;
+        }
+        int idx = (int)(f - fields);
+        if (seen[idx]) {
+            s = fail_at(&r, r.line, label, "given twice (first on line %d)", seen[idx]);
+            break;
+        }
+        seen[idx] = r.line;
+        s = parse_values(&r, f, values, p);
+        if (pv) {
+            snprintf(pv->file[idx], sizeof pv->file[idx], "%s", path);
+            pv->line[idx] = r.line;
+        }
+    }
+    (void)group_line;
+    if (!s && ferror(fp)) s = fail_at(&r, r.line, file_names[file], "read error");
+    fclose(fp);
+    if (s) return s;
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        const struct field *f = &fields[i];
+        if (f->file != file || f->optional || seen[i]) continue;
+        char name[128];
+        field_name(f, name, sizeof name);
+        if (r.line == 0) return fail_at(&r, 1, name, "the file is empty: missing '%s'", name);
+        return fail_at(&r, r.line, name, "missing field '%s'%s%s (file ends at line %d)", name,
+                       f->group ? " in group " : "", f->group ? f->group : "", r.line);
+    }
+    return BR_OK;
+}
+
+enum br_status br_case_read(const char *dir, struct br_params *p, struct br_provenance *pv,
+                            struct br_error *err)
+{
+    *p = br_params_default();
+    memset(p->shape, 0, sizeof p->shape);
+    int seen[FIELD_COUNT] = {0};
+    for (int file = 0; file < FILE_COUNT; file++) {
+        enum br_status s = read_file(dir, (enum file_id)file, p, pv, seen, err);
+        if (s) return s;
+    }
+    p->shape_terms = 5;
+    for (int k = 5; k < BR_SHAPE_MAX; k++)
+        for (int i = 0; i < FIELD_COUNT; i++)
+            if (seen[i] && fields[i].offset == AT(shape) + (size_t)k * sizeof(double))
+                p->shape_terms = k + 1;
+    p->quadrature = BR_QUAD_MEMO_GRID;
+    enum br_status s = br_params_check(p, err);
+    if (s) br_provenance_locate(pv, err);
+    return s;
+}
+
+/* ---- writing ------------------------------------------------------------------------------- */
+
+static void write_field(FILE *fp, const struct field *f, const struct br_params *p)
+{
+    fprintf(fp, f->file == IC ? "%s =" : f->file == SIM ? "%s:" : "  %s =", f->label);
+    for (int i = 0; i < f->count; i++) {
+        char buf[40];
+        if (f->type == REAL)
+            br_format_exact(((const double *)((const char *)p + f->offset))[i], buf, sizeof buf);
+        else
+            snprintf(buf, sizeof buf, "%d", ((const int *)((const char *)p + f->offset))[i]);
+        fprintf(fp, " %s", buf);
+    }
+    fputc('\n', fp);
+}
+
+enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err)
+{
+    struct br_atomic_file out[FILE_COUNT];
+    for (int file = 0; file < FILE_COUNT; file++) {
+        enum br_status s = br_atomic_open(&out[file], dir, file_names[file], err);
+        if (s) {
+            while (file-- > 0) br_atomic_abort(&out[file]);
+            return s;
+        }
+        const char *group = NULL;
+        for (int i = 0; i < FIELD_COUNT; i++) {
+            const struct field *f = &fields[i];
+            if ((int)f->file != file) continue;
+            if (f->optional && (int)((f->offset - AT(shape)) / sizeof(double)) >= p->shape_terms)
+                continue; /* only shape coefficients are optional */
+            if (f->group && (!group || strcmp(group, f->group) != 0)) {
+                fprintf(out[file].fp, "%s%s:\n", group ? "\n" : "", f->group);
+                group = f->group;
+            }
+            write_field(out[file].fp, f, p);
+        }
+    }
+    for (int file = 0; file < FILE_COUNT; file++) {
+        enum br_status s = br_atomic_commit(&out[file], err);
+        if (s) {
+            for (int k = file + 1; k < FILE_COUNT; k++) br_atomic_abort(&out[k]);
+            return s;
+        }
+    }
+    return BR_OK;
+}

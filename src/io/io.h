@@ -1,0 +1,25 @@
+/* shared helpers of the io layer */
+#ifndef BR_IO_H
+#define BR_IO_H
+
+#include <stdio.h>
+
+#include "beamrider.h"
+
+/* A file written under a temporary name in its final directory and renamed on commit. */
+struct br_atomic_file {
+    FILE *fp;
+    char path[1024];
+    char tmp[1040];
+};
+
+enum br_status br_atomic_open(struct br_atomic_file *f, const char *dir, const char *name,
+                              struct br_error *err);
+/* flush, close and rename; on any failure the temporary is removed */
+enum br_status br_atomic_commit(struct br_atomic_file *f, struct br_error *err);
+void br_atomic_abort(struct br_atomic_file *f);
+
+/* the shortest decimal text that reads back as exactly x */
+void br_format_exact(double x, char *buf, size_t size);
+
+#endif

@@ -1,0 +1,84 @@
+/* mode-1 outputs: pos_data and vel_data as the memo wrote them, and a CSV with a header */
+#include <math.h>
+#include <stdlib.h>
+
+#include "core/error.h"
+#include "io.h"
+
+enum { POS, VEL, CSV, OUT_COUNT };
+static const char *const out_names[OUT_COUNT] = {"pos_data", "vel_data", "simulation.csv"};
+
+static const char csv_header[] =
+    "time_s,refl_x_m,refl_y_m,refl_z_m,cm_x_m,cm_y_m,cm_z_m,q1,q2,q3,q4,tilt_deg,"
+    "hinge1_rad,hinge2_rad,refl_vx_m_s,refl_vy_m_s,refl_vz_m_s,speed_m_s,wx_rad_s,wy_rad_s,"
+    "wz_rad_s,hinge1_rate_rad_s,hinge2_rate_rad_s,flux_W_m2\n";
+
+struct br_sim_writer {
+    struct br_atomic_file f[OUT_COUNT];
+};
+
+enum br_status br_sim_writer_open(const char *dir, struct br_sim_writer **out,
+                                  struct br_error *err)
+{
+    struct br_sim_writer *w = calloc(1, sizeof *w);
+    if (!w) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the writer");
+    for (int i = 0; i < OUT_COUNT; i++) {
+        enum br_status s = br_atomic_open(&w->f[i], dir, out_names[i], err);
+        if (s) {
+            br_sim_writer_free(w);
+            return s;
+        }
+    }
+    fputs(csv_header, w->f[CSV].fp);
+    *out = w;
+    return BR_OK;
+}
+
+static void row(FILE *fp, const double *v, int n, const char *fmt, char sep)
+{
+    for (int i = 0; i < n; i++) {
+        if (i) fputc(sep, fp);
+        fprintf(fp, fmt, v[i]);
+    }
+    fputc('\n', fp);
+}
+
+int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
+{
+    (void)m;
+    struct br_sim_writer *w = ctx;
+    const double *x = s->state->x;
+    const double *r = x + BR_X_POS, *q = x + BR_X_QUAT, *v = x + BR_X_VEL, *om = x + BR_X_RATE;
+    double pos[10] = {s->t, s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
+                      q[0], q[1], q[2], q[3], s->hinge[0], s->hinge[1]};
+    double vel[10] = {s->t, v[0], v[1], v[2], om[0], om[1], om[2],
+                      s->hinge_rate[0], s->hinge_rate[1], s->flux};
+    double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    double csv[24] = {s->t, r[0], r[1], r[2], s->vehicle_cm[0], s->vehicle_cm[1],
+                      s->vehicle_cm[2], q[0], q[1], q[2], q[3], s->tilt * 180.0 / M_PI,
+                      s->hinge[0], s->hinge[1], v[0], v[1], v[2], speed, om[0], om[1], om[2],
+                      s->hinge_rate[0], s->hinge_rate[1], s->flux};
+    row(w->f[POS].fp, pos, 10, "% .12e", ' ');
+    row(w->f[VEL].fp, vel, 10, "% .12e", ' ');
+    row(w->f[CSV].fp, csv, 24, "%.15g", ',');
+    return ferror(w->f[POS].fp) || ferror(w->f[VEL].fp) || ferror(w->f[CSV].fp);
+}
+
+enum br_status br_sim_writer_commit(struct br_sim_writer *w, struct br_error *err)
+{
+    for (int i = 0; i < OUT_COUNT; i++) {
+        enum br_status s = br_atomic_commit(&w->f[i], err);
+        if (s) {
+            for (int k = i + 1; k < OUT_COUNT; k++) br_atomic_abort(&w->f[k]);
+            return s;
+        }
+    }
+    return BR_OK;
+}
+
+void br_sim_writer_free(struct br_sim_writer *w)
+{
+    if (!w) return;
+    for (int i = 0; i < OUT_COUNT; i++) br_atomic_abort(&w->f[i]);
+    free(w);
+}

@@ -1,0 +1,67 @@
+/* log and exp written so that a loop calling them vectorises (no calls, no branches).
+ * The C library's pow is not vectorised without fast-math flags, and those flags change
+ * results elsewhere; these stay within a few ulp of libm (tests/physics/test_fastmath.c). */
+#ifndef BR_FASTMATH_H
+#define BR_FASTMATH_H
+
+#include <stdint.h>
+#include <string.h>
+
+static inline uint64_t fm_bits(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return u;
+}
+static inline double fm_double(uint64_t u)
+{
+    double x;
+    memcpy(&x, &u, sizeof x);
+    return x;
+}
+
+#define FM_LN2_HI 6.93147180369123816490e-01
+#define FM_LN2_LO 1.90821492927058770002e-10
+
+/* natural log of a positive normal x */
+static inline double fm_log(double x)
+{
+    const uint64_t off = 0x3fe6a09e667f3bcdULL; /* bits of sqrt(1/2) */
+    uint64_t u = fm_bits(x);
+    /* x = 2^e m with m in [sqrt(1/2), sqrt(2)) */
+    uint64_t tmp = u - off;
+    /* the exponent as a double by the 1.5 * 2^52 trick, cheaper than an int conversion */
+    double e = fm_double(0x4338000000000000ULL + (uint64_t)((int64_t)tmp >> 52)) - 0x1.8p52;
+    double m = fm_double(u - (tmp & 0xfff0000000000000ULL));
+    /* log m = 2 atanh f, f = (m - 1)/(m + 1), |f| <= 0.1716 */
+    double f = (m - 1.0) / (m + 1.0);
+    /* sum_k s^k / (2k + 3), k = 0..9, by Estrin's scheme: short dependency chains */
+    double s = f * f, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
+    double a0 = 1.0 / 3 + s * (1.0 / 5), a1 = 1.0 / 7 + s * (1.0 / 9);
+    double a2 = 1.0 / 11 + s * (1.0 / 13), a3 = 1.0 / 15 + s * (1.0 / 17);
+    double a4 = 1.0 / 19 + s * (1.0 / 21);
+    double p = (a0 + s2 * a1) + s4 * (a2 + s2 * a3) + s8 * a4;
+    double logm = 2.0 * f + 2.0 * f * s * p;
+    return e * FM_LN2_HI + (e * FM_LN2_LO + logm);
+}
+
+/* e^y for y in [-700, 700] */
+static inline double fm_exp(double y)
+{
+    const double shifter = 0x1.8p52;
+    double t = y * 1.44269504088896338700 + shifter;
+    double k = t - shifter;
+    double r = (y - k * FM_LN2_HI) - k * FM_LN2_LO; /* |r| <= ln2 / 2 */
+    /* sum_k r^k / k!, k = 0..13, by Estrin's scheme */
+    double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
+    double a0 = 1.0 + r, a1 = 1.0 / 2 + r * (1.0 / 6), a2 = 1.0 / 24 + r * (1.0 / 120);
+    double a3 = 1.0 / 720 + r * (1.0 / 5040), a4 = 1.0 / 40320 + r * (1.0 / 362880);
+    double a5 = 1.0 / 3628800 + r * (1.0 / 39916800);
+    double a6 = 1.0 / 479001600 + r * (1.0 / 6227020800);
+    double p = (a0 + r2 * a1) + r4 * (a2 + r2 * a3) + r8 * ((a4 + r2 * a5) + r4 * a6);
+    /* 2^k from the low bits of t */
+    uint64_t scale = (fm_bits(t) - fm_bits(shifter) + 0x3ff) << 52;
+    return p * fm_double(scale);
+}
+
+#endif

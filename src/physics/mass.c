@@ -1,0 +1,112 @@
+/* mass model: reflector, tubes, ball, the two substructures and the vehicle
+ * (project docs, mass model) */
+#include <math.h>
+
+#include "model.h"
+
+static struct br_mass_props point_body(double mass, vec3 cm, mat3 inertia)
+{
+    struct br_mass_props b;
+    b.mass = mass;
+    v3_store(cm, b.cm);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) b.inertia[i][j] = inertia.m[i][j];
+    return b;
+}
+
+static mat3 inertia_of(const struct br_mass_props *b)
+{
+    mat3 J;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) J.m[i][j] = b->inertia[i][j];
+    return J;
+}
+
+/* the surface from its elements; positions already relative to the reflector CM */
+static struct br_mass_props reflector(const struct br_elements *el, double sigma)
+{
+    double m = 0.0;
+    mat3 J = m3_zero();
+    for (int i = 0; i < el->n; i++) {
+        double dm = sigma * el->w[i];
+        m += dm;
+        J = m3_add(J, m3_point_inertia(v3(el->px[i], el->py[i], el->pz[i]), dm));
+    }
+    return point_body(m, v3(0, 0, 0), J);
+}
+
+/* thin-walled tube from a to b: m = rho 2 pi r t l */
+static struct br_mass_props tube(const struct br_params *p, vec3 a, vec3 b)
+{
+    vec3 axis = v3_sub(b, a);
+    double len = v3_norm(axis);
+    double r = p->tube_radius;
+    double m = p->tube_density * 2.0 * M_PI * r * p->tube_thickness * len;
+    mat3 J = m3_zero();
+    if (len > 0.0) {
+        vec3 d = v3_scale(axis, 1.0 / len);
+        double jt = m * (len * len / 12.0 + r * r / 2.0), ja = m * r * r;
+        double dv[3] = {d.x, d.y, d.z};
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                J.m[i][j] = (i == j ? jt : 0.0) + (ja - jt) * dv[i] * dv[j];
+    }
+    return point_body(m, v3_scale(v3_add(a, b), 0.5), J);
+}
+
+static struct br_mass_props ball(const struct br_params *p, vec3 centre)
+{
+    double r = p->ball_radius;
+    double m = p->ball_density * 4.0 / 3.0 * M_PI * r * r * r;
+    return point_body(m, centre, m3_scale(m3_identity(), 0.4 * m * r * r));
+}
+
+/* two bodies as one: mass, CM, and inertia by the parallel-axis theorem */
+static struct br_mass_props combine(const struct br_mass_props *a, const struct br_mass_props *b)
+{
+    double m = a->mass + b->mass;
+    vec3 ca = v3_load(a->cm), cb = v3_load(b->cm);
+    vec3 c = m > 0 ? v3_scale(v3_add(v3_scale(ca, a->mass), v3_scale(cb, b->mass)), 1.0 / m)
+                   : v3(0, 0, 0);
+    mat3 J = m3_add(m3_add(inertia_of(a), m3_point_inertia(v3_sub(ca, c), a->mass)),
+                    m3_add(inertia_of(b), m3_point_inertia(v3_sub(cb, c), b->mass)));
+    return point_body(m, c, J);
+}
+
+/* body B turned about the hinge point h by the rotation Q */
+static struct br_mass_props rotate_about(const struct br_mass_props *b, vec3 h, mat3 Q)
+{
+    vec3 c = v3_add(h, m3_mul_v(Q, v3_sub(v3_load(b->cm), h)));
+    mat3 Qt;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) Qt.m[i][j] = Q.m[j][i];
+    return point_body(b->mass, c, m3_mul(Q, m3_mul(inertia_of(b), Qt)));
+}
+
+void br_model_mass_build(struct br_model *m)
+{
+    const struct br_params *p = &m->p;
+    vec3 o = v3(0, 0, 0), h = v3_load(p->r1), ballc = v3_sub(h, v3_load(p->r2));
+    m->body[BR_BODY_REFLECTOR] = reflector(&m->el, p->areal_density_g_m2 * 1e-3);
+    m->body[BR_BODY_TUBE_A] = tube(p, o, h);
+    m->body[BR_BODY_SUBSTRUCTURE_A] =
+        combine(&m->body[BR_BODY_REFLECTOR], &m->body[BR_BODY_TUBE_A]);
+    m->body[BR_BODY_BALL] = ball(p, ballc);
+    m->body[BR_BODY_TUBE_B] = tube(p, h, ballc);
+    m->body[BR_BODY_SUBSTRUCTURE_B] = combine(&m->body[BR_BODY_BALL], &m->body[BR_BODY_TUBE_B]);
+
+    /* locked hinge axes hold body B at the initial deflection: R_B = Rot(j1, nu1) Rot(j2, nu2) */
+    const double deg = M_PI / 180.0;
+    vec3 j1 = v3_load(p->joint_axis[0]), j2 = v3_load(p->joint_axis[1]);
+    quat q1 = q_axis_angle(v3_scale(j1, 1.0 / v3_norm(j1)), p->hinge_angle_deg[0] * deg);
+    quat q2 = q_axis_angle(v3_scale(j2, 1.0 / v3_norm(j2)), p->hinge_angle_deg[1] * deg);
+    struct br_mass_props bturned =
+        rotate_about(&m->body[BR_BODY_SUBSTRUCTURE_B], h, q_to_m3(q_mul(q1, q2)));
+    m->body[BR_BODY_VEHICLE] = combine(&m->body[BR_BODY_SUBSTRUCTURE_A], &bturned);
+
+    const struct br_mass_props *v = &m->body[BR_BODY_VEHICLE];
+    m->mass = v->mass;
+    m->cm = v3_load(v->cm);
+    m->inertia = inertia_of(v);
+    m->inertia_inv = m3_inverse(m->inertia);
+}

@@ -1,0 +1,148 @@
+/* building the constant model and the levitation trim */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "model.h"
+
+#define SPEED_OF_LIGHT 299792458.0
+
+static vec3 reflector_centroid(const struct br_elements *el)
+{
+    double w = 0.0;
+    vec3 c = v3(0, 0, 0);
+    for (int i = 0; i < el->n; i++) {
+        w += el->w[i];
+        c = v3_add(c, v3_scale(v3(el->px[i], el->py[i], el->pz[i]), el->w[i]));
+    }
+    return v3_scale(c, 1.0 / w);
+}
+
+static double lowest_surface_point(const struct br_params *p, double offset)
+{
+    double zmin = INFINITY;
+    for (int k = 0; k <= 1000; k++) {
+        double f, df;
+        br_shape_eval(p, k / 1000.0, &f, &df);
+        zmin = fmin(zmin, f);
+    }
+    return zmin - offset;
+}
+
+/* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim) */
+static enum br_status trim(struct br_model *m, struct br_error *err)
+{
+    struct br_state s;
+    br_state_from_initial(m, NULL, &s);
+    double f[3], t[3];
+    struct br_beam_view b = br_beam_view(m, s.x, 1.0 / (4.0 * M_PI * SPEED_OF_LIGHT));
+    br_radiation_kernel(&m->el, &b, f, t);
+    double weight = -m->mass * m->gravity.z;
+    if (!m->p.power_trim) {
+        m->power = m->p.power_w;
+    } else if (m->gravity.x == 0 && m->gravity.y == 0 && m->gravity.z == 0) {
+        m->power = 0.0; /* nothing to hold up */
+    } else if (!(weight > 0.0)) {
+        return br_fail(err, BR_ERR_CANNOT_LEVITATE, "Accel Vector",
+                       "gravity (%g, %g, %g) m/s^2 has no component against the beam: the "
+                       "vehicle cannot be levitated",
+                       m->gravity.x, m->gravity.y, m->gravity.z);
+    } else if (!(f[2] > 0.0)) {
+        return br_fail(err, BR_ERR_CANNOT_LEVITATE, "ReflectorCM2Source",
+                       "the beam gives no upward force at the null state: the vehicle cannot "
+                       "be levitated");
+    } else {
+        m->power = weight / f[2];
+        if (!isfinite(m->power) || m->power > 1e18)
+            return br_fail(err, BR_ERR_CANNOT_LEVITATE, "ReflectorCM2Source",
+                           "levitation would need %g W: the vehicle cannot be levitated",
+                           m->power);
+    }
+    m->force_scale = m->power / (4.0 * M_PI * SPEED_OF_LIGHT);
+    return BR_OK;
+}
+
+/* the source must see the concave side: below every element at the null state */
+static enum br_status check_source(const struct br_model *m, struct br_error *err)
+{
+    double lowest = INFINITY;
+    for (int i = 0; i < m->el.n; i++) lowest = fmin(lowest, m->el.pz[i]);
+    if (!(m->source.z < lowest))
+        return br_fail(err, BR_ERR_INPUT, "ReflectorCM2Source",
+                       "the source (z = %g m) must lie below the whole reflector (lowest "
+                       "element at z = %g m): a source inside or above the reflector",
+                       m->source.z, lowest);
+    return BR_OK;
+}
+
+enum br_status br_model_create(const struct br_params *p, struct br_model **out,
+                               struct br_error *err)
+{
+    *out = NULL;
+    enum br_status s = br_params_check(p, err);
+    if (s) return s;
+    for (int i = 0; i < 2; i++)
+        if (!p->hinge_locked[i])
+            return br_fail(err, BR_ERR_UNSUPPORTED, "Prescribed Motion Flag",
+                           "a released hinge axis (flag 0) is not supported yet: lock both "
+                           "axes (flags 1 1)");
+    struct br_model *m = calloc(1, sizeof *m);
+    if (!m) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the model");
+    m->p = *p;
+    s = br_elements_build(p, &m->el, err);
+    if (s) {
+        free(m);
+        return s;
+    }
+    m->surface_offset = reflector_centroid(&m->el);
+    br_elements_recentre(&m->el, m->surface_offset);
+    m->surface_zmin = lowest_surface_point(p, m->surface_offset.z);
+    m->area = 0.0;
+    for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
+    br_model_mass_build(m);
+    m->source = v3_load(p->source);
+    m->gravity = v3_load(p->gravity);
+    m->nstate = BR_X_RIGID;
+    s = check_source(m, err);
+    if (!s) s = trim(m, err);
+    if (s) {
+        br_model_free(m);
+        return s;
+    }
+    *out = m;
+    return BR_OK;
+}
+
+void br_model_free(struct br_model *m)
+{
+    if (!m) return;
+    br_elements_free(&m->el);
+    free(m);
+}
+
+const struct br_params *br_model_params(const struct br_model *m) { return &m->p; }
+int br_model_element_count(const struct br_model *m) { return m->el.n; }
+double br_model_area(const struct br_model *m) { return m->area; }
+double br_model_power(const struct br_model *m) { return m->power; }
+
+const char *br_body_name(enum br_body b)
+{
+    static const char *const names[BR_BODY_COUNT] = {
+        "reflector", "tube A", "substructure A", "ball", "tube B", "substructure B", "vehicle"};
+    return (unsigned)b < BR_BODY_COUNT ? names[b] : "?";
+}
+
+void br_model_mass_props(const struct br_model *m, enum br_body b, struct br_mass_props *out)
+{
+    *out = m->body[b];
+}
+
+double br_model_surface_height(const struct br_model *m, double x, double y)
+{
+    double u = br_shape_u(&m->p, x + m->surface_offset.x, y + m->surface_offset.y);
+    if (u > 1.0 + 1e-12) return NAN;
+    double f, df;
+    br_shape_eval(&m->p, u, &f, &df);
+    return f - m->surface_offset.z;
+}
