@@ -1,1 +1,32 @@
+# the test suite: physics and memo regressions (C), file formats, and the command line
 
+# the force kernel built a second time, plainly scalar, for the agreement test
+add_library(radiation_scalar_test OBJECT ${PROJECT_SOURCE_DIR}/src/physics/radiation.c)
+target_include_directories(radiation_scalar_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(radiation_scalar_test PRIVATE BR_KERNEL_NAME=br_radiation_kernel_scalar)
+target_compile_options(radiation_scalar_test PRIVATE
+  -O2 -fno-tree-vectorize -fno-openmp-simd -ffp-contract=off -Wno-unknown-pragmas)
+
+function(br_test name source)
+  add_executable(${name} ${source} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(${name} PRIVATE beamrider)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+br_test(test_params core/test_params.c)
+br_test(test_vecmath core/test_vecmath.c)
+br_test(test_memo_numbers physics/test_memo_numbers.c)
+br_test(test_quadrature physics/test_quadrature.c)
+br_test(test_beam physics/test_beam.c $<TARGET_OBJECTS:radiation_scalar_test>)
+br_test(test_dynamics physics/test_dynamics.c)
+br_test(test_bounce physics/test_bounce.c)
+br_test(test_integrator analysis/test_integrator.c)
+br_test(test_case_files io/test_case_files.c)
+target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
+
+add_test(NAME malformed_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/run_malformed.sh $<TARGET_FILE:beamrider-cli>
+          ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed)
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_end_to_end.sh $<TARGET_FILE:beamrider-cli>)

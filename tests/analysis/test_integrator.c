@@ -1,0 +1,108 @@
+/* RK4's order, and the simulation driver's sampling and physical outcomes */
+#include <signal.h>
+#include <stdlib.h>
+
+#include "beamrider.h"
+#include "check.h"
+
+static struct br_model *model(struct br_params p)
+{
+    struct br_model *m = NULL;
+    struct br_error err;
+    if (br_model_create(&p, &m, &err)) {
+        printf("model: %s\n", err.message);
+        exit(1);
+    }
+    return m;
+}
+
+static struct br_state run(const struct br_model *m, double h, double tf)
+{
+    struct br_state s;
+    br_state_from_initial(m, &br_model_params(m)->initial, &s);
+    struct br_integrator *it = br_integrator_create(&br_rk4, s.n);
+    long n = lround(tf / h);
+    for (long i = 0; i < n; i++) br_integrator_step(it, m, &s, h);
+    br_integrator_free(it);
+    return s;
+}
+
+static double distance(const struct br_state *a, const struct br_state *b)
+{
+    double d = 0;
+    for (int i = 0; i < a->n; i++) d = fmax(d, fabs(a->x[i] - b->x[i]));
+    return d;
+}
+
+struct counter {
+    int rows;
+    double last_t;
+    volatile sig_atomic_t *cancel;
+    int cancel_at;
+};
+static int count(void *ctx, const struct br_model *m, const struct br_sample *s)
+{
+    (void)m;
+    struct counter *c = ctx;
+    c->rows++;
+    c->last_t = s->t;
+    if (c->cancel && c->rows == c->cancel_at) *c->cancel = 1;
+    return 0;
+}
+
+int main(void)
+{
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    struct br_model *m = model(p);
+
+    /* fourth order: halving the step divides the error by ~16 (12 to 20 allows for the
+     * next-order term at these steps) */
+    struct br_state ref = run(m, 0.00125, 5.0);
+    struct br_state s1 = run(m, 0.02, 5.0), s2 = run(m, 0.01, 5.0), s3 = run(m, 0.005, 5.0);
+    double e1 = distance(&s1, &ref), e2 = distance(&s2, &ref), e3 = distance(&s3, &ref);
+    printf("RK4 errors at 20, 10, 5 ms: %.3e %.3e %.3e (ratios %.2f %.2f)\n", e1, e2, e3,
+           e1 / e2, e2 / e3);
+    CHECK(e1 / e2 > 12 && e1 / e2 < 20, "RK4 error ratio 20 ms / 10 ms near 16");
+    CHECK(e2 / e3 > 12 && e2 / e3 < 20, "RK4 error ratio 10 ms / 5 ms near 16");
+
+    /* the driver: rows at t = 0, dt, ..., final, times exact multiples of the step */
+    struct br_params q = p;
+    q.final_time = 2.0;
+    q.output_dt = 0.1;
+    struct br_model *mq = model(q);
+    struct counter c = {0};
+    struct br_sim_observer obs = {&c, count, NULL, NULL};
+    struct br_sim_report r;
+    struct br_state s;
+    br_state_from_initial(mq, &q.initial, &s);
+    br_simulate(mq, &br_rk4, &s, &obs, &r, NULL);
+    CHECK(r.status == BR_OK, "a 2-s run ends normally");
+    CHECK_NEAR(c.rows, 21, 0, "21 rows for 2 s at 0.1 s");
+    CHECK_NEAR(c.last_t, 2.0, 1e-15, "last row at the final time");
+    CHECK_NEAR(r.steps, 400, 0, "400 steps of 5 ms");
+    CHECK_NEAR(r.bounce_violations, 0, 0, "P* at n = 2.3 keeps single bounces");
+
+    /* a raised cancel flag stops the run with BR_INTERRUPTED and keeps what was sampled */
+    volatile sig_atomic_t cancel = 0;
+    struct counter cc = {0, 0, &cancel, 5};
+    struct br_sim_observer obs2 = {&cc, count, NULL, &cancel};
+    br_state_from_initial(mq, &q.initial, &s);
+    br_simulate(mq, &br_rk4, &s, &obs2, &r, NULL);
+    CHECK(r.status == BR_INTERRUPTED, "cancel flag interrupts");
+    CHECK_NEAR(cc.rows, 5, 0, "no row after the interruption");
+    br_model_free(mq);
+
+    /* tilted past the horizon: the vehicle has fallen over, a physical status */
+    q.initial.attitude_deg[0] = 91.0;
+    mq = model(q);
+    br_state_from_initial(mq, &q.initial, &s);
+    struct counter cf = {0};
+    struct br_sim_observer obs3 = {&cf, count, NULL, NULL};
+    br_simulate(mq, &br_rk4, &s, &obs3, &r, NULL);
+    CHECK(r.status == BR_FELL_OVER, "a reflector tilted 91 deg has fallen over");
+    CHECK(cf.rows == 2, "the row at the event is kept");
+    br_model_free(mq);
+    br_model_free(m);
+    return check_summary();
+}

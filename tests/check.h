@@ -1,0 +1,46 @@
+/* a minimal test harness: each check names what it asserts and why its tolerance is what it is */
+#ifndef BR_CHECK_H
+#define BR_CHECK_H
+
+#include <math.h>
+#include <stdio.h>
+
+static int check_passed, check_failed;
+
+/* |actual - expected| <= tol, with the reason for tol */
+#define CHECK_NEAR(actual, expected, tol, what)                                                \
+    check_near_at(__FILE__, __LINE__, (actual), (expected), (tol), (what))
+/* |actual - expected| <= rel * |expected| */
+#define CHECK_REL(actual, expected, rel, what)                                                 \
+    check_near_at(__FILE__, __LINE__, (actual), (expected), (rel) * fabs(expected), (what))
+#define CHECK(cond, what) check_true_at(__FILE__, __LINE__, (cond), #cond, (what))
+
+static inline void check_near_at(const char *file, int line, double actual, double expected, double tol,
+                          const char *what)
+{
+    if (fabs(actual - expected) <= tol) {
+        check_passed++;
+        return;
+    }
+    check_failed++;
+    printf("FAIL %s:%d: %s: got %.15g, expected %.15g (tolerance %.3g, off by %.3g)\n", file,
+           line, what, actual, expected, tol, fabs(actual - expected));
+}
+
+static inline void check_true_at(const char *file, int line, int ok, const char *expr, const char *what)
+{
+    if (ok) {
+        check_passed++;
+        return;
+    }
+    check_failed++;
+    printf("FAIL %s:%d: %s (%s)\n", file, line, what, expr);
+}
+
+static inline int check_summary(void)
+{
+    printf("%d passed, %d failed\n", check_passed, check_failed);
+    return check_failed != 0;
+}
+
+#endif

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# The built-in Figure-18 case through the command line: files, their shape, a few values;
+# init + simulate of the written case gives the same rows; info and --help answer.
+set -u
+br=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+check() { if eval "$1"; then ok; else bad "$2"; fi; }
+
+"$br" simulate --out "$work/fig18" --quiet > "$work/stdout" 2> "$work/stderr"
+check '[ $? -eq 0 ]' "simulate exits 0"
+for f in pos_data vel_data simulation.csv simulation.png simulation.gp; do
+  check "[ -s '$work/fig18/$f' ]" "simulate writes $f"
+done
+check '[ -z "$(ls "$work/fig18" | grep tmp)" ]' "no temporary files left behind"
+# 100 s at 0.1 s: 1001 rows of 10 columns; the CSV has a header and 24 columns
+check "[ \$(wc -l < '$work/fig18/pos_data') -eq 1001 ]" "pos_data has 1001 rows"
+check "awk 'NF != 10 { exit 1 }' '$work/fig18/pos_data'" "pos_data rows have 10 columns"
+check "awk 'NF != 10 { exit 1 }' '$work/fig18/vel_data'" "vel_data rows have 10 columns"
+check "[ \$(wc -l < '$work/fig18/simulation.csv') -eq 1002 ]" "CSV has a header and 1001 rows"
+check "head -1 '$work/fig18/simulation.csv' | grep -q '^time_s,refl_x_m,'" "CSV header names columns with units"
+check "awk -F, 'NF != 24 { exit 1 }' '$work/fig18/simulation.csv'" "CSV rows have 24 fields"
+# first row: t = 0, vehicle CM below the offset reflector CM (0.04, 0.02, 0) by 0.298 m,
+# null attitude; last row at t = 100 s
+check "awk 'NR == 1 && (\$1 != 0 || \$2 != 0.04 || \$3 != 0.02 || \$4 > -0.2975 || \$4 < -0.2985 || \$8 != 1) { exit 1 }' '$work/fig18/pos_data'" "first pos_data row"
+check "awk 'END { if (\$1 != 100) exit 1 }' '$work/fig18/pos_data'" "last row at t = 100 s"
+# the motion stays bounded near the beam (the memo's Figure 18: a neutrally stable ride)
+check "awk '{ if (\$2 > 0.1 || \$2 < -0.1 || \$3 > 0.1 || \$3 < -0.1) exit 1 }' '$work/fig18/pos_data'" "vehicle stays within 10 cm of the axis"
+# flux at the reflector CM at t = 0: P n(cos) / (4 pi |s|^2), s = (0.04, 0.02, 0.4), n = 2.3
+check "awk 'NR == 1 { s2 = 0.04^2 + 0.02^2 + 0.16; c = 0.4 / sqrt(s2); f = 662.6498e6 * c^2.3 / (4 * 3.14159265358979 * s2); if ((\$10 - f) / f > 1e-5 || (f - \$10) / f > 1e-5) exit 1 }' '$work/fig18/vel_data'" "flux column at t = 0"
+
+# init writes the memo's files; simulating them gives the same rows as the built-in case
+"$br" init "$work/case" --case fig18 > /dev/null
+check '[ $? -eq 0 ]' "init exits 0"
+"$br" init "$work/case" --case fig18 > /dev/null 2>&1
+check '[ $? -eq 2 ]' "init refuses to overwrite without --force"
+"$br" simulate "$work/case" --quiet --no-plot > /dev/null
+check "cmp -s '$work/case/pos_data' '$work/fig18/pos_data'" "written case reproduces the built-in run"
+
+# --set changes the run; a bad --set is refused with status 2 and writes nothing
+"$br" simulate --out "$work/short" --quiet --no-plot --set final_time=1 --set output_dt=0.5
+check "[ \$(wc -l < '$work/short/pos_data') -eq 3 ]" "--set final_time and output_dt"
+"$br" simulate --out "$work/never" --quiet --set span=wide 2> "$work/err"
+check '[ $? -eq 2 ] && [ ! -e "$work/never" ]' "bad --set: status 2, nothing written"
+check "grep -q 'span' '$work/err'" "bad --set names the parameter"
+
+# info reports the memo's numbers
+"$br" info > "$work/info"
+check "grep -q 'levitation power: 662.6' '$work/info'" "info: levitation power"
+check "grep -q '^vehicle  *7.068' '$work/info'" "info: vehicle mass"
+check "grep -q 'single bounce' '$work/info'" "info: multiple-reflection margin"
+
+for cmd in simulate info init; do
+  "$br" $cmd --help > /dev/null
+  check '[ $? -eq 0 ]' "$cmd --help"
+done
+"$br" help params | grep -q '^  span ' ; check '[ $? -eq 0 ]' "help params lists span"
+"$br" frobnicate 2> /dev/null; check '[ $? -eq 2 ]' "unknown command: status 2"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
