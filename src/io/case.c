@@ -225,6 +225,16 @@ static const struct field *find_field(enum file_id file, const char *group, cons
     return NULL;
 }
 
+/* a label as a person reads it: without its unit and padding */
+static void clean_label(const char *label, char *out, size_t size)
+{
+    snprintf(out, size, "%s", label);
+    char *paren = strchr(out, '(');
+    if (paren) *paren = '\0';
+    size_t n = strlen(out);
+    while (n > 0 && isspace((unsigned char)out[n - 1])) out[--n] = '\0';
+}
+
 static int known_group(enum file_id file, const char *group)
 {
     char key[128];
@@ -245,7 +255,7 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     FILE *fp = fopen(path, "rb");
     if (!fp) return fail_at(&r, 0, file_names[file], "cannot open: %s", strerror(errno));
     char line[1024], group[128] = "", group_text[128] = "";
-    int group_line = 0;
+    int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
     enum br_status s = BR_OK;
     while (!s && fgets(line, sizeof line, fp)) {
         r.line++;
@@ -270,7 +280,8 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
         }
         trim(line);
         if (!line[0]) continue;
-        char *sep = file == SIM ? strchr(line, ':') : strchr(line, '=');
+        const char want = file == SIM ? ':' : '=';
+        char *sep = strchr(line, want);
         if (file == SIM && sep && sep[1] == '\0') sep = NULL; /* a header, not a value */
         if (!sep) {
             size_t n = strlen(line);
@@ -281,29 +292,51 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                     s = fail_at(&r, r.line, group_text, "unknown group '%s'", line);
                     break;
                 }
-                group_line = r.line;
+                for (int i = 0; i < FIELD_COUNT; i++) {
+                    char key[128];
+                    if (fields[i].file != file || !fields[i].group) continue;
+                    fold(fields[i].group, key, sizeof key);
+                    if (!strcmp(key, group)) group_lines[i] = r.line;
+                }
                 continue;
             }
-            s = fail_at(&r, r.line, file_names[file], "expected 'label %s value', got '%s'",
-                        file == SIM ? ":" : "=", line);
+            /* name the field when the label is known but the separator is wrong */
+            char *other = strchr(line, file == SIM ? '=' : ':');
+            const struct field *f = NULL;
+            char name[128] = "";
+            if (other) {
+                *other = '\0';
+                f = find_field(file, NULL, line);
+                if (f) field_name(f, name, sizeof name);
+            }
+            s = fail_at(&r, r.line, f ? name : file_names[file], "%s lines read 'label %c value'%s",
+                        file_names[file], want, f ? ", not with this separator" : "");
             break;
         }
         *sep = '\0';
-        char *label = line, *values = sep + 1;
+        char *label = line, *values = sep + 1, shown[128];
         trim(label);
+        clean_label(label, shown, sizeof shown);
         if (file != SIM && !group[0]) {
-            s = fail_at(&r, r.line, label, "'%s' comes before any group header", label);
+            s = fail_at(&r, r.line, shown, "'%s' comes before any group header", label);
             break;
         }
         const struct field *f = find_field(file, file == SIM ? NULL : group, label);
         if (!f) {
-            s = fail_at(&r, r.line, label, "unknown label '%s'%s%s", label,
-                        group_text[0] ? " in group " : "", group_text);
+            const struct field *elsewhere = find_field(file, NULL, label);
+            if (elsewhere && elsewhere->group)
+                s = fail_at(&r, r.line, shown, "belongs in group '%s', not '%s'", elsewhere->group,
+                            group_text);
+            else
+                s = fail_at(&r, r.line, shown, "unknown label '%s'%s%s", label,
+                            group_text[0] ? " in group " : "", group_text);
             break;
         }
         int idx = (int)(f - fields);
+        char name[128];
+        field_name(f, name, sizeof name);
         if (seen[idx]) {
-            s = fail_at(&r, r.line, label, "given twice (first on line %d)", seen[idx]);
+            s = fail_at(&r, r.line, name, "given twice (first on line %d)", seen[idx]);
             break;
         }
         seen[idx] = r.line;
@@ -313,7 +346,6 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
             pv->line[idx] = r.line;
         }
     }
-    (void)group_line;
     if (!s && ferror(fp)) s = fail_at(&r, r.line, file_names[file], "read error");
     fclose(fp);
     if (s) return s;
@@ -323,8 +355,13 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
         char name[128];
         field_name(f, name, sizeof name);
         if (r.line == 0) return fail_at(&r, 1, name, "the file is empty: missing '%s'", name);
-        return fail_at(&r, r.line, name, "missing field '%s'%s%s (file ends at line %d)", name,
-                       f->group ? " in group " : "", f->group ? f->group : "", r.line);
+        char label[128];
+        clean_label(f->label, label, sizeof label);
+        if (group_lines[i]) /* point at the group that lacks it */
+            return fail_at(&r, group_lines[i], name, "missing field '%s' in group '%s'", label,
+                           f->group);
+        return fail_at(&r, r.line, name, "missing field '%s'%s%s (the file ends at line %d)",
+                       name, f->group ? " and its group " : "", f->group ? f->group : "", r.line);
     }
     return BR_OK;
 }
