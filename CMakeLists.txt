@@ -26,8 +26,9 @@ if(BR_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# the hot loop: vectorised with OpenMP SIMD, contracted to FMA; never fast-math
-set(BR_KERNEL_FLAGS -O3 -fopenmp-simd -ffp-contract=fast)
+# the hot loops: vectorised with OpenMP SIMD, contracted to FMA, sqrt without errno (changes
+# no value); never fast-math, which would change results
+set(BR_KERNEL_FLAGS -O3 -fopenmp-simd -ffp-contract=fast -fno-math-errno)
 if(BR_NATIVE)
   list(APPEND BR_KERNEL_FLAGS -march=native)
 endif()
@@ -44,7 +45,8 @@ target_include_directories(beamrider
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(beamrider PUBLIC PkgConfig::GSL m)
-set_source_files_properties(src/physics/radiation.c PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
+set_source_files_properties(src/physics/radiation.c src/physics/bounce.c
+  PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c)

@@ -7,3 +7,6 @@ target_compile_options(radiation_scalar PRIVATE -O2 -fno-tree-vectorize -fno-ope
 add_executable(bench_kernel bench_kernel.c $<TARGET_OBJECTS:radiation_scalar>)
 target_include_directories(bench_kernel PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_kernel PRIVATE beamrider)
+
+add_executable(bench_fig18 bench_fig18.c)
+target_link_libraries(bench_fig18 PRIVATE beamrider)

@@ -3,64 +3,99 @@
  * For each lit element the reflected ray d' = d - 2 (d.n) n leaves the surface on the lit side.
  * It can only meet the surface again before it leaves the rim cylinder u = 1 or drops below the
  * lowest surface point; g(t) = z_ray(t) - z_surface(x(t), y(t)) is sampled there and a hit is
- * g >= 0. For a cone (f linear in u, u convex along a line) g is convex along the ray, so its
- * end point alone decides exactly; other shapes are sampled. */
+ * g >= 0. For a cone (f linear in u with c1 <= 0, u convex along a line) g is convex along the
+ * ray, so its end point alone decides exactly, and that case runs vectorised; other shapes are
+ * sampled. */
 #include <math.h>
 
 #include "model.h"
 
 enum { SAMPLES = 12 };
 
-static double surface_z(const struct br_model *m, double x, double y) /* no rim test */
+/* surface height in frame A over (x, y), without the rim test; Horner over every slot */
+static inline double surface_z(const struct br_params *p, vec3 off, double x, double y)
 {
-    double f, df;
-    double u = br_shape_u(&m->p, x + m->surface_offset.x, y + m->surface_offset.y);
-    br_shape_eval(&m->p, u, &f, &df);
-    return f - m->surface_offset.z;
+    double ux = (x + off.x) / p->half_span[0], uy = (y + off.y) / p->half_span[1];
+    double u = sqrt(ux * ux + uy * uy), f = 0.0;
+    for (int k = BR_SHAPE_MAX - 1; k >= 0; k--) f = f * u + p->shape[k];
+    return f - off.z;
 }
 
-/* t > 0 at which p + t d leaves the elliptical cylinder u = 1 (p inside it) */
-static double rim_exit(const struct br_model *m, vec3 p, vec3 d)
+/* the search region of a reflected ray: the rim cylinder u = 1 and the lowest surface point */
+struct region {
+    double ia, ib;   /* 1/a, 1/b */
+    vec3 off;        /* reflector CM in the shape's coordinates */
+    double zmin;
+};
+
+/* where the ray p + t r leaves the region (t > 0) */
+static inline double ray_end(const struct region *g, vec3 p, vec3 r)
 {
-    double ia = 1.0 / m->p.half_span[0], ib = 1.0 / m->p.half_span[1];
-    double px = (p.x + m->surface_offset.x) * ia, py = (p.y + m->surface_offset.y) * ib;
-    double dx = d.x * ia, dy = d.y * ib;
-    double A = dx * dx + dy * dy, B = px * dx + py * dy, C = px * px + py * py - 1.0;
-    if (A <= 0.0) return INFINITY;
+    double px = (p.x + g->off.x) * g->ia, py = (p.y + g->off.y) * g->ib;
+    double dx = r.x * g->ia, dy = r.y * g->ib;
+    double A = dx * dx + dy * dy + 1e-300, B = px * dx + py * dy, C = px * px + py * py - 1.0;
     double disc = B * B - A * C;
-    return (-B + sqrt(fmax(disc, 0.0))) / A;
+    double texit = (-B + sqrt(disc > 0.0 ? disc : 0.0)) / A;
+    double rz = r.z < -1e-300 ? r.z : -1e-300;
+    double tlow = (g->zmin - p.z) / rz;
+    return r.z < 0.0 && tlow < texit ? tlow : texit;
+}
+
+/* the reflected direction at an element and whether the element is lit */
+static inline int reflected(vec3 p, vec3 n, const struct br_beam_view *b, vec3 *r)
+{
+    vec3 s = v3_add(p, b->d);
+    double sn = v3_dot(s, n), sa = v3_dot(s, b->axis);
+    vec3 d = v3_scale(s, 1.0 / sqrt(v3_dot(s, s)));
+    *r = v3_sub(d, v3_scale(n, 2.0 * v3_dot(d, n)));
+    return (sa > 0.0) & (sn > 0.0);
 }
 
 int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first)
 {
-    struct br_beam_view b = br_beam_view(m, s->x, 1.0);
-    const struct br_elements *el = &m->el;
-    const double tol = 1e-12 * (m->p.half_span[0] + m->p.half_span[1]);
-    int cone = 1; /* f linear in u: g is convex along the ray, its end point decides */
-    for (int k = 2; k < m->p.shape_terms; k++) cone &= m->p.shape[k] == 0.0;
-    cone &= m->p.shape[1] <= 0.0;
-    const int first_sample = cone ? SAMPLES : 1;
-    int count = 0;
-    *first = -1;
-    for (int i = 0; i < el->n; i++) {
-        vec3 p = v3(el->px[i], el->py[i], el->pz[i]), n = v3(el->nx[i], el->ny[i], el->nz[i]);
-        vec3 sv = v3_add(p, b.d);
-        double sn = v3_dot(sv, n);
-        if (!(v3_dot(sv, b.axis) > 0.0 && sn > 0.0)) continue; /* not lit */
-        vec3 d = v3_scale(sv, 1.0 / v3_norm(sv));
-        vec3 r = v3_sub(d, v3_scale(n, 2.0 * v3_dot(d, n)));
-        double tend = rim_exit(m, p, r);
-        if (r.z < 0.0) tend = fmin(tend, (m->surface_zmin - p.z) / r.z);
-        if (!(tend > 0.0) || !isfinite(tend)) continue;
-        int hit = 0;
-        for (int k = first_sample; k <= SAMPLES && !hit; k++) {
-            vec3 q = v3_add(p, v3_scale(r, tend * k / SAMPLES));
-            hit = q.z - surface_z(m, q.x, q.y) >= tol;
+    const struct br_beam_view b = br_beam_view(m, s->x, 1.0);
+    const struct br_params *p = &m->p;
+    const struct region g = {1.0 / p->half_span[0], 1.0 / p->half_span[1], m->surface_offset,
+                             m->surface_zmin};
+    const double *px = m->el.px, *py = m->el.py, *pz = m->el.pz;
+    const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz;
+    const int n = m->el.n;
+    const double tol = 1e-12 * (p->half_span[0] + p->half_span[1]);
+    int cone = p->shape[1] <= 0.0;
+    for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= p->shape[k] == 0.0;
+    int count = 0, lowest = n;
+    if (cone) {
+        const double c0 = p->shape[0], c1 = p->shape[1];
+#pragma omp simd reduction(+ : count) reduction(min : lowest)
+        for (int i = 0; i < n; i++) {
+            /* reflected direction r at element i (written out: vectorises) */
+            double sx = px[i] + b.d.x, sy = py[i] + b.d.y, sz = pz[i] + b.d.z;
+            double inv = 1.0 / sqrt(sx * sx + sy * sy + sz * sz);
+            double sn = sx * nx[i] + sy * ny[i] + sz * nz[i];
+            double lit = (double)((sn > 0.0) & (sx * b.axis.x + sy * b.axis.y + sz * b.axis.z > 0.0));
+            double k = 2.0 * sn * inv;
+            double rx = sx * inv - k * nx[i], ry = sy * inv - k * ny[i], rz = sz * inv - k * nz[i];
+            double t = ray_end(&g, v3(px[i], py[i], pz[i]), v3(rx, ry, rz));
+            double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
+            double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
+            int hit = (lit > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol);
+            count += hit;
+            lowest = hit && i < lowest ? i : lowest;
         }
-        if (hit) {
-            if (*first < 0) *first = i;
-            count++;
+    } else {
+        for (int i = 0; i < n; i++) {
+            vec3 pe = v3(px[i], py[i], pz[i]), r;
+            if (!reflected(pe, v3(nx[i], ny[i], nz[i]), &b, &r)) continue;
+            double t = ray_end(&g, pe, r);
+            int hit = 0;
+            for (int k = 1; k <= SAMPLES && !hit && t > 0.0; k++) {
+                vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
+                hit = q.z - surface_z(p, g.off, q.x, q.y) >= tol;
+            }
+            count += hit;
+            if (hit && i < lowest) lowest = i;
         }
     }
+    *first = count ? lowest : -1;
     return count;
 }

@@ -19,10 +19,11 @@
  * can hide, the short ones are bound by throughput. */
 enum { BLOCK = 128 };
 
-/* split = 0: n_x == n_y, one power per element; split = 1: the elliptical beam */
+/* split = 0: n_x == n_y, one power per element; split = 1: the elliptical beam.
+ * absorb = 0: a perfect reflector, the absorbed sums are skipped */
 __attribute__((always_inline)) static inline void kernel(const struct br_elements *el,
-                                                        const struct br_beam_view *b,
-                                                        int split, double f[3], double t[3])
+                                                        const struct br_beam_view *b, int split,
+                                                        int absorb, double f[3], double t[3])
 {
     const double dx = b->d.x, dy = b->d.y, dz = b->d.z;
     const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
@@ -81,11 +82,13 @@ __attribute__((always_inline)) static inline void kernel(const struct br_element
             tnx += gs * mx[i];
             tny += gs * my[i];
             tnz += gs * mz[i];
-            double gab = g * absb;
-            ga += gab;
-            gpx += gab * px[i];
-            gpy += gab * py[i];
-            gpz += gab * pz[i];
+            if (absorb) {
+                double gab = g * absb;
+                ga += gab;
+                gpx += gab * px[i];
+                gpy += gab * py[i];
+                gpz += gab * pz[i];
+            }
         }
     }
     /* absorbed part: sum g s = sum g p + (sum g) d; torque sum g p x d */
@@ -101,8 +104,9 @@ __attribute__((always_inline)) static inline void kernel(const struct br_element
 void BR_KERNEL_NAME(const struct br_elements *el, const struct br_beam_view *b, double f[3],
                     double t[3])
 {
-    if (b->half_n[0] == b->half_n[1])
-        kernel(el, b, 0, f, t);
-    else
-        kernel(el, b, 1, f, t);
+    const int split = b->half_n[0] != b->half_n[1], absorb = b->absorbed != 0.0;
+    if (!split && !absorb) kernel(el, b, 0, 0, f, t);
+    else if (!split) kernel(el, b, 0, 1, f, t);
+    else if (!absorb) kernel(el, b, 1, 0, f, t);
+    else kernel(el, b, 1, 1, f, t);
 }
