@@ -15,6 +15,8 @@ option(BR_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer" 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+find_package(OpenMP REQUIRED COMPONENTS C)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_definitions(_DEFAULT_SOURCE)
@@ -37,19 +39,20 @@ set(BR_SOURCES
   src/core/status.c src/core/params.c
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
   src/physics/dynamics.c src/physics/bounce.c src/physics/model.c
-  src/analysis/integrator.c src/analysis/simulate.c
-  src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c)
+  src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c
+  src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c)
 
 add_library(beamrider ${BR_SOURCES})
 target_include_directories(beamrider
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(beamrider PUBLIC PkgConfig::GSL m)
+target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
 set_source_files_properties(src/physics/radiation.c src/physics/bounce.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
-add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c)
+add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
+  app/cmd_stability.c app/cmd_memo.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)

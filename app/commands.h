@@ -5,5 +5,9 @@
 int cmd_simulate(int argc, char **argv);
 int cmd_info(int argc, char **argv);
 int cmd_init(int argc, char **argv);
+int cmd_linearize(int argc, char **argv);
+int cmd_floquet(int argc, char **argv);
+int cmd_sweep(int argc, char **argv);
+int cmd_memo(int argc, char **argv);
 
 #endif

@@ -18,6 +18,13 @@ static const char usage[] =
     "  info [CASE_DIR]       masses, CM and inertia of each body, elements and area,\n"
     "                        levitation power, hopping estimate, multiple-reflection margin\n"
     "  init DIR              write the memo's three case files for a built-in case\n"
+    "  linearize [CASE_DIR]  Jacobian and eigenvalues at the linearization state (the\n"
+    "                        memo's mode 3): modes, verdict, eig_data.m\n"
+    "  floquet [CASE_DIR]    Floquet multipliers over two spin periods: the stability test\n"
+    "                        for a spinning vehicle\n"
+    "  sweep [CASE_DIR] --param NAME --from A --to B --step S\n"
+    "                        stability against one or two parameters, in parallel\n"
+    "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1 or 3)\n"
     "  help [params]         this text, or the parameter table that --set takes\n"
     "\n"
     "A case directory holds the memo's param_inputs, param_sim and param_ic. Every command\n"
@@ -38,6 +45,10 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "simulate")) return cmd_simulate(argc - 1, argv + 1);
     if (!strcmp(cmd, "info")) return cmd_info(argc - 1, argv + 1);
     if (!strcmp(cmd, "init")) return cmd_init(argc - 1, argv + 1);
+    if (!strcmp(cmd, "linearize")) return cmd_linearize(argc - 1, argv + 1);
+    if (!strcmp(cmd, "floquet")) return cmd_floquet(argc - 1, argv + 1);
+    if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
+    if (!strcmp(cmd, "memo")) return cmd_memo(argc - 1, argv + 1);
     if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         if (argc > 2 && !strcmp(argv[2], "params"))
             cli_help_params(stdout);

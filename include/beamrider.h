@@ -291,6 +291,118 @@ enum br_status br_simulate(const struct br_model *m, const struct br_integrator_
                            struct br_state *s, const struct br_sim_observer *obs,
                            struct br_sim_report *report, struct br_error *err);
 
+/* ---- linear stability ----------------------------------------------------------------------- */
+
+/* The Jacobian's coordinates: the memo's raw state vector (13 components for a rigid vehicle,
+ * the quaternion's four included, which adds one spurious zero eigenvalue), or the tangent form
+ * (12: the attitude as a rotation vector about the reference attitude, no spurious zero). */
+enum br_jacobian_form { BR_JACOBIAN_RAW, BR_JACOBIAN_TANGENT };
+
+/* Number of coordinates of a form for this model. */
+int br_model_jacobian_size(const struct br_model *m, enum br_jacobian_form form);
+
+/* A = d(xdot)/dx at `at` by central differences, row-major n x n (n from the size above). */
+enum br_status br_model_jacobian(const struct br_model *m, const struct br_state *at,
+                                 enum br_jacobian_form form, double *A, struct br_error *err);
+
+enum br_mode_kind {
+    BR_MODE_FREE_ROTATION,  /* rotation about z_A: a structural double zero */
+    BR_MODE_QUATERNION_NORM,/* the raw form's spurious zero */
+    BR_MODE_HOPPING,        /* vertical */
+    BR_MODE_PENDULUM,       /* pendulum-yo-yo: lateral translation with tilt */
+    BR_MODE_HINGE,
+    BR_MODE_SLIDER,
+    BR_MODE_OTHER
+};
+const char *br_mode_kind_name(enum br_mode_kind k);
+
+enum br_verdict {
+    BR_UNSTABLE,          /* some mode grows */
+    BR_NEUTRALLY_STABLE,  /* every mode bounded, none decays */
+    BR_DAMPED             /* none grows and some decay */
+};
+const char *br_verdict_name(enum br_verdict v);
+
+struct br_mode {
+    double re, im;        /* eigenvalue (1/s), or for Floquet the multiplier */
+    double freq;          /* |Im| rad/s (eigenvalues) */
+    double damping_ratio; /* -Re / |lambda| */
+    enum br_mode_kind kind;
+};
+
+struct br_stability {
+    int n;
+    enum br_jacobian_form form;
+    struct br_mode mode[BR_STATE_MAX]; /* sorted by kind, then frequency */
+    enum br_verdict verdict;
+    double tolerance;      /* |Re| (or ||mu| - 1|) below this counts as zero */
+    double zero_tolerance; /* the same for structural zeros (free rotation, quaternion norm) */
+    double max_growth;     /* largest Re of a non-structural mode (Floquet: log|mu| / period) */
+    double period;         /* Floquet: the time the monodromy spans, s; 0 for eigenvalues */
+};
+
+/* Eigenvalues of the Jacobian at `at`, labelled, with the verdict. `A` may be NULL; if not it
+ * receives the Jacobian (n x n). Note: with spin the state is not an equilibrium and these
+ * eigenvalues depend on the coordinates; br_stability_floquet is the valid test then. */
+enum br_status br_stability_eigen(const struct br_model *m, const struct br_state *at,
+                                  enum br_jacobian_form form, double *A,
+                                  struct br_stability *out, struct br_error *err);
+
+/* Floquet multipliers of the monodromy matrix over `period` s (two spin periods when spinning),
+ * from central differences of the nonlinear flow in tangent coordinates along the reference
+ * motion from `at`; |mu| > 1 + tolerance is unstable. */
+enum br_status br_stability_floquet(const struct br_model *m, const struct br_state *at,
+                                    double period, struct br_stability *out,
+                                    struct br_error *err);
+
+/* The time a Floquet test spans for a spin rate (rad/s): two turns, or `fallback` at no spin. */
+double br_floquet_period(double spin, double fallback);
+
+/* ---- parameter sweeps -------------------------------------------------------------------------- */
+
+/* One swept parameter of the table: values from, from + step, ... up to `to`. */
+struct br_sweep_axis {
+    const char *name;
+    double from, to, step;
+};
+
+/* Number of values along an axis (at least 1). */
+int br_sweep_axis_count(const struct br_sweep_axis *axis);
+
+struct br_sweep_point {
+    double value[2];          /* the parameter values (second unused for a 1-D sweep) */
+    enum br_status status;    /* BR_OK, or why this point has no result (cannot levitate, ...) */
+    double power;             /* levitation power at this point, W */
+    struct br_stability eig;  /* eigenvalues of the chosen form */
+    int has_floquet;
+    struct br_stability floquet; /* when the spin is not zero */
+};
+
+/* Re-trims and linearises at every point (in parallel with OpenMP; each point on its own, so
+ * results do not depend on the thread count). `out` holds count(axis 0) x count(axis 1) points,
+ * the first axis varying fastest. `progress` (may be NULL) is called as points finish. */
+enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
+                            int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
+                            void (*progress)(void *ctx, int done, int total), void *ctx,
+                            const volatile sig_atomic_t *cancel, struct br_error *err);
+
+/* Threads for sweeps and maps (OpenMP); 0 or less keeps the default (OMP_NUM_THREADS). */
+void br_set_threads(int n);
+
+/* ---- stability outputs -------------------------------------------------------------------------- */
+
+/* eig_data.m: the Jacobian as MATLAB/Octave `A` (raw form, the memo's) and `A_tangent`. */
+enum br_status br_write_eig_data(const char *dir, const double *A_raw, int n_raw,
+                                 const double *A_tangent, int n_tangent, struct br_error *err);
+/* eigenvalues.csv: one row per eigenvalue (or multiplier) of each result given */
+enum br_status br_write_modes_csv(const char *dir, const struct br_stability *const *results,
+                                  const char *const *labels, int count, struct br_error *err);
+/* sweep.csv, sweep.gp and sweep.png (the memo's two panels: real parts and |imaginary parts|
+ * against the parameter; for 2-D sweeps a map of the verdict) */
+enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes, int naxes,
+                              const struct br_sweep_point *points, int count, int plot,
+                              struct br_error *err);
+
 /* ---- the memo's case files ------------------------------------------------------------------ */
 
 /* Where each input came from, so that model errors can name a file and line. */

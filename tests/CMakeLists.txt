@@ -22,6 +22,7 @@ br_test(test_beam physics/test_beam.c $<TARGET_OBJECTS:radiation_scalar_test>)
 br_test(test_dynamics physics/test_dynamics.c)
 br_test(test_bounce physics/test_bounce.c)
 br_test(test_integrator analysis/test_integrator.c)
+br_test(test_stability analysis/test_stability.c)
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 

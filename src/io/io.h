@@ -19,6 +19,10 @@ enum br_status br_atomic_open(struct br_atomic_file *f, const char *dir, const c
 enum br_status br_atomic_commit(struct br_atomic_file *f, struct br_error *err);
 void br_atomic_abort(struct br_atomic_file *f);
 
+/* run `gnuplot script` in dir; the script writes `png`.tmp, renamed on success */
+enum br_status br_run_gnuplot(const char *dir, const char *script, const char *png,
+                              struct br_error *err);
+
 /* the shortest decimal text that reads back as exactly x */
 void br_format_exact(double x, char *buf, size_t size);
 

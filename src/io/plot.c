@@ -14,8 +14,7 @@
 
 extern char **environ;
 
-/* run `gnuplot script` in dir; the script writes `png`.tmp, renamed on success */
-static enum br_status run_gnuplot(const char *dir, const char *script, const char *png,
+enum br_status br_run_gnuplot(const char *dir, const char *script, const char *png,
                                   struct br_error *err)
 {
     char log[1100], tmp[1100], final[1100];
@@ -127,5 +126,5 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
             v.cm[2]);
     s = br_atomic_commit(&f, err);
     if (s) return s;
-    return run_gnuplot(dir, "simulation.gp", "simulation.png", err);
+    return br_run_gnuplot(dir, "simulation.gp", "simulation.png", err);
 }

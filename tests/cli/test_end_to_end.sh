@@ -40,6 +40,13 @@ check '[ $? -eq 2 ]' "init refuses to overwrite without --force"
 "$br" simulate "$work/case" --quiet --no-plot > /dev/null
 check "cmp -s '$work/case/pos_data' '$work/fig18/pos_data'" "written case reproduces the built-in run"
 
+# examples/ holds exactly what init writes for each built-in case
+examples="$(cd "$(dirname "$0")/../../examples" && pwd)"
+for c in fig18 p-star damped34; do
+  "$br" init "$work/ex-$c" --case "$c" > /dev/null
+  check "diff -q '$work/ex-$c/param_inputs' '$examples/$c/param_inputs' > /dev/null && diff -q '$work/ex-$c/param_ic' '$examples/$c/param_ic' > /dev/null && diff -q '$work/ex-$c/param_sim' '$examples/$c/param_sim' > /dev/null" "examples/$c is what init writes"
+done
+
 # --set changes the run; a bad --set is refused with status 2 and writes nothing
 "$br" simulate --out "$work/short" --quiet --no-plot --set final_time=1 --set output_dt=0.5
 check "[ \$(wc -l < '$work/short/pos_data') -eq 3 ]" "--set final_time and output_dt"
@@ -53,7 +60,29 @@ check "grep -q 'levitation power: 662.6' '$work/info'" "info: levitation power"
 check "grep -q '^vehicle  *7.068' '$work/info'" "info: vehicle mass"
 check "grep -q 'single bounce' '$work/info'" "info: multiple-reflection margin"
 
-for cmd in simulate info init; do
+# linearize: eig_data.m defines A (13 x 13 raw form) and A_tangent; the memo's 34 cm values
+"$br" linearize --case damped34 --out "$work/lin" > "$work/lin.txt"
+check '[ $? -eq 0 ]' "linearize exits 0"
+check "grep -q '^A = \[' '$work/lin/eig_data.m' && grep -q '^A_tangent = \[' '$work/lin/eig_data.m'" "eig_data.m defines A and A_tangent"
+check "[ \$(sed -n '/^A = \[/,/^\];/p' '$work/lin/eig_data.m' | grep -c '^ ') -eq 13 ]" "A has 13 rows"
+check "grep -q '+1.16455' '$work/lin.txt' && grep -q '+6.45475' '$work/lin.txt'" "linearize prints the 34 cm eigenvalues"
+check "grep -q '^verdict: neutrally stable' '$work/lin.txt'" "linearize prints the verdict"
+check "grep -q 'floquet' <(\"$br\" linearize --case p-star --set spin=1000 --out '$work/spin' | tr A-Z a-z)" "with spin, Floquet multipliers are shown"
+# sweep: the memo's span ranges, a CSV and the figure
+"$br" sweep --case p-star --param span --from 0.205 --to 0.230 --step 0.001 --out "$work/sw" > "$work/sw.txt"
+check '[ $? -eq 0 ]' "sweep exits 0"
+check "grep -q 'ranges of span (m): 0.212 to 0.226' '$work/sw.txt'" "sweep prints the neutrally stable range"
+check "[ \$(wc -l < '$work/sw/sweep.csv') -eq 27 ] && [ -s '$work/sw/sweep.png' ]" "sweep.csv has 26 points, sweep.png is drawn"
+"$br" sweep --case p-star --param spam --from 0 --to 1 --step 1 --out "$work/never2" 2> /dev/null
+check '[ $? -eq 2 ] && [ ! -e "$work/never2" ]' "sweep of an unknown parameter: status 2"
+# the memo's interactive entry
+"$br" init "$work/memo" --case damped34 > /dev/null
+echo 3 | "$br" memo "$work/memo" > /dev/null
+check "[ -s '$work/memo/eig_data.m' ]" "memo mode 3 writes eig_data.m in the case"
+echo 7 | "$br" memo "$work/memo" > /dev/null 2>&1
+check '[ $? -eq 2 ]' "memo refuses an unknown mode"
+
+for cmd in simulate info init linearize floquet sweep memo; do
   "$br" $cmd --help > /dev/null
   check '[ $? -eq 0 ]' "$cmd --help"
 done

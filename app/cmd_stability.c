@@ -1,0 +1,456 @@
+/* beamrider linearize, floquet and sweep: linear stability (the memo's execution mode 3) */
+#include <getopt.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static const char linearize_help[] =
+    "usage: beamrider linearize [CASE_DIR] [--out DIR] [--form raw|tangent|both]\n"
+    "                           [--set NAME=VALUE]... [--case NAME] [--quiet]\n"
+    "\n"
+    "Trims the vehicle (levitation power at the null state), forms the Jacobian by central\n"
+    "differences at the case's \"Inputs for linearization\" state and prints its eigenvalues:\n"
+    "real part (1/s), imaginary part (rad/s), frequency (Hz), damping ratio, the mode (free\n"
+    "rotation, hopping, pendulum-yo-yo) and the verdict (unstable / neutrally stable / damped)\n"
+    "with the tolerance used. Two forms: raw, the memo's state vector with the quaternion's\n"
+    "four components (13 states; one spurious zero eigenvalue), and tangent, with the attitude\n"
+    "as a rotation vector (12 states). Writes eig_data.m (MATLAB/Octave: A is the raw form,\n"
+    "A_tangent the other) and eigenvalues.csv into DIR (default: CASE_DIR or ./beamrider-out).\n"
+    "\n"
+    "With spin the null state is not an equilibrium and the Jacobian's eigenvalues depend on\n"
+    "the coordinates; they are shown, labelled as instantaneous, and the verdict comes from\n"
+    "the Floquet multipliers over two spin periods (see 'beamrider floquet').\n";
+
+static const char floquet_help[] =
+    "usage: beamrider floquet [CASE_DIR] [--period T] [--out DIR] [--set NAME=VALUE]...\n"
+    "\n"
+    "Floquet multipliers mu of the linearised flow from \"Inputs for linearization\": the\n"
+    "monodromy matrix over two spin periods (the quaternion changes sign after one turn), by\n"
+    "central differences of the nonlinear flow in tangent coordinates (12 states). |mu| > 1 is\n"
+    "unstable. Without spin the period is --period (default 2 s), and mu = exp(lambda T)\n"
+    "relates the multipliers to the Jacobian's eigenvalues. Writes eigenvalues.csv.\n";
+
+static const char sweep_help[] =
+    "usage: beamrider sweep [CASE_DIR] --param NAME --from A --to B --step S\n"
+    "                       [--param NAME2 --from A2 --to B2 --step S2] [--out DIR]\n"
+    "                       [--threads N] [--form tangent|raw] [--no-plot] [--set ...]\n"
+    "\n"
+    "Re-trims and linearises at every value of one parameter (any name of 'beamrider help\n"
+    "params'), or on a grid of two. Writes sweep.csv (every eigenvalue's real and imaginary\n"
+    "part, the power, the verdict; the Floquet verdict too when the case spins) and\n"
+    "sweep.png (the memo's two panels: real parts, and |imaginary parts|, against the\n"
+    "parameter; a map of the growth rate for two parameters). Prints the neutrally stable\n"
+    "ranges. Points run in parallel (OpenMP, --threads or OMP_NUM_THREADS); the results do\n"
+    "not depend on the number of threads.\n";
+
+static volatile sig_atomic_t interrupted;
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+static void print_modes(const struct br_stability *st, int floquet)
+{
+    if (floquet)
+        printf("   #      Re(mu)        Im(mu)        |mu|        f (Hz)   mode\n");
+    else
+        printf("   #        Re (1/s)       Im (rad/s)      f (Hz)      zeta   mode\n");
+    for (int k = 0; k < st->n; k++) {
+        const struct br_mode *md = &st->mode[k];
+        if (floquet)
+            printf("  %2d  %+12.8f  %+12.8f  %11.8f  %8.5f   %s\n", k + 1, md->re, md->im,
+                   hypot(md->re, md->im), md->freq / (2 * M_PI), br_mode_kind_name(md->kind));
+        else
+            printf("  %2d  %+14.6e  %+14.8f  %10.6f  %8.5f   %s\n", k + 1, md->re, md->im,
+                   md->freq / (2 * M_PI), md->damping_ratio, br_mode_kind_name(md->kind));
+    }
+}
+
+static void print_verdict(const char *what, const struct br_stability *st, int floquet)
+{
+    if (floquet)
+        printf("%s: %s (||mu| - 1| <= %.1e counts as 1; structural modes %.1e; largest growth "
+               "%.3e 1/s)\n",
+               what, br_verdict_name(st->verdict), st->tolerance, st->zero_tolerance,
+               st->max_growth);
+    else
+        printf("%s: %s (|Re| <= %.2e 1/s counts as zero; structural zeros %.2e; largest Re of "
+               "a mode %.3e 1/s)\n",
+               what, br_verdict_name(st->verdict), st->tolerance, st->zero_tolerance,
+               st->max_growth);
+}
+
+struct common {
+    struct cli_case c;
+    const char *out;
+    int quiet;
+};
+
+/* options every stability command shares; returns 1 if handled */
+static int common_option(struct common *o, int opt, const char *arg)
+{
+    int used = cli_common_option(&o->c, opt, arg);
+    if (used) return used;
+    if (opt == 'o') o->out = arg;
+    else if (opt == 'q') o->quiet = 1;
+    else return 0;
+    return 1;
+}
+
+static int finish_args(struct common *o, int argc, char **argv, const char *cmd)
+{
+    if (optind < argc) o->c.dir = argv[optind++];
+    if (optind < argc || (o->c.dir && o->c.builtin)) {
+        fprintf(stderr, "beamrider %s: give at most one CASE_DIR, or --case (see --help)\n", cmd);
+        return EXIT_BAD_INPUT;
+    }
+    if (!o->out) o->out = o->c.dir ? o->c.dir : "beamrider-out";
+    return EXIT_OK;
+}
+
+static const char *case_name(const struct cli_case *c)
+{
+    return c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
+}
+
+int cmd_linearize(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'}, {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'}, {"form", required_argument, 0, 'f'},
+        {"quiet", no_argument, 0, 'q'},     {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    struct common o = {0};
+    int forms = 3, opt; /* bit 0 raw, bit 1 tangent */
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:f:qh", opts, NULL)) != -1) {
+        int used = common_option(&o, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        if (opt == 'f') {
+            forms = !strcmp(optarg, "raw") ? 1 : !strcmp(optarg, "tangent") ? 2
+                    : !strcmp(optarg, "both") ? 3 : 0;
+            if (!forms) {
+                fprintf(stderr, "beamrider linearize: --form raw, tangent or both\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else if (opt == 'h') {
+            fputs(linearize_help, stdout);
+            return EXIT_OK;
+        } else {
+            fputs(linearize_help, stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    int rc = finish_args(&o, argc, argv, "linearize");
+    if (rc) return rc;
+    if ((rc = cli_load(&o.c))) goto done;
+    struct br_model *m = NULL;
+    if ((rc = cli_model(&o.c, &m))) goto done;
+    struct br_state s;
+    br_state_from_initial(m, &o.c.p.linearization, &s);
+    struct br_error err = {0};
+    struct br_stability raw, tan, flo;
+    double A_raw[BR_STATE_MAX * BR_STATE_MAX], A_tan[BR_STATE_MAX * BR_STATE_MAX];
+    int n_raw = br_model_jacobian_size(m, BR_JACOBIAN_RAW);
+    int n_tan = br_model_jacobian_size(m, BR_JACOBIAN_TANGENT);
+    double spin = s.x[BR_X_RATE + 2];
+    if (br_stability_eigen(m, &s, BR_JACOBIAN_RAW, A_raw, &raw, &err) ||
+        br_stability_eigen(m, &s, BR_JACOBIAN_TANGENT, A_tan, &tan, &err) ||
+        (spin != 0 && br_stability_floquet(m, &s, br_floquet_period(spin, 0), &flo, &err))) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
+        goto free_model;
+    }
+    printf("beamrider linearize: %s\n", case_name(&o.c));
+    printf("levitation power %.4f MW; Jacobian at \"Inputs for linearization\" (spin %g deg/s)\n",
+           br_model_power(m) * 1e-6, o.c.p.linearization.rate_deg_s[2]);
+    const char *inst = spin != 0 ? " - instantaneous: NOT a stability test with spin" : "";
+    if (forms & 2) {
+        printf("\neigenvalues, tangent form (%d states, attitude as a rotation vector)%s:\n", n_tan,
+               inst);
+        print_modes(&tan, 0);
+        if (!spin) print_verdict("verdict", &tan, 0);
+    }
+    if (forms & 1) {
+        printf("\neigenvalues, raw form (%d states, the memo's; the quaternion norm gives one "
+               "spurious zero)%s:\n",
+               n_raw, inst);
+        print_modes(&raw, 0);
+        if (!spin) print_verdict("verdict (raw form)", &raw, 0);
+    }
+    if (spin != 0) {
+        printf("\nFloquet multipliers over two spin periods (%.6g s), tangent form:\n", flo.period);
+        print_modes(&flo, 1);
+        print_verdict("verdict (Floquet)", &flo, 1);
+    }
+    if (cli_mkdirs(o.out)) {
+        rc = EXIT_FAILURE_IO;
+        goto free_model;
+    }
+    const struct br_stability *results[3] = {&tan, &raw, &flo};
+    const char *labels[3] = {spin ? "tangent_instantaneous" : "tangent",
+                             spin ? "raw_instantaneous" : "raw", "floquet"};
+    if (br_write_eig_data(o.out, A_raw, n_raw, A_tan, n_tan, &err) ||
+        br_write_modes_csv(o.out, results, labels, spin ? 3 : 2, &err)) {
+        cli_report(&err);
+        rc = EXIT_FAILURE_IO;
+        goto free_model;
+    }
+    if (!o.quiet) printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.out, o.out);
+free_model:
+    br_model_free(m);
+done:
+    cli_case_free(&o.c);
+    return rc;
+}
+
+int cmd_floquet(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'}, {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'}, {"period", required_argument, 0, 'p'},
+        {"quiet", no_argument, 0, 'q'},     {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    struct common o = {0};
+    double period = 0;
+    int opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:p:qh", opts, NULL)) != -1) {
+        int used = common_option(&o, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        if (opt == 'p') {
+            char *end;
+            period = strtod(optarg, &end);
+            if (*end || !(period > 0)) {
+                fprintf(stderr, "beamrider floquet: --period: a positive time in s\n");
+                return EXIT_BAD_INPUT;
+            }
+        } else if (opt == 'h') {
+            fputs(floquet_help, stdout);
+            return EXIT_OK;
+        } else {
+            fputs(floquet_help, stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    int rc = finish_args(&o, argc, argv, "floquet");
+    if (rc) return rc;
+    if ((rc = cli_load(&o.c))) goto done;
+    struct br_model *m = NULL;
+    if ((rc = cli_model(&o.c, &m))) goto done;
+    struct br_state s;
+    br_state_from_initial(m, &o.c.p.linearization, &s);
+    double spin = s.x[BR_X_RATE + 2];
+    if (!period) period = br_floquet_period(spin, 2.0);
+    struct br_error err = {0};
+    struct br_stability flo;
+    if (br_stability_floquet(m, &s, period, &flo, &err)) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
+        goto free_model;
+    }
+    printf("beamrider floquet: %s\nFloquet multipliers over %.6g s (%s), tangent form:\n",
+           case_name(&o.c), period, spin ? "two spin periods" : "no spin: --period");
+    print_modes(&flo, 1);
+    print_verdict("verdict", &flo, 1);
+    const struct br_stability *results[1] = {&flo};
+    const char *labels[1] = {"floquet"};
+    if (cli_mkdirs(o.out) || br_write_modes_csv(o.out, results, labels, 1, &err)) {
+        if (err.message[0]) cli_report(&err);
+        rc = EXIT_FAILURE_IO;
+    }
+free_model:
+    br_model_free(m);
+done:
+    cli_case_free(&o.c);
+    return rc;
+}
+
+static int parse_number(const char *opt, const char *arg, double *out)
+{
+    char *end;
+    *out = strtod(arg, &end);
+    if (end == arg || *end || !isfinite(*out)) {
+        fprintf(stderr, "beamrider sweep: %s: '%s' is not a number\n", opt, arg);
+        return -1;
+    }
+    return 0;
+}
+
+struct sweep_progress {
+    double start, last;
+    int quiet, shown;
+};
+static void sweep_progress(void *ctx, int done, int total)
+{
+    struct sweep_progress *pg = ctx;
+    double now = cli_now(), el = now - pg->start;
+    if (pg->quiet || el < 1.0 || (now - pg->last < 0.5 && done < total)) return;
+    pg->last = now;
+    pg->shown = 1;
+    fprintf(stderr, "\rsweep: %d of %d points, about %.0f s left   ", done, total,
+            el * (total - done) / done);
+}
+
+/* the ranges of the first parameter where no mode grows */
+static void print_ranges(const char *label, const struct br_sweep_point *pt, int n, int floquet,
+                         const char *name, const char *unit)
+{
+    printf("%s ranges of %s (%s):", label, name, unit);
+    int any = 0;
+    for (int i = 0; i < n; i++) {
+        const struct br_stability *st = floquet ? &pt[i].floquet : &pt[i].eig;
+        int ok = pt[i].status == BR_OK && (!floquet || pt[i].has_floquet) &&
+                 st->verdict != BR_UNSTABLE;
+        if (!ok) continue;
+        int j = i;
+        while (j + 1 < n && pt[j + 1].status == BR_OK &&
+               (floquet ? pt[j + 1].floquet.verdict : pt[j + 1].eig.verdict) != BR_UNSTABLE)
+            j++;
+        printf("%s %.6g to %.6g", any ? "," : "", pt[i].value[0], pt[j].value[0]);
+        any = 1;
+        i = j;
+    }
+    printf("%s\n", any ? "" : " none");
+}
+
+int cmd_sweep(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'},    {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'},   {"param", required_argument, 0, 'P'},
+        {"from", required_argument, 0, 'F'},   {"to", required_argument, 0, 'T'},
+        {"step", required_argument, 0, 'S'},   {"threads", required_argument, 0, 'j'},
+        {"form", required_argument, 0, 'f'},   {"no-plot", no_argument, 0, 'N'},
+        {"quiet", no_argument, 0, 'q'},        {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    struct common o = {0};
+    struct br_sweep_axis axes[2];
+    int naxes = 0, set[2] = {0}, threads = 0, plot = 1, opt;
+    enum br_jacobian_form form = BR_JACOBIAN_TANGENT;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:j:qh", opts, NULL)) != -1) {
+        int used = common_option(&o, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        double v;
+        switch (opt) {
+        case 'P':
+            if (naxes == 2) {
+                fprintf(stderr, "beamrider sweep: at most two --param\n");
+                return EXIT_BAD_INPUT;
+            }
+            if (!br_param_find(optarg)) {
+                fprintf(stderr, "beamrider sweep: unknown parameter '%s' (see 'beamrider help "
+                                "params')\n", optarg);
+                return EXIT_BAD_INPUT;
+            }
+            axes[naxes++] = (struct br_sweep_axis){optarg, NAN, NAN, NAN};
+            break;
+        case 'F': case 'T': case 'S':
+            if (!naxes) {
+                fprintf(stderr, "beamrider sweep: --from, --to and --step follow a --param\n");
+                return EXIT_BAD_INPUT;
+            }
+            if (parse_number(opt == 'F' ? "--from" : opt == 'T' ? "--to" : "--step", optarg, &v))
+                return EXIT_BAD_INPUT;
+            if (opt == 'F') axes[naxes - 1].from = v;
+            if (opt == 'T') axes[naxes - 1].to = v;
+            if (opt == 'S') axes[naxes - 1].step = v;
+            set[naxes - 1] |= opt == 'F' ? 1 : opt == 'T' ? 2 : 4;
+            break;
+        case 'j': threads = atoi(optarg); break;
+        case 'N': plot = 0; break;
+        case 'f':
+            if (!strcmp(optarg, "raw")) form = BR_JACOBIAN_RAW;
+            else if (strcmp(optarg, "tangent")) {
+                fprintf(stderr, "beamrider sweep: --form tangent or raw\n");
+                return EXIT_BAD_INPUT;
+            }
+            break;
+        case 'h': fputs(sweep_help, stdout); return EXIT_OK;
+        default: fputs(sweep_help, stderr); return EXIT_BAD_INPUT;
+        }
+    }
+    if (!naxes) {
+        fputs(sweep_help, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    for (int a = 0; a < naxes; a++)
+        if (set[a] != 7 || !(axes[a].step > 0) || axes[a].to < axes[a].from) {
+            fprintf(stderr, "beamrider sweep: --param %s needs --from A --to B --step S with "
+                            "A <= B and S > 0\n", axes[a].name);
+            return EXIT_BAD_INPUT;
+        }
+    int rc = finish_args(&o, argc, argv, "sweep");
+    if (rc) return rc;
+    if ((rc = cli_load(&o.c))) goto done;
+    {
+        struct br_model *m = NULL; /* the base case must be valid on its own */
+        if ((rc = cli_model(&o.c, &m))) goto done;
+        br_model_free(m);
+    }
+    int total = br_sweep_axis_count(&axes[0]) * (naxes > 1 ? br_sweep_axis_count(&axes[1]) : 1);
+    if (total > 10000000) {
+        fprintf(stderr, "beamrider sweep: %d points is too many\n", total);
+        rc = EXIT_BAD_INPUT;
+        goto done;
+    }
+    struct br_sweep_point *pts = calloc((size_t)total, sizeof *pts);
+    if (!pts) {
+        fprintf(stderr, "beamrider sweep: no memory for %d points\n", total);
+        rc = EXIT_FAILURE_IO;
+        goto done;
+    }
+    br_set_threads(threads);
+    struct sigaction sa = {0}, old;
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old);
+    struct sweep_progress pg = {cli_now(), cli_now(), o.quiet, 0};
+    struct br_error err = {0};
+    enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, sweep_progress, &pg,
+                                     &interrupted, &err);
+    sigaction(SIGINT, &old, NULL);
+    if (pg.shown) fputc('\n', stderr);
+    if (st && st != BR_INTERRUPTED) {
+        cli_report(&err);
+        rc = cli_exit_code(st);
+        goto free_points;
+    }
+    if (st == BR_INTERRUPTED) {
+        fprintf(stderr, "beamrider sweep: interrupted; nothing written\n");
+        rc = EXIT_INTERRUPTED;
+        goto free_points;
+    }
+    double wall = cli_now() - pg.start;
+    if (cli_mkdirs(o.out) || br_write_sweep(o.out, axes, naxes, pts, total, plot, &err)) {
+        if (err.message[0]) cli_report(&err);
+        /* a missing figure is no reason to fail once the table is written */
+        rc = err.message[0] && strstr(err.message, "gnuplot") ? EXIT_OK : EXIT_FAILURE_IO;
+    }
+    const struct br_param_info *info = br_param_find(axes[0].name);
+    printf("beamrider sweep: %s, %d points in %.3f s\n", case_name(&o.c), total, wall);
+    if (naxes == 1) {
+        int floquet = 0;
+        for (int i = 0; i < total; i++) floquet |= pts[i].has_floquet;
+        print_ranges(floquet ? "instantaneous-Jacobian stable" : "neutrally stable (or damped)",
+                     pts, total, 0, axes[0].name, info->unit);
+        if (floquet) print_ranges("Floquet stable", pts, total, 1, axes[0].name, info->unit);
+    }
+    int failed = 0;
+    for (int i = 0; i < total; i++) failed += pts[i].status != BR_OK;
+    if (failed) printf("%d points have no result (see the status column of sweep.csv)\n", failed);
+    if (!o.quiet) printf("wrote %s/sweep.csv%s\n", o.out, plot ? " and sweep.png" : "");
+free_points:
+    free(pts);
+done:
+    cli_case_free(&o.c);
+    return rc;
+}

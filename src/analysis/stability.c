@@ -1,0 +1,318 @@
+/* linear stability: Jacobians by central differences, eigenvalues, Floquet multipliers
+ * (project docs, linearisation and stability) */
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "physics/model.h"
+
+/* relative finite-difference step: the cube root of round-off, balancing truncation (h^2)
+ * against cancellation (1e-16 / h) */
+#define FD_STEP 5e-6
+
+int br_model_jacobian_size(const struct br_model *m, enum br_jacobian_form form)
+{
+    return form == BR_JACOBIAN_RAW ? m->nstate : m->nstate - 1;
+}
+
+/* ---- tangent coordinates ----------------------------------------------------------------------
+ * z = (r, theta, v, w, joints): the attitude is q = q0 (x) exp(theta / 2) about a reference q0;
+ * raw index i >= 7 is tangent index i - 1. */
+
+static quat rotvec_quat(const double *th)
+{
+    double a = sqrt(th[0] * th[0] + th[1] * th[1] + th[2] * th[2]);
+    if (a == 0.0) return (quat){0, 0, 0, 1};
+    return q_axis_angle(v3(th[0] / a, th[1] / a, th[2] / a), a);
+}
+
+static void tangent_to_raw(quat q0, const double *z, int n, double *x)
+{
+    for (int i = 0; i < 3; i++) x[i] = z[i];
+    q_store(q_mul(q0, rotvec_quat(z + 3)), x + BR_X_QUAT);
+    for (int i = BR_X_VEL; i < n; i++) x[i] = z[i - 1];
+}
+
+/* the rotation vector taking q_ref to q: 2 vec(q_ref^-1 (x) q), the short way round */
+static void raw_to_tangent(quat qref, const double *x, int n, double *z)
+{
+    for (int i = 0; i < 3; i++) z[i] = x[i];
+    quat inv = {-qref.x, -qref.y, -qref.z, qref.w};
+    quat d = q_mul(inv, q_normalize(q_load(x + BR_X_QUAT)));
+    if (d.w < 0) d = (quat){-d.x, -d.y, -d.z, -d.w};
+    double s = sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
+    double k = s > 0 ? 2.0 * atan2(s, d.w) / s : 2.0;
+    z[3] = k * d.x;
+    z[4] = k * d.y;
+    z[5] = k * d.z;
+    for (int i = BR_X_VEL; i < n; i++) z[i - 1] = x[i];
+}
+
+/* zdot from xdot: theta' = w + theta x w / 2 to first order in theta, which is all the
+ * Jacobian at theta = 0 sees */
+static void tangent_rate(const double *z, const double *xdot, int n, double *zdot)
+{
+    for (int i = 0; i < 3; i++) zdot[i] = xdot[i];
+    vec3 th = v3_load(z + 3), w = v3_load(z + BR_X_RATE - 1);
+    v3_store(v3_add(w, v3_scale(v3_cross(th, w), 0.5)), zdot + 3);
+    for (int i = BR_X_VEL; i < n; i++) zdot[i - 1] = xdot[i];
+}
+
+/* perturbation scale of each coordinate: lengths by the reflector size, angles, speeds, rates 1 */
+static double scale_of(const struct br_model *m, int i, enum br_jacobian_form form, double value)
+{
+    double L = fmax(m->p.half_span[0], m->p.half_span[1]);
+    double base = i < 3 ? L : 1.0;
+    (void)form;
+    return FD_STEP * fmax(fabs(value), base);
+}
+
+enum br_status br_model_jacobian(const struct br_model *m, const struct br_state *at,
+                                 enum br_jacobian_form form, double *A, struct br_error *err)
+{
+    const int n = m->nstate, nz = br_model_jacobian_size(m, form);
+    double x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];
+    double fp[BR_STATE_MAX], fm[BR_STATE_MAX], gp[BR_STATE_MAX], gm[BR_STATE_MAX];
+    quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
+    if (form == BR_JACOBIAN_TANGENT) raw_to_tangent(q0, at->x, n, z0);
+    for (int j = 0; j < nz; j++) {
+        double *plus = form == BR_JACOBIAN_RAW ? fp : gp, *minus = form == BR_JACOBIAN_RAW ? fm : gm;
+        double h;
+        for (int sgn = 0; sgn < 2; sgn++) {
+            double *out = sgn == 0 ? plus : minus;
+            if (form == BR_JACOBIAN_RAW) {
+                memcpy(x, at->x, sizeof x);
+                h = scale_of(m, j, form, at->x[j]);
+                x[j] += sgn == 0 ? h : -h;
+                if (br_model_derivative(m, at->t, x, out))
+                    return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
+            } else {
+                memcpy(z, z0, sizeof z);
+                h = scale_of(m, j, form, z0[j]);
+                z[j] += sgn == 0 ? h : -h;
+                tangent_to_raw(q0, z, n, x);
+                if (br_model_derivative(m, at->t, x, fp))
+                    return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
+                tangent_rate(z, fp, n, out);
+            }
+        }
+        h = form == BR_JACOBIAN_RAW ? scale_of(m, j, form, at->x[j]) : scale_of(m, j, form, z0[j]);
+        for (int i = 0; i < nz; i++) A[i * nz + j] = (plus[i] - minus[i]) / (2.0 * h);
+    }
+    return BR_OK;
+}
+
+/* ---- eigenvalues, labels, verdict ------------------------------------------------------------ */
+
+const char *br_mode_kind_name(enum br_mode_kind k)
+{
+    switch (k) {
+    case BR_MODE_FREE_ROTATION: return "free rotation";
+    case BR_MODE_QUATERNION_NORM: return "quaternion norm";
+    case BR_MODE_HOPPING: return "hopping";
+    case BR_MODE_PENDULUM: return "pendulum-yo-yo";
+    case BR_MODE_HINGE: return "hinge";
+    case BR_MODE_SLIDER: return "slider";
+    case BR_MODE_OTHER: break;
+    }
+    return "other";
+}
+
+const char *br_verdict_name(enum br_verdict v)
+{
+    switch (v) {
+    case BR_UNSTABLE: return "unstable";
+    case BR_NEUTRALLY_STABLE: return "neutrally stable";
+    case BR_DAMPED: return "damped";
+    }
+    return "?";
+}
+
+/* the mode an eigenvector (tangent coordinates, complex) mostly moves */
+static enum br_mode_kind classify(const struct br_model *m, const double *vr, const double *vi,
+                                  int nz)
+{
+    double L = fmax(m->p.half_span[0], m->p.half_span[1]);
+    double a2[BR_STATE_MAX];
+    for (int i = 0; i < nz; i++) a2[i] = vr[i] * vr[i] + (vi ? vi[i] * vi[i] : 0.0);
+    /* displacement-like coordinates first; a mode with none (a pure rate) by its rates */
+    double vert = a2[2] / (L * L), lat = (a2[0] + a2[1]) / (L * L), tilt = a2[3] + a2[4];
+    double spin = a2[5];
+    if (vert + lat + tilt + spin < 1e-20) {
+        vert = a2[8];
+        lat = a2[6] + a2[7];
+        tilt = a2[9] + a2[10];
+        spin = a2[11];
+    }
+    double best = fmax(fmax(vert, lat + tilt), spin);
+    if (best == spin) return BR_MODE_FREE_ROTATION;
+    if (best == vert) return BR_MODE_HOPPING;
+    return BR_MODE_PENDULUM;
+}
+
+static int mode_order(const void *pa, const void *pb)
+{
+    const struct br_mode *a = pa, *b = pb;
+    if (a->kind != b->kind) return (int)a->kind - (int)b->kind;
+    if (a->freq != b->freq) return a->freq < b->freq ? -1 : 1;
+    if (a->im != b->im) return a->im > b->im ? -1 : 1;
+    return (a->re > b->re) - (a->re < b->re);
+}
+
+static int structural(enum br_mode_kind k)
+{
+    return k == BR_MODE_FREE_ROTATION || k == BR_MODE_QUATERNION_NORM;
+}
+
+/* eigen-decompose M (n x n, destroyed), label the modes and judge them; `floquet`: M is a
+ * monodromy matrix and its eigenvalues are multipliers */
+static enum br_status decompose(const struct br_model *m, double *M, int nz, quat q0, int raw,
+                                int floquet, struct br_stability *out, struct br_error *err)
+{
+    double wr[BR_STATE_MAX], wi[BR_STATE_MAX], vr[BR_STATE_MAX * BR_STATE_MAX];
+    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', nz, M, nz, wr, wi, NULL, nz, vr, nz);
+    if (info != 0)
+        return br_fail(err, BR_DIVERGED, NULL, "the eigenvalue solver failed (info %d)", (int)info);
+    out->n = nz;
+    double scale = 0.0;
+    for (int k = 0; k < nz; k++) scale = fmax(scale, hypot(wr[k], wi[k]));
+    /* verdict: finite differences resolve simple eigenvalues to ~1e-10 of the largest, and a
+     * structural double zero (a Jordan block) to its square root, ~1e-5 */
+    out->tolerance = floquet ? 1e-6 : 1e-6 * scale;
+    out->zero_tolerance = floquet ? 1e-4 : 1e-4 * scale;
+    for (int k = 0; k < nz; k++) {
+        /* eigenvector k: real, or (re, im) in columns k, k+1 for a pair */
+        double re[BR_STATE_MAX], im[BR_STATE_MAX], zr[BR_STATE_MAX], zi[BR_STATE_MAX];
+        int pair = wi[k] != 0.0, col = pair && wi[k] < 0.0 ? k - 1 : k;
+        for (int i = 0; i < nz; i++) {
+            re[i] = vr[i * nz + col];
+            im[i] = pair ? vr[i * nz + col + 1] : 0.0;
+        }
+        enum br_mode_kind kind;
+        if (raw) {
+            /* quaternion block: the part along q0 is the norm, the rest a rotation */
+            double along = q0.x * re[3] + q0.y * re[4] + q0.z * re[5] + q0.w * re[6];
+            double total = re[3] * re[3] + re[4] * re[4] + re[5] * re[5] + re[6] * re[6];
+            double other = 0;
+            for (int i = 0; i < nz; i++)
+                if (i < 3 || i > 6) other += re[i] * re[i] + im[i] * im[i];
+            if (!pair && along * along > 0.99 * (total + other)) {
+                kind = BR_MODE_QUATERNION_NORM;
+            } else {
+                double qr[4] = {re[3], re[4], re[5], re[6]}, qi[4] = {im[3], im[4], im[5], im[6]};
+                quat inv = {-q0.x, -q0.y, -q0.z, q0.w};
+                quat dr = q_mul(inv, q_load(qr)), di = q_mul(inv, q_load(qi));
+                for (int i = 0; i < 3; i++) zr[i] = re[i], zi[i] = im[i];
+                zr[3] = 2 * dr.x, zr[4] = 2 * dr.y, zr[5] = 2 * dr.z;
+                zi[3] = 2 * di.x, zi[4] = 2 * di.y, zi[5] = 2 * di.z;
+                for (int i = 7; i < nz; i++) zr[i - 1] = re[i], zi[i - 1] = im[i];
+                kind = classify(m, zr, zi, nz - 1);
+            }
+        } else {
+            kind = classify(m, re, im, nz);
+        }
+        struct br_mode *md = &out->mode[k];
+        md->re = wr[k];
+        md->im = wi[k];
+        md->freq = floquet ? fabs(atan2(wi[k], wr[k])) / out->period : fabs(wi[k]);
+        double mag = hypot(wr[k], wi[k]);
+        md->damping_ratio =
+            !floquet && fabs(wr[k]) > out->tolerance && !structural(kind) ? -wr[k] / mag : 0.0;
+        md->kind = kind;
+    }
+    int grows = 0, decays = 0;
+    out->max_growth = -INFINITY;
+    for (int k = 0; k < nz; k++) {
+        struct br_mode *md = &out->mode[k];
+        double g = floquet ? hypot(md->re, md->im) - 1.0 : md->re;
+        double tol = structural(md->kind) ? out->zero_tolerance : out->tolerance;
+        if (!structural(md->kind))
+            out->max_growth = fmax(out->max_growth,
+                                   floquet ? log(hypot(md->re, md->im)) / out->period : md->re);
+        if (g > tol) grows = 1;
+        else if (g < -tol) decays = 1;
+    }
+    out->verdict = grows ? BR_UNSTABLE : decays ? BR_DAMPED : BR_NEUTRALLY_STABLE;
+    qsort(out->mode, (size_t)nz, sizeof out->mode[0], mode_order);
+    return BR_OK;
+}
+
+enum br_status br_stability_eigen(const struct br_model *m, const struct br_state *at,
+                                  enum br_jacobian_form form, double *A,
+                                  struct br_stability *out, struct br_error *err)
+{
+    const int nz = br_model_jacobian_size(m, form);
+    double J[BR_STATE_MAX * BR_STATE_MAX];
+    memset(out, 0, sizeof *out);
+    out->form = form;
+    enum br_status s = br_model_jacobian(m, at, form, J, err);
+    if (s) return s;
+    if (A) memcpy(A, J, sizeof(double) * (size_t)(nz * nz));
+    return decompose(m, J, nz, q_normalize(q_load(at->x + BR_X_QUAT)), form == BR_JACOBIAN_RAW, 0,
+                     out, err);
+}
+
+/* ---- Floquet multipliers ------------------------------------------------------------------- */
+
+double br_floquet_period(double spin, double fallback)
+{
+    return spin != 0.0 ? 2.0 * 2.0 * M_PI / fabs(spin) : fallback;
+}
+
+static enum br_status flow(const struct br_model *m, struct br_integrator *it, double *x,
+                           double t0, double h, long steps)
+{
+    struct br_state s;
+    s.t = t0;
+    s.n = m->nstate;
+    memcpy(s.x, x, sizeof s.x);
+    for (long i = 0; i < steps; i++) {
+        enum br_status st = br_integrator_step(it, m, &s, h);
+        if (st) return st;
+    }
+    memcpy(x, s.x, sizeof s.x);
+    return BR_OK;
+}
+
+enum br_status br_stability_floquet(const struct br_model *m, const struct br_state *at,
+                                    double period, struct br_stability *out,
+                                    struct br_error *err)
+{
+    const int n = m->nstate, nz = n - 1;
+    memset(out, 0, sizeof *out);
+    out->form = BR_JACOBIAN_TANGENT;
+    out->period = period;
+    if (!(period > 0) || !isfinite(period))
+        return br_fail(err, BR_ERR_INPUT, "period", "the Floquet period must be positive");
+    /* the step resolves a spin turn with >= 200 steps and never exceeds the case's step */
+    long steps = (long)ceil(period / fmin(m->p.step, period / 400.0));
+    double h = period / (double)steps;
+    struct br_integrator *it = br_integrator_create(&br_rk4, n);
+    if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");
+    double ref[BR_STATE_MAX], x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];
+    double zp[BR_STATE_MAX], zm[BR_STATE_MAX], M[BR_STATE_MAX * BR_STATE_MAX];
+    quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
+    memcpy(ref, at->x, sizeof ref);
+    enum br_status s = flow(m, it, ref, at->t, h, steps);
+    quat qT = q_normalize(q_load(ref + BR_X_QUAT));
+    double zref[BR_STATE_MAX];
+    raw_to_tangent(qT, ref, n, zref);
+    raw_to_tangent(q0, at->x, n, z0);
+    for (int j = 0; j < nz && !s; j++) {
+        double e = scale_of(m, j, BR_JACOBIAN_TANGENT, z0[j]);
+        for (int sgn = 0; sgn < 2 && !s; sgn++) {
+            memcpy(z, z0, sizeof z);
+            z[j] += sgn == 0 ? e : -e;
+            tangent_to_raw(q0, z, n, x);
+            s = flow(m, it, x, at->t, h, steps);
+            raw_to_tangent(qT, x, n, sgn == 0 ? zp : zm);
+        }
+        for (int i = 0; i < nz; i++) M[i * nz + j] = (zp[i] - zm[i]) / (2.0 * e);
+    }
+    br_integrator_free(it);
+    if (s) return br_fail(err, s, NULL, "the flow diverged during the Floquet test");
+    (void)zref;
+    return decompose(m, M, nz, q0, 0, 1, out, err);
+}

@@ -1,0 +1,101 @@
+/* parameter sweeps: re-trim and linearise at every point, points in parallel (OpenMP).
+ * Each point builds its own model from its own inputs, so results are identical for any
+ * number of threads. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/error.h"
+#include "physics/model.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+int br_sweep_axis_count(const struct br_sweep_axis *a)
+{
+    if (!(a->step > 0) || !(a->to >= a->from)) return 1;
+    return (int)floor((a->to - a->from) / a->step + 1e-9) + 1;
+}
+
+/* one sweep point, start to end */
+static void sweep_point(const struct br_params *base, const struct br_sweep_axis *axes,
+                        int naxes, enum br_jacobian_form form, struct br_sweep_point *pt)
+{
+    struct br_params p = *base;
+    struct br_error err;
+    for (int a = 0; a < naxes; a++)
+        if (br_params_set_value(&p, axes[a].name, pt->value[a], &err)) {
+            pt->status = err.status;
+            return;
+        }
+    struct br_model *m;
+    pt->status = br_model_create(&p, &m, &err);
+    if (pt->status) return;
+    pt->power = m->power;
+    struct br_state s;
+    br_state_from_initial(m, &p.linearization, &s);
+    pt->status = br_stability_eigen(m, &s, form, NULL, &pt->eig, &err);
+    double spin = s.x[BR_X_RATE + 2];
+    if (!pt->status && spin != 0.0) {
+        pt->status = br_stability_floquet(m, &s, br_floquet_period(spin, 0.0), &pt->floquet, &err);
+        pt->has_floquet = pt->status == BR_OK;
+    }
+    br_model_free(m);
+}
+
+enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
+                            int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
+                            void (*progress)(void *ctx, int done, int total), void *ctx,
+                            const volatile sig_atomic_t *cancel, struct br_error *err)
+{
+    if (naxes < 1 || naxes > 2)
+        return br_fail(err, BR_ERR_INPUT, "param", "a sweep has one or two parameters");
+    for (int a = 0; a < naxes; a++) {
+        if (!br_param_find(axes[a].name))
+            return br_fail(err, BR_ERR_INPUT, axes[a].name, "unknown parameter '%s'",
+                           axes[a].name);
+        if (!(axes[a].step > 0) || !(axes[a].to >= axes[a].from) || !isfinite(axes[a].to) ||
+            !isfinite(axes[a].from))
+            return br_fail(err, BR_ERR_INPUT, axes[a].name,
+                           "%s: need from <= to and a positive step", axes[a].name);
+    }
+    const int n0 = br_sweep_axis_count(&axes[0]);
+    const int n1 = naxes > 1 ? br_sweep_axis_count(&axes[1]) : 1;
+    const int total = n0 * n1;
+    memset(out, 0, sizeof *out * (size_t)total);
+    int done = 0, stopped = 0;
+
+#pragma omp parallel for schedule(dynamic, 1)
+    for (int k = 0; k < total; k++) {
+        struct br_sweep_point *pt = &out[k];
+        /* values from integer counts, never from a running sum */
+        pt->value[0] = axes[0].from + (k % n0) * axes[0].step;
+        if (naxes > 1) pt->value[1] = axes[1].from + (k / n0) * axes[1].step;
+        int skip;
+#pragma omp atomic read
+        skip = stopped;
+        if (skip || (cancel && *cancel)) {
+            pt->status = BR_INTERRUPTED;
+#pragma omp atomic write
+            stopped = 1;
+            continue;
+        }
+        sweep_point(base, axes, naxes, form, pt);
+#pragma omp critical(br_sweep_progress)
+        {
+            done++;
+            if (progress) progress(ctx, done, total);
+        }
+    }
+    return stopped ? BR_INTERRUPTED : BR_OK;
+}
+
+void br_set_threads(int n)
+{
+#ifdef _OPENMP
+    if (n > 0) omp_set_num_threads(n);
+#else
+    (void)n;
+#endif
+}
