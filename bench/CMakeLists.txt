@@ -10,3 +10,6 @@ target_link_libraries(bench_kernel PRIVATE beamrider)
 
 add_executable(bench_fig18 bench_fig18.c)
 target_link_libraries(bench_fig18 PRIVATE beamrider)
+
+add_executable(bench_sweep bench_sweep.c)
+target_link_libraries(bench_sweep PRIVATE beamrider)

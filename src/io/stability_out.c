@@ -112,16 +112,24 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
     if (floquet) c0 += 2;
     if (naxes == 1) {
         fprintf(f.fp,
-                "set multiplot layout 2,1 title 'beamrider: eigenvalues against %s'\n"
+                "set multiplot layout %d,1 title 'beamrider: eigenvalues against %s'\n"
                 "set xlabel '%s (%s)'\n"
                 "set ylabel 'real part (1/s)'\n"
                 "plot for [k=0:%d] 'sweep.csv' using 1:(column(%d+2*k)) with points pt 7 ps 0.6 "
                 "notitle\n"
                 "set ylabel '|imaginary part| (rad/s)'\n"
                 "plot for [k=0:%d] 'sweep.csv' using 1:(abs(column(%d+2*k))) with points pt 7 "
-                "ps 0.6 notitle\n"
-                "unset multiplot\n",
-                axes[0].name, axes[0].name, unit, nmodes - 1, c0, nmodes - 1, c0 + 1);
+                "ps 0.6 notitle\n",
+                floquet ? 3 : 2, axes[0].name, axes[0].name, unit, nmodes - 1, c0, nmodes - 1,
+                c0 + 1);
+        if (floquet) /* with spin the instantaneous eigenvalues are no test: show both */
+            fprintf(f.fp,
+                    "set ylabel 'largest growth rate (1/s)'\n"
+                    "set key top left\n"
+                    "plot 'sweep.csv' using 1:5 with linespoints pt 7 ps 0.6 title "
+                    "'instantaneous Jacobian (not a valid test with spin)', "
+                    "'' using 1:7 with linespoints pt 5 ps 0.6 title 'Floquet: log|mu| / T'\n");
+        fprintf(f.fp, "unset multiplot\n");
     } else {
         const struct br_param_info *i1 = br_param_find(axes[1].name);
         fprintf(f.fp,
