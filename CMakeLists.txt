@@ -38,7 +38,7 @@ endif()
 set(BR_SOURCES
   src/core/status.c src/core/params.c
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
-  src/physics/dynamics.c src/physics/bounce.c src/physics/model.c
+  src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c
   src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c)
 

@@ -133,6 +133,24 @@ void cli_echo_params(FILE *fp, const struct br_params *p)
     }
 }
 
+void cli_echo_joints(FILE *fp, const struct br_model *m)
+{
+    const struct br_params *p = br_model_params(m);
+    for (int j = 0; j < 3; j++) {
+        double k, c;
+        br_model_joint_constants(m, j, &k, &c);
+        int locked = j < 2 ? p->hinge_locked[j] : p->slider_locked;
+        if (j < 2)
+            fprintf(fp, "  hinge axis %d: %s, k = %.4e N m/rad, c = %.4e N m s/rad "
+                        "(%g Hz, damping ratio %g)\n",
+                    j + 1, locked ? "locked" : "free", k, c, p->hinge_freq_hz[j],
+                    p->hinge_damping_ratio[j]);
+        else
+            fprintf(fp, "  slider: %s, k = %.4e N/m, c = %.4e N s/m (%g Hz, damping ratio %g)\n",
+                    locked ? "locked" : "free", k, c, p->slider_freq_hz, p->slider_damping_ratio);
+    }
+}
+
 void cli_help_params(FILE *fp)
 {
     struct br_params p = br_params_default();

@@ -43,6 +43,8 @@ int cli_exit_code(enum br_status s);
 
 /* the echo of inputs: every parameter of the table with its value and unit */
 void cli_echo_params(FILE *fp, const struct br_params *p);
+/* the joints' physical spring and dashpot constants */
+void cli_echo_joints(FILE *fp, const struct br_model *m);
 /* the parameter table as help text */
 void cli_help_params(FILE *fp);
 

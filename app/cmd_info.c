@@ -43,6 +43,8 @@ static void report(const char *name, const struct br_model *m)
                mp.inertia[0][0], mp.inertia[1][1], mp.inertia[2][2], mp.inertia[0][1],
                mp.inertia[0][2], mp.inertia[1][2]);
     }
+    printf("\njoints:\n");
+    cli_echo_joints(stdout, m);
     printf("\nlevitation power: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
            br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
            p->power_index[0], p->power_index[1]);

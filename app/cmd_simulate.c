@@ -141,6 +141,7 @@ int cmd_simulate(int argc, char **argv)
                "levitation power %.6g MW\n",
                v.mass * 1e3, v.cm[2], br_model_element_count(m), br_model_area(m) * 1e4,
                br_model_power(m) * 1e-6);
+        cli_echo_joints(stdout, m);
         fflush(stdout);
     }
     if (cli_mkdirs(out)) {

@@ -89,6 +89,12 @@ struct br_params {
     double hinge_freq_hz[2];
     double hinge_damping_ratio[2];
 
+    /* sliding joint along the mast ("Slider Joint Properties", optional group): body B slides
+     * from the hinge along the mast axis; spring and dashpot as (Hz, ratio) of B's mass */
+    int slider_locked;
+    double slider_freq_hz, slider_damping_ratio;
+    double slider_offset, slider_rate; /* initial state, m and m/s (positive: away from A) */
+
     /* environment ("Gravity Field", "Beam Data") */
     double gravity[3];      /* m/s^2, inertial */
     double source[3];       /* reflector CM (nominal) -> source, inertial, m */
@@ -215,6 +221,14 @@ void br_state_vehicle_cm(const struct br_model *m, const struct br_state *s, dou
 void br_state_hinge(const struct br_model *m, const struct br_state *s, double angle[2],
                     double rate[2]);
 double br_state_tilt(const struct br_state *s);
+/* slider offset (m) and rate (m/s) */
+void br_state_slider(const struct br_model *m, const struct br_state *s, double *offset,
+                     double *rate);
+/* energy stored in the joint springs, J */
+double br_state_spring_energy(const struct br_model *m, const struct br_state *s);
+/* physical spring k and dashpot c of joint j (0, 1: hinge axes, N m/rad and N m s/rad;
+ * 2: slider, N/m and N s/m), from the (Hz, ratio) inputs */
+void br_model_joint_constants(const struct br_model *m, int j, double *k, double *c);
 
 /* Radiation force and torque on the reflector: frame A, torque about the reflector CM. */
 void br_model_radiation(const struct br_model *m, const struct br_state *s, double force[3],
@@ -261,6 +275,7 @@ struct br_sample {
     const struct br_state *state;
     double vehicle_cm[3];
     double hinge[2], hinge_rate[2];
+    double slider, slider_rate;
     double flux;       /* beam flux at the reflector CM, W/m^2 */
     double tilt;       /* rad */
 };
@@ -293,9 +308,12 @@ enum br_status br_simulate(const struct br_model *m, const struct br_integrator_
 
 /* ---- linear stability ----------------------------------------------------------------------- */
 
-/* The Jacobian's coordinates: the memo's raw state vector (13 components for a rigid vehicle,
- * the quaternion's four included, which adds one spurious zero eigenvalue), or the tangent form
- * (12: the attitude as a rotation vector about the reference attitude, no spurious zero). */
+/* The Jacobian's coordinates: the memo's raw state vector (17 components: position, the
+ * quaternion's four, velocity, rate, and both hinge angles and rates even when locked, whose
+ * rows are zero; 19 with a free slider) - the quaternion adds one spurious zero eigenvalue and
+ * each locked hinge coordinate another; or the tangent form (the attitude as a rotation vector
+ * about the reference attitude, free joints only: 12 rigid, 16 with the hinge, 18 with the
+ * slider too), which has no spurious zeros. */
 enum br_jacobian_form { BR_JACOBIAN_RAW, BR_JACOBIAN_TANGENT };
 
 /* Number of coordinates of a form for this model. */
@@ -308,6 +326,7 @@ enum br_status br_model_jacobian(const struct br_model *m, const struct br_state
 enum br_mode_kind {
     BR_MODE_FREE_ROTATION,  /* rotation about z_A: a structural double zero */
     BR_MODE_QUATERNION_NORM,/* the raw form's spurious zero */
+    BR_MODE_LOCKED_JOINT,   /* the raw form's zero for a locked hinge coordinate or rate */
     BR_MODE_HOPPING,        /* vertical */
     BR_MODE_PENDULUM,       /* pendulum-yo-yo: lateral translation with tilt */
     BR_MODE_HINGE,

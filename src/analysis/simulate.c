@@ -11,6 +11,7 @@ static void fill_sample(const struct br_model *m, const struct br_state *s, stru
     out->state = s;
     br_state_vehicle_cm(m, s, out->vehicle_cm);
     br_state_hinge(m, s, out->hinge, out->hinge_rate);
+    br_state_slider(m, s, &out->slider, &out->slider_rate);
     out->flux = br_model_flux(m, s->x + BR_X_POS);
     out->tilt = br_state_tilt(s);
 }

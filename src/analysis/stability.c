@@ -12,9 +12,33 @@
  * against cancellation (1e-16 / h) */
 #define FD_STEP 5e-6
 
+/* ---- the raw form ----------------------------------------------------------------------------
+ * r = (r_O, q, v_O, w, joint coordinates, joint rates) over the memo's joints: both hinge axes
+ * whether locked or not, and the slider when it is free. */
+
+static int raw_joints(const struct br_model *m, int slot[BR_JOINT_MAX])
+{
+    int n = 0;
+    for (int j = 0; j < m->njoint; j++)
+        if (m->joint[j].type == BR_JOINT_REVOLUTE || !m->joint[j].locked) slot[n++] = j;
+    return n;
+}
+
 int br_model_jacobian_size(const struct br_model *m, enum br_jacobian_form form)
 {
-    return form == BR_JACOBIAN_RAW ? m->nstate : m->nstate - 1;
+    int slot[BR_JOINT_MAX];
+    return form == BR_JACOBIAN_RAW ? BR_X_RIGID + 2 * raw_joints(m, slot) : m->nstate - 1;
+}
+
+/* state index of raw component i, or -1 for a locked joint's */
+static int raw_to_state_index(const struct br_model *m, int i)
+{
+    int slot[BR_JOINT_MAX], nj = raw_joints(m, slot);
+    if (i < BR_X_RIGID) return i;
+    int k = (i - BR_X_RIGID) % nj, rate = (i - BR_X_RIGID) / nj;
+    const struct br_joint *jt = &m->joint[slot[k]];
+    if (jt->locked) return -1;
+    return BR_X_RIGID + rate * m->nfree + jt->free_index;
 }
 
 /* ---- tangent coordinates ----------------------------------------------------------------------
@@ -74,31 +98,38 @@ enum br_status br_model_jacobian(const struct br_model *m, const struct br_state
 {
     const int n = m->nstate, nz = br_model_jacobian_size(m, form);
     double x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];
-    double fp[BR_STATE_MAX], fm[BR_STATE_MAX], gp[BR_STATE_MAX], gm[BR_STATE_MAX];
+    double fp[BR_STATE_MAX + 2], fm[BR_STATE_MAX + 2], gp[BR_STATE_MAX];
     quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
     if (form == BR_JACOBIAN_TANGENT) raw_to_tangent(q0, at->x, n, z0);
     for (int j = 0; j < nz; j++) {
-        double *plus = form == BR_JACOBIAN_RAW ? fp : gp, *minus = form == BR_JACOBIAN_RAW ? fm : gm;
-        double h;
+        double *plus = fp, *minus = fm, h;
         for (int sgn = 0; sgn < 2; sgn++) {
             double *out = sgn == 0 ? plus : minus;
             if (form == BR_JACOBIAN_RAW) {
+                int sj = raw_to_state_index(m, j);
                 memcpy(x, at->x, sizeof x);
-                h = scale_of(m, j, form, at->x[j]);
-                x[j] += sgn == 0 ? h : -h;
-                if (br_model_derivative(m, at->t, x, out))
+                h = sj < 0 ? 1.0 : scale_of(m, sj, form, at->x[sj]);
+                if (sj >= 0) x[sj] += sgn == 0 ? h : -h;
+                if (br_model_derivative(m, at->t, x, gp))
                     return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
+                /* a locked joint: no column, and its rows stay zero */
+                for (int i = 0; i < nz; i++) {
+                    int si = raw_to_state_index(m, i);
+                    out[i] = sj < 0 || si < 0 ? 0.0 : gp[si];
+                }
             } else {
                 memcpy(z, z0, sizeof z);
                 h = scale_of(m, j, form, z0[j]);
                 z[j] += sgn == 0 ? h : -h;
                 tangent_to_raw(q0, z, n, x);
-                if (br_model_derivative(m, at->t, x, fp))
+                if (br_model_derivative(m, at->t, x, gp))
                     return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
-                tangent_rate(z, fp, n, out);
+                tangent_rate(z, gp, n, out);
             }
         }
-        h = form == BR_JACOBIAN_RAW ? scale_of(m, j, form, at->x[j]) : scale_of(m, j, form, z0[j]);
+        int sj = form == BR_JACOBIAN_RAW ? raw_to_state_index(m, j) : j;
+        h = form == BR_JACOBIAN_RAW ? (sj < 0 ? 1.0 : scale_of(m, sj, form, at->x[sj]))
+                                    : scale_of(m, j, form, z0[j]);
         for (int i = 0; i < nz; i++) A[i * nz + j] = (plus[i] - minus[i]) / (2.0 * h);
     }
     return BR_OK;
@@ -111,6 +142,7 @@ const char *br_mode_kind_name(enum br_mode_kind k)
     switch (k) {
     case BR_MODE_FREE_ROTATION: return "free rotation";
     case BR_MODE_QUATERNION_NORM: return "quaternion norm";
+    case BR_MODE_LOCKED_JOINT: return "locked hinge";
     case BR_MODE_HOPPING: return "hopping";
     case BR_MODE_PENDULUM: return "pendulum-yo-yo";
     case BR_MODE_HINGE: return "hinge";
@@ -138,17 +170,30 @@ static enum br_mode_kind classify(const struct br_model *m, const double *vr, co
     double a2[BR_STATE_MAX];
     for (int i = 0; i < nz; i++) a2[i] = vr[i] * vr[i] + (vi ? vi[i] * vi[i] : 0.0);
     /* displacement-like coordinates first; a mode with none (a pure rate) by its rates */
+    const int nf = m->nfree, t0 = BR_X_RIGID - 1; /* first joint coordinate, tangent form */
+    double hinge = 0, slide = 0, hinge_rate = 0, slide_rate = 0;
+    for (int j = 0; j < m->njoint; j++) {
+        const struct br_joint *jt = &m->joint[j];
+        if (jt->locked || t0 + nf + jt->free_index >= nz) continue;
+        double q = a2[t0 + jt->free_index], u = a2[t0 + nf + jt->free_index];
+        if (jt->type == BR_JOINT_REVOLUTE) hinge += q, hinge_rate += u;
+        else slide += q / (L * L), slide_rate += u;
+    }
     double vert = a2[2] / (L * L), lat = (a2[0] + a2[1]) / (L * L), tilt = a2[3] + a2[4];
     double spin = a2[5];
-    if (vert + lat + tilt + spin < 1e-20) {
+    if (vert + lat + tilt + spin + hinge + slide < 1e-20) {
         vert = a2[8];
         lat = a2[6] + a2[7];
         tilt = a2[9] + a2[10];
         spin = a2[11];
+        hinge = hinge_rate;
+        slide = slide_rate;
     }
-    double best = fmax(fmax(vert, lat + tilt), spin);
+    double best = fmax(fmax(fmax(vert, lat + tilt), spin), fmax(hinge, slide));
     if (best == spin) return BR_MODE_FREE_ROTATION;
     if (best == vert) return BR_MODE_HOPPING;
+    if (best == hinge) return BR_MODE_HINGE;
+    if (best == slide) return BR_MODE_SLIDER;
     return BR_MODE_PENDULUM;
 }
 
@@ -163,7 +208,8 @@ static int mode_order(const void *pa, const void *pb)
 
 static int structural(enum br_mode_kind k)
 {
-    return k == BR_MODE_FREE_ROTATION || k == BR_MODE_QUATERNION_NORM;
+    return k == BR_MODE_FREE_ROTATION || k == BR_MODE_QUATERNION_NORM ||
+           k == BR_MODE_LOCKED_JOINT;
 }
 
 /* eigen-decompose M (n x n, destroyed), label the modes and judge them; `floquet`: M is a
@@ -195,20 +241,29 @@ static enum br_status decompose(const struct br_model *m, double *M, int nz, qua
             /* quaternion block: the part along q0 is the norm, the rest a rotation */
             double along = q0.x * re[3] + q0.y * re[4] + q0.z * re[5] + q0.w * re[6];
             double total = re[3] * re[3] + re[4] * re[4] + re[5] * re[5] + re[6] * re[6];
-            double other = 0;
-            for (int i = 0; i < nz; i++)
-                if (i < 3 || i > 6) other += re[i] * re[i] + im[i] * im[i];
-            if (!pair && along * along > 0.99 * (total + other)) {
+            double other = 0, locked = 0;
+            for (int i = 0; i < nz; i++) {
+                double a = re[i] * re[i] + im[i] * im[i];
+                if (i >= BR_X_RIGID && raw_to_state_index(m, i) < 0) locked += a;
+                else if (i < 3 || i > 6) other += a;
+            }
+            if (locked > 0.99 * (locked + total + other)) {
+                kind = BR_MODE_LOCKED_JOINT;
+            } else if (!pair && along * along > 0.99 * (total + other)) {
                 kind = BR_MODE_QUATERNION_NORM;
             } else {
+                /* to tangent coordinates: theta = 2 vec(q0^-1 (x) dq), free joints only */
                 double qr[4] = {re[3], re[4], re[5], re[6]}, qi[4] = {im[3], im[4], im[5], im[6]};
                 quat inv = {-q0.x, -q0.y, -q0.z, q0.w};
                 quat dr = q_mul(inv, q_load(qr)), di = q_mul(inv, q_load(qi));
                 for (int i = 0; i < 3; i++) zr[i] = re[i], zi[i] = im[i];
                 zr[3] = 2 * dr.x, zr[4] = 2 * dr.y, zr[5] = 2 * dr.z;
                 zi[3] = 2 * di.x, zi[4] = 2 * di.y, zi[5] = 2 * di.z;
-                for (int i = 7; i < nz; i++) zr[i - 1] = re[i], zi[i - 1] = im[i];
-                kind = classify(m, zr, zi, nz - 1);
+                for (int i = 7; i < nz; i++) {
+                    int si = raw_to_state_index(m, i);
+                    if (si >= 0) zr[si - 1] = re[i], zi[si - 1] = im[i];
+                }
+                kind = classify(m, zr, zi, m->nstate - 1);
             }
         } else {
             kind = classify(m, re, im, nz);

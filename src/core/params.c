@@ -26,6 +26,9 @@ struct br_params br_params_default(void)
     p.joint_axis[1][1] = 1.0;
     p.hinge_freq_hz[0] = p.hinge_freq_hz[1] = 0.008;
     p.hinge_damping_ratio[0] = p.hinge_damping_ratio[1] = 0.006;
+    p.slider_locked = 1;
+    p.slider_freq_hz = 1.0;
+    p.slider_damping_ratio = 0.2;
     p.gravity[2] = -9.807;
     p.source[2] = -0.4;
     p.power_index[0] = p.power_index[1] = 2.5;
@@ -44,7 +47,8 @@ struct br_params br_params_default(void)
     return p;
 }
 
-const char *const br_case_names[] = {"fig18", "p-star", "damped34", NULL};
+const char *const br_case_names[] = {"fig18", "p-star", "damped34", "damped34-released",
+                                     "damped34-slider", NULL};
 
 const char *br_case_description(const char *name)
 {
@@ -54,6 +58,11 @@ const char *br_case_description(const char *name)
         return "P* at n = 2.3 started 4 cm, 2 cm off the beam axis, 100 s (memo Figure 18)";
     if (!strcmp(name, "damped34"))
         return "34 cm cone, 9 cm high, hinge locked, 0.008 Hz / 0.006 springs, 4560 s";
+    if (!strcmp(name, "damped34-released"))
+        return "the 34 cm case with both hinge axes released: the springs and dashpots act";
+    if (!strcmp(name, "damped34-slider"))
+        return "the 34 cm case released, plus a 1 Hz / 0.2 sliding joint along the mast that "
+               "damps the hopping mode (completely damped)";
     return NULL;
 }
 
@@ -65,14 +74,20 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
         p->power_index[0] = p->power_index[1] = 2.3;
         return BR_OK;
     }
-    if (!strcmp(name, "damped34")) {
+    if (!strncmp(name, "damped34", 8)) {
         p->half_span[0] = p->half_span[1] = 0.17;
         p->shape[1] = -0.09;
         p->output_dt = 1.0;
         p->final_time = 4560.0;
-        return BR_OK;
+        if (!strcmp(name, "damped34")) return BR_OK;
+        p->hinge_locked[0] = p->hinge_locked[1] = 0;
+        if (!strcmp(name, "damped34-released")) return BR_OK;
+        p->slider_locked = 0;
+        if (!strcmp(name, "damped34-slider")) return BR_OK;
     }
-    return br_fail(err, BR_ERR_INPUT, "case", "unknown case '%s' (known: fig18, p-star, damped34)",
+    return br_fail(err, BR_ERR_INPUT, "case",
+                   "unknown case '%s' (known: fig18, p-star, damped34, damped34-released, "
+                   "damped34-slider)",
                    name);
 }
 
@@ -110,6 +125,17 @@ struct entry {
     X(REAL, hinge_freq_2, "Hz", "hinge axis 2 spring as a natural frequency", p->hinge_freq_hz[1]) \
     X(REAL, hinge_damping_1, "", "hinge axis 1 damping ratio", p->hinge_damping_ratio[0])       \
     X(REAL, hinge_damping_2, "", "hinge axis 2 damping ratio", p->hinge_damping_ratio[1])       \
+    X(FLAG, slider_locked, "", "1: the sliding joint along the mast is locked", p->slider_locked) \
+    X(REAL, slider_freq, "Hz", "slider spring as a natural frequency of the mast body",           \
+      p->slider_freq_hz)                                                                        \
+    X(REAL, slider_damping, "", "slider damping ratio", p->slider_damping_ratio)               \
+    X(REAL, slider0, "m", "initial slider offset (positive: away from the reflector)",         \
+      p->slider_offset)                                                                         \
+    X(REAL, slider_rate0, "m/s", "initial slider rate", p->slider_rate)                         \
+    X(REAL, hinge1_0, "deg", "initial hinge angle about axis 1", p->hinge_angle_deg[0])         \
+    X(REAL, hinge2_0, "deg", "initial hinge angle about axis 2", p->hinge_angle_deg[1])         \
+    X(REAL, hinge1_rate0, "deg/s", "initial hinge rate about axis 1", p->hinge_rate_deg_s[0])   \
+    X(REAL, hinge2_rate0, "deg/s", "initial hinge rate about axis 2", p->hinge_rate_deg_s[1])   \
     X(REAL, source_x, "m", "source offset from the beam's nominal axis along X", p->source[0])  \
     X(REAL, source_y, "m", "source offset along Y", p->source[1])                               \
     X(REAL, power_index_x, "", "beam power index n_x", p->power_index[0])                       \
@@ -416,6 +442,17 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         return br_fail(err, bad, "bounce_check_dt",
                        "the check interval %g s must be 0 or a whole multiple of the step",
                        p->bounce_check_dt);
+    if (p->slider_locked != 0 && p->slider_locked != 1)
+        return br_fail(err, bad, "Slider Joint Properties: Prescribed Motion Flag",
+                       "the flag must be 0 or 1, got %d", p->slider_locked);
+    if (!(p->slider_freq_hz >= 0) || !isfinite(p->slider_freq_hz))
+        return br_fail(err, bad, "Slider Joint Properties: Stiffness",
+                       "the frequency must be zero or positive, got %g", p->slider_freq_hz);
+    if (!(p->slider_damping_ratio >= 0) || !isfinite(p->slider_damping_ratio))
+        return br_fail(err, bad, "Slider Joint Properties: Damping",
+                       "the damping ratio must be zero or positive, got %g", p->slider_damping_ratio);
+    if (!isfinite(p->slider_offset) || !isfinite(p->slider_rate))
+        return br_fail(err, bad, "Slider Joint Properties: Initial Offset", "values must be finite");
     enum br_status s = check_initial(&p->linearization, "Inputs for linearization", err);
     if (s) return s;
     s = check_initial(&p->initial, "Reflector Initial State", err);

@@ -24,8 +24,10 @@ struct field {
     int count;
     enum vtype type;
     size_t offset; /* into struct br_params: the first of `count` doubles or ints */
-    int optional;
+    int optional;  /* OPTIONAL: may be absent; GROUP_OPTIONAL: the whole group may be */
 };
+
+enum { REQUIRED, OPTIONAL, GROUP_OPTIONAL };
 
 #define AT(member) offsetof(struct br_params, member)
 #define INIT_FIELDS(group, member)                                                              \
@@ -42,9 +44,9 @@ static const struct field fields[] = {
     {INPUTS, "Reflector Data", "Number Of X,Y Elements", 2, INT, AT(elements), 0},
     SHAPE(0, "Shape Coeff 0   ", 0), SHAPE(1, "Shape Coeff 1   ", 0),
     SHAPE(2, "Shape Coeff 2   ", 0), SHAPE(3, "Shape Coeff 3   ", 0),
-    SHAPE(4, "Shape Coeff 4   ", 0), SHAPE(5, "Shape Coeff 5   ", 1),
-    SHAPE(6, "Shape Coeff 6   ", 1), SHAPE(7, "Shape Coeff 7   ", 1),
-    SHAPE(8, "Shape Coeff 8   ", 1),
+    SHAPE(4, "Shape Coeff 4   ", 0), SHAPE(5, "Shape Coeff 5   ", OPTIONAL),
+    SHAPE(6, "Shape Coeff 6   ", OPTIONAL), SHAPE(7, "Shape Coeff 7   ", OPTIONAL),
+    SHAPE(8, "Shape Coeff 8   ", OPTIONAL),
     {INPUTS, "Mast Data", "vector r1          (m)     ", 3, REAL, AT(r1), 0},
     {INPUTS, "Mast Data", "vector r2          (m)     ", 3, REAL, AT(r2), 0},
     {INPUTS, "Mast Data", "tube density       (kg/m3) ", 1, REAL, AT(tube_density), 0},
@@ -58,6 +60,16 @@ static const struct field fields[] = {
     {INPUTS, "Hinge Joint Properties", "Stiffness              (Hz)", 2, REAL, AT(hinge_freq_hz), 0},
     {INPUTS, "Hinge Joint Properties", "Damping               ", 2, REAL,
      AT(hinge_damping_ratio), 0},
+    {INPUTS, "Slider Joint Properties", "Prescribed Motion Flag", 1, INT, AT(slider_locked),
+     GROUP_OPTIONAL},
+    {INPUTS, "Slider Joint Properties", "Stiffness              (Hz)", 1, REAL, AT(slider_freq_hz),
+     GROUP_OPTIONAL},
+    {INPUTS, "Slider Joint Properties", "Damping               ", 1, REAL,
+     AT(slider_damping_ratio), GROUP_OPTIONAL},
+    {INPUTS, "Slider Joint Properties", "Initial Offset        (m)", 1, REAL, AT(slider_offset),
+     GROUP_OPTIONAL},
+    {INPUTS, "Slider Joint Properties", "Initial Rate          (m/s)", 1, REAL, AT(slider_rate),
+     GROUP_OPTIONAL},
     {INPUTS, "Gravity Field", "Accel Vector          (m/s2)", 3, REAL, AT(gravity), 0},
     {INPUTS, "Beam Data", "ReflectorCM2Source   (m)     ", 3, REAL, AT(source), 0},
     {INPUTS, "Beam Data", "Power Index          (x, y)  ", 2, REAL, AT(power_index), 0},
@@ -89,11 +101,17 @@ static void fold(const char *s, char *out, size_t size)
     out[n] = '\0';
 }
 
-/* the key errors and provenance use: "label" or, in param_ic, "group: label" */
+/* fields whose label alone is ambiguous are named "group: label" */
+static int qualified(const struct field *f)
+{
+    return f->file == IC || f->optional == GROUP_OPTIONAL;
+}
+
+/* the key errors and provenance use: "label" or "group: label" */
 static void field_key(const struct field *f, char *out, size_t size)
 {
     char text[160];
-    if (f->file == IC)
+    if (qualified(f))
         snprintf(text, sizeof text, "%s: %s", f->group, f->label);
     else
         snprintf(text, sizeof text, "%s", f->label);
@@ -109,7 +127,7 @@ static void field_name(const struct field *f, char *out, size_t size)
     if (paren) *paren = '\0';
     size_t n = strlen(label);
     while (n > 0 && label[n - 1] == ' ') label[--n] = '\0';
-    if (f->file == IC)
+    if (qualified(f))
         snprintf(out, size, "%s: %s", f->group, label);
     else
         snprintf(out, size, "%s", label);
@@ -351,7 +369,8 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     if (s) return s;
     for (int i = 0; i < FIELD_COUNT; i++) {
         const struct field *f = &fields[i];
-        if (f->file != file || f->optional || seen[i]) continue;
+        if (f->file != file || f->optional == OPTIONAL || seen[i]) continue;
+        if (f->optional == GROUP_OPTIONAL && !group_lines[i]) continue; /* group absent */
         char name[128];
         field_name(f, name, sizeof name);
         if (r.line == 0) return fail_at(&r, 1, name, "the file is empty: missing '%s'", name);
@@ -403,6 +422,15 @@ static void write_field(FILE *fp, const struct field *f, const struct br_params 
     fputc('\n', fp);
 }
 
+/* the slider group is written only when it says more than its defaults */
+static int slider_written(const struct br_params *p)
+{
+    struct br_params d = br_params_default();
+    return p->slider_locked != d.slider_locked || p->slider_freq_hz != d.slider_freq_hz ||
+           p->slider_damping_ratio != d.slider_damping_ratio ||
+           p->slider_offset != d.slider_offset || p->slider_rate != d.slider_rate;
+}
+
 enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err)
 {
     struct br_atomic_file out[FILE_COUNT];
@@ -416,8 +444,10 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
         for (int i = 0; i < FIELD_COUNT; i++) {
             const struct field *f = &fields[i];
             if ((int)f->file != file) continue;
-            if (f->optional && (int)((f->offset - AT(shape)) / sizeof(double)) >= p->shape_terms)
-                continue; /* only shape coefficients are optional */
+            if (f->optional == OPTIONAL &&
+                (int)((f->offset - AT(shape)) / sizeof(double)) >= p->shape_terms)
+                continue; /* the optional shape coefficients */
+            if (f->optional == GROUP_OPTIONAL && !slider_written(p)) continue;
             if (f->group && (!group || strcmp(group, f->group) != 0)) {
                 fprintf(out[file].fp, "%s%s:\n", group ? "\n" : "", f->group);
                 group = f->group;

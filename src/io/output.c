@@ -11,7 +11,7 @@ static const char *const out_names[OUT_COUNT] = {"pos_data", "vel_data", "simula
 static const char csv_header[] =
     "time_s,refl_x_m,refl_y_m,refl_z_m,cm_x_m,cm_y_m,cm_z_m,q1,q2,q3,q4,tilt_deg,"
     "hinge1_rad,hinge2_rad,refl_vx_m_s,refl_vy_m_s,refl_vz_m_s,speed_m_s,wx_rad_s,wy_rad_s,"
-    "wz_rad_s,hinge1_rate_rad_s,hinge2_rate_rad_s,flux_W_m2\n";
+    "wz_rad_s,hinge1_rate_rad_s,hinge2_rate_rad_s,flux_W_m2,slider_m,slider_rate_m_s\n";
 
 struct br_sim_writer {
     struct br_atomic_file f[OUT_COUNT];
@@ -54,13 +54,13 @@ int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sa
     double vel[10] = {s->t, v[0], v[1], v[2], om[0], om[1], om[2],
                       s->hinge_rate[0], s->hinge_rate[1], s->flux};
     double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    double csv[24] = {s->t, r[0], r[1], r[2], s->vehicle_cm[0], s->vehicle_cm[1],
+    double csv[26] = {s->t, r[0], r[1], r[2], s->vehicle_cm[0], s->vehicle_cm[1],
                       s->vehicle_cm[2], q[0], q[1], q[2], q[3], s->tilt * 180.0 / M_PI,
                       s->hinge[0], s->hinge[1], v[0], v[1], v[2], speed, om[0], om[1], om[2],
-                      s->hinge_rate[0], s->hinge_rate[1], s->flux};
+                      s->hinge_rate[0], s->hinge_rate[1], s->flux, s->slider, s->slider_rate};
     row(w->f[POS].fp, pos, 10, "% .12e", ' ');
     row(w->f[VEL].fp, vel, 10, "% .12e", ' ');
-    row(w->f[CSV].fp, csv, 24, "%.15g", ',');
+    row(w->f[CSV].fp, csv, 26, "%.15g", ',');
     return ferror(w->f[POS].fp) || ferror(w->f[VEL].fp) || ferror(w->f[CSV].fp);
 }
 

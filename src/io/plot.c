@@ -75,6 +75,44 @@ static void profile_block(FILE *fp, const char *name, const struct br_model *m, 
             b[0], b[1]);
 }
 
+/* a long run's first and last 100 s side by side, like the memo's Figures 20a and 21:
+ * position, attitude, and the hinge deflections */
+static enum br_status plot_ends(const char *dir, double tf, struct br_error *err)
+{
+    struct br_atomic_file f;
+    enum br_status s = br_atomic_open(&f, dir, "simulation_ends.gp", err);
+    if (s) return s;
+    fprintf(f.fp,
+            "# beamrider: the first and the last 100 s of a long run (memo Figures 20a, 21).\n"
+            "# Run again with: gnuplot simulation_ends.gp (in this directory)\n"
+            "set terminal pngcairo size 1400,1200 font ',10'\n"
+            "set output 'simulation_ends.png.tmp'\n"
+            "set datafile separator ','\n"
+            "set grid\n"
+            "set key top right font ',8'\n"
+            "deg = 180 / pi\n"
+            "tf = %.9g\n"
+            "set multiplot layout 3,2 title 'beamrider: first and last 100 s' font ',13'\n",
+            tf);
+    const char *ranges[2] = {"[0:100]", "[tf-100:tf]"};
+    const char *names[2] = {"first 100 s", "last 100 s"};
+    const char *rows[3][2] = {
+        {"reflector CM position", "using 1:2 with lines title 'x (m)', '' using 1:3 with lines "
+                                  "title 'y (m)', '' using 1:4 with lines title 'z (m)'"},
+        {"attitude", "using 1:12 with lines title 'tilt (deg)', '' using 1:(2*asin($10)*deg) "
+                     "with lines title 'yaw ~ 2 asin q3 (deg)'"},
+        {"hinge deflections", "using 1:($13*deg) with lines title 'hinge 1 (deg)', '' using "
+                              "1:($14*deg) with lines title 'hinge 2 (deg)'"}};
+    for (int r = 0; r < 3; r++)
+        for (int c = 0; c < 2; c++)
+            fprintf(f.fp, "set title '%s, %s'; set xlabel 't (s)'\nplot %s 'simulation.csv' %s\n",
+                    rows[r][0], names[c], ranges[c], rows[r][1]);
+    fprintf(f.fp, "unset multiplot\n");
+    s = br_atomic_commit(&f, err);
+    if (s) return s;
+    return br_run_gnuplot(dir, "simulation_ends.gp", "simulation_ends.png", err);
+}
+
 enum br_status br_plot_simulation(const char *dir, const struct br_model *m, struct br_error *err)
 {
     struct br_atomic_file f;
@@ -125,6 +163,8 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
             "unset multiplot\n",
             v.cm[2]);
     s = br_atomic_commit(&f, err);
-    if (s) return s;
-    return br_run_gnuplot(dir, "simulation.gp", "simulation.png", err);
+    if (!s) s = br_run_gnuplot(dir, "simulation.gp", "simulation.png", err);
+    const double tf = br_model_params(m)->final_time;
+    if (s || tf < 300.0) return s;
+    return plot_ends(dir, tf, err);
 }

@@ -17,6 +17,12 @@ void br_state_from_initial(const struct br_model *m, const struct br_initial *ic
     s->n = m->nstate;
     s->x[BR_X_QUAT + 3] = 1.0;
     if (!ic) return;
+    for (int j = 0; j < m->njoint; j++) {
+        const struct br_joint *jt = &m->joint[j];
+        if (jt->locked) continue;
+        s->x[BR_X_RIGID + jt->free_index] = jt->value0;
+        s->x[BR_X_RIGID + m->nfree + jt->free_index] = jt->rate0;
+    }
     quat q = q_from_euler321(ic->attitude_deg[0] * deg, ic->attitude_deg[1] * deg,
                              ic->attitude_deg[2] * deg);
     q_store(q, s->x + BR_X_QUAT);
@@ -31,18 +37,44 @@ static mat3 attitude(const double *x) { return q_to_m3(q_normalize(q_load(x + BR
 
 void br_state_vehicle_cm(const struct br_model *m, const struct br_state *s, double out[3])
 {
-    v3_store(v3_add(v3_load(s->x + BR_X_POS), m3_mul_v(attitude(s->x), m->cm)), out);
+    if (!m->multibody) {
+        v3_store(v3_add(v3_load(s->x + BR_X_POS), m3_mul_v(attitude(s->x), m->cm)), out);
+        return;
+    }
+    vec3 p[2], v[2], w[2];
+    mat3 R[2];
+    br_tree_bodies(m, s->x, p, v, w, R);
+    vec3 c = v3_add(v3_scale(p[0], m->tree[0].mass), v3_scale(p[1], m->tree[1].mass));
+    v3_store(v3_scale(c, 1.0 / m->mass), out);
 }
 
 void br_state_hinge(const struct br_model *m, const struct br_state *s, double angle[2],
                     double rate[2])
 {
-    (void)s;
-    const double deg = M_PI / 180.0;
-    for (int i = 0; i < 2; i++) {
-        angle[i] = m->p.hinge_angle_deg[i] * deg; /* locked: held at the initial value */
-        rate[i] = 0.0;
+    for (int i = 0; i < 2; i++) br_joint_state(m, i, s->x, &angle[i], &rate[i]);
+}
+
+void br_state_slider(const struct br_model *m, const struct br_state *s, double *offset,
+                     double *rate)
+{
+    br_joint_state(m, 2, s->x, offset, rate);
+}
+
+double br_state_spring_energy(const struct br_model *m, const struct br_state *s)
+{
+    double e = 0.0;
+    for (int j = 0; j < m->njoint; j++) {
+        double q, u;
+        br_joint_state(m, j, s->x, &q, &u);
+        if (!m->joint[j].locked) e += 0.5 * m->joint[j].k * q * q - m->joint[j].preload * q;
     }
+    return e;
+}
+
+void br_model_joint_constants(const struct br_model *m, int j, double *k, double *c)
+{
+    *k = m->joint[j].k;
+    *c = m->joint[j].c;
 }
 
 double br_state_tilt(const struct br_state *s)
@@ -62,6 +94,7 @@ enum br_status br_model_derivative(const struct br_model *m, double t, const dou
                                    double *dxdt)
 {
     (void)t;
+    if (m->multibody) return br_tree_derivative(m, x, dxdt);
     mat3 R = attitude(x);
     struct br_beam_view b = br_beam_view(m, x, m->force_scale);
     double fa[3], ta[3];
@@ -88,6 +121,29 @@ enum br_status br_model_derivative(const struct br_model *m, double t, const dou
 void br_state_momentum(const struct br_model *m, const struct br_state *s, double p[3],
                        double h[3], double *kinetic)
 {
+    if (m->multibody) {
+        vec3 pb[2], vb[2], wb[2];
+        mat3 R[2];
+        br_tree_bodies(m, s->x, pb, vb, wb, R);
+        vec3 P = v3(0, 0, 0), C = v3(0, 0, 0);
+        for (int b = 0; b < 2; b++) {
+            P = v3_add(P, v3_scale(vb[b], m->tree[b].mass));
+            C = v3_add(C, v3_scale(pb[b], m->tree[b].mass / m->mass));
+        }
+        vec3 vc = v3_scale(P, 1.0 / m->mass), H = v3(0, 0, 0);
+        double T = 0.0;
+        for (int b = 0; b < 2; b++) {
+            /* J_I w = R J R^T w */
+            vec3 Jw = m3_mul_v(R[b], m3_mul_v(m->tree[b].inertia, m3_tmul_v(R[b], wb[b])));
+            H = v3_add(H, v3_add(Jw, v3_scale(v3_cross(v3_sub(pb[b], C), v3_sub(vb[b], vc)),
+                                              m->tree[b].mass)));
+            T += 0.5 * m->tree[b].mass * v3_dot(vb[b], vb[b]) + 0.5 * v3_dot(wb[b], Jw);
+        }
+        v3_store(P, p);
+        v3_store(H, h);
+        *kinetic = T;
+        return;
+    }
     mat3 R = attitude(s->x);
     vec3 w = v3_load(s->x + BR_X_RATE);
     vec3 vc = v3_add(v3_load(s->x + BR_X_VEL), m3_mul_v(R, v3_cross(w, m->cm)));

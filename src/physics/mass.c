@@ -73,15 +73,6 @@ static struct br_mass_props combine(const struct br_mass_props *a, const struct 
     return point_body(m, c, J);
 }
 
-/* body B turned about the hinge point h by the rotation Q */
-static struct br_mass_props rotate_about(const struct br_mass_props *b, vec3 h, mat3 Q)
-{
-    vec3 c = v3_add(h, m3_mul_v(Q, v3_sub(v3_load(b->cm), h)));
-    mat3 Qt;
-    for (int i = 0; i < 3; i++)
-        for (int j = 0; j < 3; j++) Qt.m[i][j] = Q.m[j][i];
-    return point_body(b->mass, c, m3_mul(Q, m3_mul(inertia_of(b), Qt)));
-}
 
 void br_model_mass_build(struct br_model *m)
 {
@@ -95,15 +86,25 @@ void br_model_mass_build(struct br_model *m)
     m->body[BR_BODY_TUBE_B] = tube(p, h, ballc);
     m->body[BR_BODY_SUBSTRUCTURE_B] = combine(&m->body[BR_BODY_BALL], &m->body[BR_BODY_TUBE_B]);
 
-    /* locked hinge axes hold body B at the initial deflection: R_B = Rot(j1, nu1) Rot(j2, nu2) */
-    const double deg = M_PI / 180.0;
-    vec3 j1 = v3_load(p->joint_axis[0]), j2 = v3_load(p->joint_axis[1]);
-    quat q1 = q_axis_angle(v3_scale(j1, 1.0 / v3_norm(j1)), p->hinge_angle_deg[0] * deg);
-    quat q2 = q_axis_angle(v3_scale(j2, 1.0 / v3_norm(j2)), p->hinge_angle_deg[1] * deg);
-    struct br_mass_props bturned =
-        rotate_about(&m->body[BR_BODY_SUBSTRUCTURE_B], h, q_to_m3(q_mul(q1, q2)));
-    m->body[BR_BODY_VEHICLE] = combine(&m->body[BR_BODY_SUBSTRUCTURE_A], &bturned);
+}
 
+/* the vehicle as one rigid body with the joints at their initial values (what a locked joint
+ * holds): body B placed by the tree */
+void br_model_vehicle_build(struct br_model *m)
+{
+    double x[BR_STATE_MAX] = {0};
+    x[BR_X_QUAT + 3] = 1.0;
+    for (int j = 0; j < m->njoint; j++)
+        if (!m->joint[j].locked) x[BR_X_RIGID + m->joint[j].free_index] = m->joint[j].value0;
+    vec3 p[2], vel[2], w[2];
+    mat3 R[2];
+    br_tree_bodies(m, x, p, vel, w, R);
+    const struct br_mass_props *B = &m->body[BR_BODY_SUBSTRUCTURE_B];
+    mat3 Rt;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) Rt.m[i][j] = R[1].m[j][i];
+    struct br_mass_props placed = point_body(B->mass, p[1], m3_mul(R[1], m3_mul(inertia_of(B), Rt)));
+    m->body[BR_BODY_VEHICLE] = combine(&m->body[BR_BODY_SUBSTRUCTURE_A], &placed);
     const struct br_mass_props *v = &m->body[BR_BODY_VEHICLE];
     m->mass = v->mass;
     m->cm = v3_load(v->cm);

@@ -82,11 +82,6 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     *out = NULL;
     enum br_status s = br_params_check(p, err);
     if (s) return s;
-    for (int i = 0; i < 2; i++)
-        if (!p->hinge_locked[i])
-            return br_fail(err, BR_ERR_UNSUPPORTED, "Prescribed Motion Flag",
-                           "a released hinge axis (flag 0) is not supported yet: lock both "
-                           "axes (flags 1 1)");
     struct br_model *m = calloc(1, sizeof *m);
     if (!m) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the model");
     m->p = *p;
@@ -101,9 +96,10 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
     br_model_mass_build(m);
+    br_model_tree_build(m);
+    br_model_vehicle_build(m);
     m->source = v3_load(p->source);
     m->gravity = v3_load(p->gravity);
-    m->nstate = BR_X_RIGID;
     s = check_source(m, err);
     if (!s) s = trim(m, err);
     if (s) {

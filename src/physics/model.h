@@ -27,6 +27,34 @@ struct br_beam_view {
     double scale;      /* P / (4 pi c), N m^2 per W/m^2 */
 };
 
+/* The articulated vehicle as a table of joints (project docs, equations of motion). Joint j
+ * hangs from frame `parent` and makes frame j + 1; frame 0 is body A's. A locked joint holds its
+ * initial value and adds no degree of freedom. */
+enum { BR_JOINT_MAX = 4, BR_U_MAX = 6 + BR_JOINT_MAX };
+enum br_joint_type { BR_JOINT_REVOLUTE, BR_JOINT_PRISMATIC };
+
+struct br_joint {
+    const char *name;
+    enum br_joint_type type;
+    int parent;       /* frame the joint hangs from */
+    vec3 offset;      /* joint origin in the parent frame */
+    vec3 axis;        /* unit axis in the parent frame */
+    int locked;
+    double value0, rate0; /* initial coordinate (rad or m) and rate */
+    double k, c;      /* spring (N m/rad or N/m) and dashpot */
+    double preload;   /* generalised force at coordinate 0 (the slider carries body B's weight) */
+    int free_index;   /* among the free coordinates, or -1 when locked */
+};
+
+/* a rigid body of the tree: mass, CM and inertia in the axes of its frame, CM relative to the
+ * frame origin */
+struct br_tree_body {
+    int frame;
+    double mass;
+    vec3 cm;
+    mat3 inertia;
+};
+
 struct br_model {
     struct br_params p;
     struct br_elements el;
@@ -38,6 +66,11 @@ struct br_model {
     double mass;                 /* vehicle */
     vec3 cm;                     /* vehicle CM in frame A */
     mat3 inertia, inertia_inv;   /* vehicle, about its CM */
+
+    int njoint, nfree;
+    struct br_joint joint[BR_JOINT_MAX];
+    struct br_tree_body tree[2]; /* body A on frame 0, body B on the last frame */
+    int multibody;               /* 1: the tree's equations (joints free, or forced by a test) */
 
     vec3 source, gravity;
     double power;                /* W */
@@ -63,8 +96,20 @@ void br_radiation_kernel(const struct br_elements *el, const struct br_beam_view
 /* the beam seen from frame A at state x, with power scale P / (4 pi c) */
 struct br_beam_view br_beam_view(const struct br_model *m, const double *x, double scale);
 
-/* the bodies and the vehicle's mass, CM and inertia from the elements and params (mass.c) */
+/* the bodies from the elements and params; then, once the joints exist, the whole vehicle at
+ * the joints' initial values (mass.c) */
 void br_model_mass_build(struct br_model *m);
+void br_model_vehicle_build(struct br_model *m);
+
+/* joints and tree bodies from the params and mass properties (multibody.c) */
+void br_model_tree_build(struct br_model *m);
+/* the tree's equations of motion: xdot for the state layout of struct br_state */
+enum br_status br_tree_derivative(const struct br_model *m, const double *x, double *dxdt);
+/* positions, velocities (inertial) and rotations of the tree's bodies at state x */
+void br_tree_bodies(const struct br_model *m, const double *x, vec3 p[2], vec3 v[2], vec3 w[2],
+                    mat3 R[2]);
+/* the coordinate and rate of joint j at state x (locked: held values) */
+void br_joint_state(const struct br_model *m, int j, const double *x, double *q, double *u);
 
 /* beam flux bracket and density (beam.c) */
 double br_beam_density(double power, const double n[2], vec3 s);

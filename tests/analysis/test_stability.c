@@ -57,8 +57,10 @@ int main(void)
         CHECK(count_near(&st, 6.4547, 1e-4) == 1, "+6.4547i once (hopping)");
         int zeros = 0;
         for (int k = 0; k < st.n; k++) zeros += hypot(st.mode[k].re, st.mode[k].im) < 1e-4;
-        /* the raw form adds the quaternion norm's spurious zero to the free rotation's two */
-        CHECK(zeros == (form == BR_JACOBIAN_RAW ? 3 : 2), "zero eigenvalues: free rotation (+1)");
+        /* the memo's 17-state form: 0 (x7) = the free rotation's two, the quaternion norm's
+         * spurious one, and the locked hinge's four; the tangent form keeps the first two */
+        CHECK(st.n == (form == BR_JACOBIAN_RAW ? 17 : 12), "17 raw states, 12 tangent");
+        CHECK(zeros == (form == BR_JACOBIAN_RAW ? 7 : 2), "zero eigenvalues: 7 raw, 2 tangent");
         CHECK(st.verdict == BR_NEUTRALLY_STABLE, "34 cm locked: neutrally stable");
         for (int k = 0; k < st.n; k++)
             if (fabs(st.mode[k].im - 6.4547) < 1e-3) CHECK(st.mode[k].kind == BR_MODE_HOPPING, "6.45 rad/s is the hop");

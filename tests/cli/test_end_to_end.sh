@@ -22,7 +22,7 @@ check "awk 'NF != 10 { exit 1 }' '$work/fig18/pos_data'" "pos_data rows have 10 
 check "awk 'NF != 10 { exit 1 }' '$work/fig18/vel_data'" "vel_data rows have 10 columns"
 check "[ \$(wc -l < '$work/fig18/simulation.csv') -eq 1002 ]" "CSV has a header and 1001 rows"
 check "head -1 '$work/fig18/simulation.csv' | grep -q '^time_s,refl_x_m,'" "CSV header names columns with units"
-check "awk -F, 'NF != 24 { exit 1 }' '$work/fig18/simulation.csv'" "CSV rows have 24 fields"
+check "awk -F, 'NF != 26 { exit 1 }' '$work/fig18/simulation.csv'" "CSV rows have 26 fields"
 # first row: t = 0, vehicle CM below the offset reflector CM (0.04, 0.02, 0) by 0.298 m,
 # null attitude; last row at t = 100 s
 check "awk 'NR == 1 && (\$1 != 0 || \$2 != 0.04 || \$3 != 0.02 || \$4 > -0.2975 || \$4 < -0.2985 || \$8 != 1) { exit 1 }' '$work/fig18/pos_data'" "first pos_data row"
@@ -60,11 +60,11 @@ check "grep -q 'levitation power: 662.6' '$work/info'" "info: levitation power"
 check "grep -q '^vehicle  *7.068' '$work/info'" "info: vehicle mass"
 check "grep -q 'single bounce' '$work/info'" "info: multiple-reflection margin"
 
-# linearize: eig_data.m defines A (13 x 13 raw form) and A_tangent; the memo's 34 cm values
+# linearize: eig_data.m defines A (17 x 17 raw form) and A_tangent; the memo's 34 cm values
 "$br" linearize --case damped34 --out "$work/lin" > "$work/lin.txt"
 check '[ $? -eq 0 ]' "linearize exits 0"
 check "grep -q '^A = \[' '$work/lin/eig_data.m' && grep -q '^A_tangent = \[' '$work/lin/eig_data.m'" "eig_data.m defines A and A_tangent"
-check "[ \$(sed -n '/^A = \[/,/^\];/p' '$work/lin/eig_data.m' | grep -c '^ ') -eq 13 ]" "A has 13 rows"
+check "[ \$(sed -n '/^A = \[/,/^\];/p' '$work/lin/eig_data.m' | grep -c '^ ') -eq 17 ]" "A has 17 rows (the memo's form)"
 check "grep -q '+1.16455' '$work/lin.txt' && grep -q '+6.45475' '$work/lin.txt'" "linearize prints the 34 cm eigenvalues"
 check "grep -q '^verdict: neutrally stable' '$work/lin.txt'" "linearize prints the verdict"
 check "grep -q 'floquet' <(\"$br\" linearize --case p-star --set spin=1000 --out '$work/spin' | tr A-Z a-z)" "with spin, Floquet multipliers are shown"
