@@ -19,8 +19,9 @@
 static int raw_joints(const struct br_model *m, int slot[BR_JOINT_MAX])
 {
     int n = 0;
-    for (int j = 0; j < m->njoint; j++)
-        if (m->joint[j].type == BR_JOINT_REVOLUTE || !m->joint[j].locked) slot[n++] = j;
+    slot[n++] = m->hinge_joint[0];
+    slot[n++] = m->hinge_joint[1];
+    if (!m->joint[m->slider_joint].locked) slot[n++] = m->slider_joint;
     return n;
 }
 

@@ -51,13 +51,13 @@ void br_state_vehicle_cm(const struct br_model *m, const struct br_state *s, dou
 void br_state_hinge(const struct br_model *m, const struct br_state *s, double angle[2],
                     double rate[2])
 {
-    for (int i = 0; i < 2; i++) br_joint_state(m, i, s->x, &angle[i], &rate[i]);
+    for (int i = 0; i < 2; i++) br_joint_state(m, m->hinge_joint[i], s->x, &angle[i], &rate[i]);
 }
 
 void br_state_slider(const struct br_model *m, const struct br_state *s, double *offset,
                      double *rate)
 {
-    br_joint_state(m, 2, s->x, offset, rate);
+    br_joint_state(m, m->slider_joint, s->x, offset, rate);
 }
 
 double br_state_spring_energy(const struct br_model *m, const struct br_state *s)
@@ -73,8 +73,9 @@ double br_state_spring_energy(const struct br_model *m, const struct br_state *s
 
 void br_model_joint_constants(const struct br_model *m, int j, double *k, double *c)
 {
-    *k = m->joint[j].k;
-    *c = m->joint[j].c;
+    int t = j < 2 ? m->hinge_joint[j] : m->slider_joint;
+    *k = m->joint[t].k;
+    *c = m->joint[t].c;
 }
 
 double br_state_tilt(const struct br_state *s)

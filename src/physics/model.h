@@ -69,6 +69,7 @@ struct br_model {
 
     int njoint, nfree;
     struct br_joint joint[BR_JOINT_MAX];
+    int hinge_joint[2], slider_joint; /* where the hinge axes and the slider sit in the table */
     struct br_tree_body tree[2]; /* body A on frame 0, body B on the last frame */
     int multibody;               /* 1: the tree's equations (joints free, or forced by a test) */
 

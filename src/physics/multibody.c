@@ -223,28 +223,38 @@ void br_model_tree_build(struct br_model *m)
     vec3 h = v3_load(p->r1), cA = v3_load(A->cm);
     m->tree[0] = (struct br_tree_body){0, A->mass, cA, inertia_of(A)};
 
-    /* the hinge: two revolute axes in series at H, j2 carried by the first rotation */
+    /* The joint table. The hinge is two revolute axes in series at H, j2 carried by the first
+     * rotation. The slider runs along the mast: between the hinge and the ball along body B's
+     * tube when B has one (r2 != 0); when the hinge sits at the ball (r2 = 0, the memo's
+     * layout) B has no mast of its own, and the slider runs along A's mast before the hinge,
+     * so that the ball slides with its hinge rather than off it. */
+    vec3 zero = v3(0, 0, 0), axis = mast_axis(p);
+    const int slider_first = v3_norm(v3_load(p->r2)) == 0.0;
+    const int h0 = slider_first ? 1 : 0, sl = slider_first ? 0 : 2;
     m->njoint = 3;
+    m->hinge_joint[0] = h0;
+    m->hinge_joint[1] = h0 + 1;
+    m->slider_joint = sl;
     for (int i = 0; i < 2; i++) {
-        vec3 axis = v3_load(p->joint_axis[i]);
-        axis = v3_scale(axis, 1.0 / v3_norm(axis));
+        vec3 ax = v3_load(p->joint_axis[i]);
+        ax = v3_scale(ax, 1.0 / v3_norm(ax));
         /* body A's moment of inertia about the axis through H scales the spring */
         mat3 JH = m3_add(inertia_of(A), m3_point_inertia(v3_sub(cA, h), A->mass));
-        double ia = v3_dot(axis, m3_mul_v(JH, axis));
+        double ia = v3_dot(ax, m3_mul_v(JH, ax));
         double k = ia * pow(2 * M_PI * p->hinge_freq_hz[i], 2);
-        m->joint[i] = (struct br_joint){i == 0 ? "hinge 1" : "hinge 2", BR_JOINT_REVOLUTE, i,
-                                        i == 0 ? h : v3(0, 0, 0), axis, p->hinge_locked[i],
-                                        p->hinge_angle_deg[i] * deg, p->hinge_rate_deg_s[i] * deg,
-                                        k, 2 * p->hinge_damping_ratio[i] * sqrt(k * ia), 0.0, -1};
+        m->joint[h0 + i] = (struct br_joint){
+            i == 0 ? "hinge 1" : "hinge 2", BR_JOINT_REVOLUTE, h0 + i,
+            i == 0 && !slider_first ? h : zero, ax, p->hinge_locked[i],
+            p->hinge_angle_deg[i] * deg, p->hinge_rate_deg_s[i] * deg, k,
+            2 * p->hinge_damping_ratio[i] * sqrt(k * ia), 0.0, -1};
     }
-    /* the slider: body B along the mast axis, spring scaled by B's mass and preloaded to carry
-     * B's weight, so that the trimmed null state is an equilibrium at offset 0 */
+    /* the slider's spring is scaled by B's mass and preloaded to carry B's weight, so that the
+     * trimmed null state is an equilibrium at offset 0 */
     double ks = B->mass * pow(2 * M_PI * p->slider_freq_hz, 2);
-    vec3 axis = mast_axis(p);
-    m->joint[2] = (struct br_joint){"slider", BR_JOINT_PRISMATIC, 2, v3(0, 0, 0), axis,
-                                    p->slider_locked, p->slider_offset, p->slider_rate, ks,
-                                    2 * p->slider_damping_ratio * sqrt(ks * B->mass),
-                                    -B->mass * v3_dot(v3_load(p->gravity), axis), -1};
+    m->joint[sl] = (struct br_joint){"slider", BR_JOINT_PRISMATIC, sl, slider_first ? h : zero,
+                                     axis, p->slider_locked, p->slider_offset, p->slider_rate, ks,
+                                     2 * p->slider_damping_ratio * sqrt(ks * B->mass),
+                                     -B->mass * v3_dot(v3_load(p->gravity), axis), -1};
     m->tree[1] = (struct br_tree_body){3, B->mass, v3_sub(v3_load(B->cm), h), inertia_of(B)};
     m->nfree = 0;
     for (int j = 0; j < m->njoint; j++)

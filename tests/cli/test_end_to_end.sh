@@ -42,7 +42,7 @@ check "cmp -s '$work/case/pos_data' '$work/fig18/pos_data'" "written case reprod
 
 # examples/ holds exactly what init writes for each built-in case
 examples="$(cd "$(dirname "$0")/../../examples" && pwd)"
-for c in fig18 p-star damped34; do
+for c in fig18 p-star damped34 damped34-released damped34-slider; do
   "$br" init "$work/ex-$c" --case "$c" > /dev/null
   check "diff -q '$work/ex-$c/param_inputs' '$examples/$c/param_inputs' > /dev/null && diff -q '$work/ex-$c/param_ic' '$examples/$c/param_ic' > /dev/null && diff -q '$work/ex-$c/param_sim' '$examples/$c/param_sim' > /dev/null" "examples/$c is what init writes"
 done
