@@ -154,7 +154,9 @@ void cli_echo_joints(FILE *fp, const struct br_model *m)
 void cli_help_params(FILE *fp)
 {
     struct br_params p = br_params_default();
-    fprintf(fp, "Parameters for --set NAME=VALUE (defaults: the memo's P* configuration):\n\n");
+    fprintf(fp, "Parameters for --set NAME=VALUE. Defaults: the memo's P* configuration; the\n"
+                "built-in fig18 case (what simulate runs without a case) differs in power_index\n"
+                "= 2.3, x0 = 0.04 and y0 = 0.02.\n\n");
     fprintf(fp, "  %-16s   %-14s %-7s %s\n", "name", "default", "unit", "meaning");
     cli_echo_params(fp, &p);
 }

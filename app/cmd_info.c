@@ -45,7 +45,8 @@ static void report(const char *name, const struct br_model *m)
     }
     printf("\njoints:\n");
     cli_echo_joints(stdout, m);
-    printf("\nlevitation power: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
+    printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
+           p->power_trim ? "levitation power" : "transmitted power (fixed, not trimmed)",
            br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
            p->power_index[0], p->power_index[1]);
     if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&

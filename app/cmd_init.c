@@ -55,8 +55,20 @@ int cmd_init(int argc, char **argv)
     if (!rc) rc = cli_model(&c, &m); /* write only what beamrider can run */
     br_model_free(m);
     if (rc) return rc;
-    if (c.p.quadrature != BR_QUAD_MEMO_GRID)
-        fprintf(stderr, "beamrider: note: the memo files always select the memo grid\n");
+    /* what the memo's files cannot hold is said, not dropped silently */
+    struct br_params d = br_params_default();
+    const struct { int differs; const char *what; } lost[] = {
+        {c.p.quadrature != BR_QUAD_MEMO_GRID, "quadrature (the memo files select the memo grid)"},
+        {c.p.gauss_radial != d.gauss_radial || c.p.gauss_angular != d.gauss_angular,
+         "gauss_radial, gauss_angular"},
+        {c.p.reflectivity != d.reflectivity, "reflectivity"},
+        {!c.p.power_trim, "power (the files always trim)"},
+        {c.p.bounce_check_dt != d.bounce_check_dt, "bounce_check_dt"},
+        {c.p.stop_on_multiple_reflection != d.stop_on_multiple_reflection, "stop_on_bounce"}};
+    for (size_t i = 0; i < sizeof lost / sizeof lost[0]; i++)
+        if (lost[i].differs)
+            fprintf(stderr, "beamrider: note: the case files cannot hold %s; give it with --set "
+                            "when running the case\n", lost[i].what);
     static const char *const files[] = {"param_inputs", "param_sim", "param_ic"};
     for (int i = 0; i < 3 && !force; i++) {
         char path[1100];

@@ -30,7 +30,8 @@ static const char help[] =
     "\n"
     "The single-bounce check runs every bounce_check_dt (default: each output time) and its\n"
     "violations are reported at the end. Ctrl-C stops the run and keeps the rows computed.\n"
-    "Exit status: 0 done, 2 bad input, 3 physical outcome, 130 interrupted.\n";
+    "Exit status: 0 done, 1 a file could not be written, 2 bad input, 3 physical outcome,\n"
+    "130 interrupted (SIGINT or SIGTERM).\n";
 
 static volatile sig_atomic_t interrupted;
 static void on_signal(int sig)
@@ -138,9 +139,9 @@ int cmd_simulate(int argc, char **argv)
         struct br_mass_props v;
         br_model_mass_props(m, BR_BODY_VEHICLE, &v);
         printf("  vehicle mass %.6g g, CM z %.6g m; %d elements, area %.6g cm^2; "
-               "levitation power %.6g MW\n",
+               "%s power %.6g MW\n",
                v.mass * 1e3, v.cm[2], br_model_element_count(m), br_model_area(m) * 1e4,
-               br_model_power(m) * 1e-6);
+               c.p.power_trim ? "levitation" : "transmitted (fixed)", br_model_power(m) * 1e-6);
         cli_echo_joints(stdout, m);
         fflush(stdout);
     }

@@ -243,7 +243,7 @@ enum br_status br_model_derivative(const struct br_model *m, double t, const dou
 void br_state_momentum(const struct br_model *m, const struct br_state *s, double p[3],
                        double h[3], double *kinetic);
 
-/* Single-bounce check (MODEL.md section 10 of the project docs): the number of lit elements
+/* Single-bounce check (docs/model.md, multiple reflections): the number of lit elements
  * whose reflected ray meets the surface again; `first` gets the lowest such element (or -1). */
 int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first);
 

@@ -55,7 +55,7 @@ enum br_status br_simulate(const struct br_model *m, const struct br_integrator_
     const long nsteps = (long)floor(p->final_time / h + 1e-9);
     const long out_every = lround(p->output_dt / h);
     const long check_every = p->bounce_check_dt > 0 ? lround(p->bounce_check_dt / h) : out_every;
-    const long progress_every = nsteps / 100 > 0 ? nsteps / 100 : 1;
+    const long progress_every = nsteps / 100 > 0 && nsteps / 100 < 2000 ? nsteps / 100 : 2000;
     enum br_status status = BR_OK;
     int stop = bounce(m, s, r);
     if (emit(m, s, obs, r)) stop = 1;

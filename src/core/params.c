@@ -40,8 +40,8 @@ struct br_params br_params_default(void)
     p.step = 0.005;
     p.final_time = 100.0;
     p.output_dt = 0.1;
-    p.initial.position[0] = 0.04;
-    p.initial.position[1] = 0.02;
+    p.initial.position[0] = 0.02; /* well inside P*'s domain of stability */
+    p.initial.position[1] = 0.01;
     p.boundary_start[0] = 0.055;
     p.boundary_increment[0] = p.boundary_increment[1] = 0.002;
     return p;
@@ -53,7 +53,8 @@ const char *const br_case_names[] = {"fig18", "p-star", "damped34", "damped34-re
 const char *br_case_description(const char *name)
 {
     if (!strcmp(name, "p-star"))
-        return "the nominal 22 cm cone, 6 cm high, 33 cm mast, n = 2.5 (neutrally stable)";
+        return "the nominal 22 cm cone, 6 cm high, 33 cm mast, n = 2.5 (neutrally stable), "
+               "started 2 cm, 1 cm off the axis";
     if (!strcmp(name, "fig18"))
         return "P* at n = 2.3 started 4 cm, 2 cm off the beam axis, 100 s (memo Figure 18)";
     if (!strcmp(name, "damped34"))
@@ -70,6 +71,9 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
 {
     *p = br_params_default();
     if (!strcmp(name, "p-star")) return BR_OK;
+    /* the memo's Figure-18 offset, used by its damped runs too */
+    p->initial.position[0] = 0.04;
+    p->initial.position[1] = 0.02;
     if (!strcmp(name, "fig18")) {
         p->power_index[0] = p->power_index[1] = 2.3;
         return BR_OK;
@@ -136,8 +140,10 @@ struct entry {
     X(REAL, hinge2_0, "deg", "initial hinge angle about axis 2", p->hinge_angle_deg[1])         \
     X(REAL, hinge1_rate0, "deg/s", "initial hinge rate about axis 1", p->hinge_rate_deg_s[0])   \
     X(REAL, hinge2_rate0, "deg/s", "initial hinge rate about axis 2", p->hinge_rate_deg_s[1])   \
-    X(REAL, source_x, "m", "source offset from the beam's nominal axis along X", p->source[0])  \
-    X(REAL, source_y, "m", "source offset along Y", p->source[1])                               \
+    X(REAL, source_x, "m", "X of the vector from the nominal reflector CM to the source",     \
+      p->source[0])                                                                             \
+    X(REAL, source_y, "m", "Y of the vector from the nominal reflector CM to the source",     \
+      p->source[1])                                                                             \
     X(REAL, power_index_x, "", "beam power index n_x", p->power_index[0])                       \
     X(REAL, power_index_y, "", "beam power index n_y", p->power_index[1])                       \
     X(REAL, reflectivity, "", "fraction reflected specularly (1 = perfect)", p->reflectivity)   \

@@ -327,8 +327,9 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                 f = find_field(file, NULL, line);
                 if (f) field_name(f, name, sizeof name);
             }
-            s = fail_at(&r, r.line, f ? name : file_names[file], "%s lines read 'label %c value'%s",
-                        file_names[file], want, f ? ", not with this separator" : "");
+            s = fail_at(&r, r.line, f ? name : file_names[file], "%s lines read 'label%s value'%s",
+                        file_names[file], want == ':' ? ":" : " =",
+                        f ? ", not with this separator" : "");
             break;
         }
         *sep = '\0';

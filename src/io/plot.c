@@ -29,13 +29,17 @@ enum br_status br_run_gnuplot(const char *dir, const char *script, const char *p
     char logname[300];
     snprintf(logname, sizeof logname, ".%s.log", script);
     posix_spawn_file_actions_addopen(&fa, 2, logname, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    char *argv[] = {"gnuplot", (char *)script, NULL};
+    char setout[1200];
+    snprintf(setout, sizeof setout, "outfile='%s.tmp'", png);
+    char *argv[] = {"gnuplot", "-e", setout, (char *)script, NULL};
     pid_t pid;
     int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
     posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0)
+    if (rc != 0) {
+        unlink(log);
         return br_fail(err, BR_ERR_IO, NULL, "cannot run gnuplot (%s); the data files are written",
                        strerror(rc));
+    }
     int status;
     while (waitpid(pid, &status, 0) < 0)
         if (errno != EINTR) return br_fail(err, BR_ERR_IO, NULL, "lost gnuplot: %s", strerror(errno));
@@ -48,6 +52,7 @@ enum br_status br_run_gnuplot(const char *dir, const char *script, const char *p
         }
         first[strcspn(first, "\n")] = '\0';
         unlink(tmp);
+        unlink(log);
         if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
             return br_fail(err, BR_ERR_IO, NULL, "gnuplot is not installed; the data files are written");
         return br_fail(err, BR_ERR_IO, NULL, "gnuplot failed on %s/%s: %s", dir, script, first);
@@ -86,7 +91,8 @@ static enum br_status plot_ends(const char *dir, double tf, struct br_error *err
             "# beamrider: the first and the last 100 s of a long run (memo Figures 20a, 21).\n"
             "# Run again with: gnuplot simulation_ends.gp (in this directory)\n"
             "set terminal pngcairo size 1400,1200 font ',10'\n"
-            "set output 'simulation_ends.png.tmp'\n"
+            "if (!exists('outfile')) outfile = 'simulation_ends.png'\n"
+            "set output outfile\n"
             "set datafile separator ','\n"
             "set grid\n"
             "set key top right font ',8'\n"
@@ -127,7 +133,8 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
     profile_block(fp, "along_x", m, 1); /* y-z cut: seen along x */
     fprintf(fp,
             "set terminal pngcairo size 1500,1350 font ',10'\n"
-            "set output 'simulation.png.tmp'\n"
+            "if (!exists('outfile')) outfile = 'simulation.png'\n"
+            "set output outfile\n"
             "set datafile separator ','\n"
             "set key top right font ',8'\n"
             "set grid\n"

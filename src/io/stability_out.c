@@ -105,7 +105,8 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
     const char *unit = i0 && i0->unit[0] ? i0->unit : "";
     fprintf(f.fp, "# beamrider sweep; run again with: gnuplot sweep.gp (in this directory)\n"
                   "set terminal pngcairo size 1200,900 font ',10'\n"
-                  "set output 'sweep.png.tmp'\n"
+                  "if (!exists('outfile')) outfile = 'sweep.png'\n"
+                  "set output outfile\n"
                   "set datafile separator ','\n"
                   "set grid\n");
     int c0 = naxes > 1 ? 7 : 6; /* first re column */
