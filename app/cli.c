@@ -19,6 +19,9 @@ int cli_common_option(struct cli_case *c, int opt, const char *arg)
     case 'c':
         c->builtin = arg;
         return 1;
+    case 'M':
+        c->memo_numerics = 1;
+        return 1;
     default: return 0;
     }
 }
@@ -44,6 +47,7 @@ int cli_exit_code(enum br_status s)
     case BR_ERR_CANNOT_LEVITATE:
     case BR_ERR_UNSUPPORTED: return EXIT_BAD_INPUT;
     case BR_FELL_OVER:
+    case BR_LEFT_BEAM:
     case BR_DIVERGED:
     case BR_MULTIPLE_REFLECTION: return EXIT_PHYSICAL;
     case BR_INTERRUPTED: return EXIT_INTERRUPTED;
@@ -81,6 +85,7 @@ int cli_load(struct cli_case *c)
             return EXIT_BAD_INPUT;
         }
     }
+    if (c->memo_numerics) br_params_use_memo_numerics(&c->p);
     for (int i = 0; i < c->nsets; i++) {
         char name[128];
         const char *eq = strchr(c->sets[i], '=');

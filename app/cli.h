@@ -23,6 +23,7 @@ struct cli_case {
     const char *builtin;   /* built-in case name when dir is NULL */
     const char *sets[CLI_MAX_SETS];
     int nsets;
+    int memo_numerics;     /* --memo-numerics */
     struct br_params p;
     struct br_provenance *pv;
 };

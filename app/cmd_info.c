@@ -84,7 +84,7 @@ static void report(const char *name, const struct br_model *m)
 int cmd_info(int argc, char **argv)
 {
     static const struct option opts[] = {{"set", required_argument, 0, 's'},
-                                         {"case", required_argument, 0, 'c'},
+                                         {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},
                                          {"help", no_argument, 0, 'h'},
                                          {0, 0, 0, 0}};
     struct cli_case c = {0};

@@ -57,8 +57,14 @@ int cmd_init(int argc, char **argv)
     if (rc) return rc;
     /* what the memo's files cannot hold is said, not dropped silently */
     struct br_params d = br_params_default();
+    int numerics_set = 0;
+    for (int i = 0; i < c.nsets; i++)
+        numerics_set |= !strncmp(c.sets[i], "quadrature=", 11) ||
+                        !strncmp(c.sets[i], "integrator=", 11) ||
+                        !strncmp(c.sets[i], "tolerance=", 10) || !strncmp(c.sets[i], "max_step=", 9);
     const struct { int differs; const char *what; } lost[] = {
-        {c.p.quadrature != BR_QUAD_MEMO_GRID, "quadrature (the memo files select the memo grid)"},
+        {numerics_set, "quadrature, integrator, tolerance or max_step (the memo's files select "
+                       "its grid and RK4)"},
         {c.p.gauss_radial != d.gauss_radial || c.p.gauss_angular != d.gauss_angular,
          "gauss_radial, gauss_angular"},
         {c.p.reflectivity != d.reflectivity, "reflectivity"},

@@ -10,8 +10,10 @@
 static const char help[] =
     "usage: beamrider simulate [CASE_DIR] [--out DIR] [--set NAME=VALUE]... [options]\n"
     "\n"
-    "Integrates the vehicle's motion with fixed-step RK4 from the case's \"Reflector Initial\n"
-    "State\" for the final time of param_sim, and writes, into the output directory:\n"
+    "Integrates the vehicle's motion from the case's \"Reflector Initial State\" for the final\n"
+    "time of param_sim - with the memo's numerics (its element grid, fixed-step RK4) for a\n"
+    "case directory or --memo-numerics, otherwise with polar Gauss elements and the adaptive\n"
+    "8(7) integrator - and writes, into the output directory:\n"
     "  pos_data        t, vehicle CM x y z (m), quaternion q1..q4 (scalar last), hinge (rad)\n"
     "  vel_data        t, reflector CM velocity (m/s), body rate (rad/s), hinge rates (rad/s),\n"
     "                  beam flux at the reflector CM (W/m^2)\n"
@@ -24,6 +26,8 @@ static const char help[] =
     "  --out DIR          output directory (default: CASE_DIR, or ./beamrider-out)\n"
     "  --case NAME        built-in case: fig18 (default), p-star, damped34\n"
     "  --set NAME=VALUE   change one parameter (see 'beamrider help params')\n"
+    "  --memo-numerics    the memo's element grid and fixed-step RK4 (what its case files\n"
+    "                     select anyway) instead of polar Gauss and the adaptive integrator\n"
     "  --stop-on-bounce   stop when a reflected ray meets the reflector again (status 3)\n"
     "  --no-plot          skip the figure\n"
     "  --quiet            no echo of inputs, no progress\n"
@@ -96,7 +100,7 @@ int cmd_simulate(int argc, char **argv)
 {
     static const struct option opts[] = {
         {"out", required_argument, 0, 'o'},   {"set", required_argument, 0, 's'},
-        {"case", required_argument, 0, 'c'},  {"quiet", no_argument, 0, 'q'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},  {"quiet", no_argument, 0, 'q'},
         {"no-plot", no_argument, 0, 'P'},     {"stop-on-bounce", no_argument, 0, 'B'},
         {"help", no_argument, 0, 'h'},        {0, 0, 0, 0}};
     struct cli_case c = {0};
@@ -166,7 +170,7 @@ int cmd_simulate(int argc, char **argv)
     br_state_from_initial(m, &c.p.initial, &s);
     struct br_sim_observer obs = {&sink, sink_sample, sink_progress, &interrupted};
     struct br_sim_report report;
-    enum br_status st = br_simulate(m, &br_rk4, &s, &obs, &report, &err);
+    enum br_status st = br_simulate(m, &s, &obs, &report, &err);
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
     if (sink.progress.shown) fputc('\n', stderr);

@@ -122,7 +122,7 @@ int cmd_linearize(int argc, char **argv)
 {
     static const struct option opts[] = {
         {"out", required_argument, 0, 'o'}, {"set", required_argument, 0, 's'},
-        {"case", required_argument, 0, 'c'}, {"form", required_argument, 0, 'f'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'}, {"form", required_argument, 0, 'f'},
         {"quiet", no_argument, 0, 'q'},     {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     struct common o = {0};
@@ -214,7 +214,7 @@ int cmd_floquet(int argc, char **argv)
 {
     static const struct option opts[] = {
         {"out", required_argument, 0, 'o'}, {"set", required_argument, 0, 's'},
-        {"case", required_argument, 0, 'c'}, {"period", required_argument, 0, 'p'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'}, {"period", required_argument, 0, 'p'},
         {"quiet", no_argument, 0, 'q'},     {"help", no_argument, 0, 'h'},
         {0, 0, 0, 0}};
     struct common o = {0};
@@ -325,7 +325,7 @@ int cmd_sweep(int argc, char **argv)
 {
     static const struct option opts[] = {
         {"out", required_argument, 0, 'o'},    {"set", required_argument, 0, 's'},
-        {"case", required_argument, 0, 'c'},   {"param", required_argument, 0, 'P'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},   {"param", required_argument, 0, 'P'},
         {"from", required_argument, 0, 'F'},   {"to", required_argument, 0, 'T'},
         {"step", required_argument, 0, 'S'},   {"threads", required_argument, 0, 'j'},
         {"form", required_argument, 0, 'f'},   {"no-plot", no_argument, 0, 'N'},

@@ -45,6 +45,7 @@ int main(int argc, char **argv)
     int n = argc > 1 ? atoi(argv[1]) : 25, calls = argc > 2 ? atoi(argv[2]) : 20000;
     struct br_params p;
     br_params_case("fig18", &p, NULL);
+    br_params_use_memo_numerics(&p);
     p.elements[0] = p.elements[1] = n;
     struct br_model *m;
     struct br_error err;

@@ -33,6 +33,7 @@ int main(int argc, char **argv)
     int n = argc > 1 ? atoi(argv[1]) : 101;
     if (n < 2) n = 101;
     struct br_params p = br_params_default();
+    br_params_use_memo_numerics(&p);
     struct br_sweep_axis ax = {"span", 0.20, 0.30, 0.10 / (n - 1)};
     struct br_sweep_point *pts = calloc((size_t)n + 1, sizeof *pts);
     double t1 = best_of(1, &p, &ax, pts), t2 = best_of(2, &p, &ax, pts);

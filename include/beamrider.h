@@ -35,7 +35,8 @@ enum br_status {
     BR_ERR_UNSUPPORTED,     /* a valid input this version does not handle yet */
     BR_ERR_IO,              /* a file could not be read or written */
     BR_ERR_NOMEM,           /* an allocation failed */
-    BR_FELL_OVER,           /* physical outcome: the reflector axis tipped below the horizon */
+    BR_FELL_OVER,           /* physical outcome: the reflector axis tilted past its bound */
+    BR_LEFT_BEAM,           /* physical outcome: the reflector CM left the bounded region */
     BR_DIVERGED,            /* physical outcome: the state became non-finite */
     BR_MULTIPLE_REFLECTION, /* physical outcome: a reflected ray hit the reflector again */
     BR_INTERRUPTED          /* the caller's cancel flag was raised */
@@ -59,6 +60,11 @@ const char *br_status_string(enum br_status s);
 enum br_quadrature {
     BR_QUAD_MEMO_GRID,  /* the memo's rectangular node grid, first order at the rim */
     BR_QUAD_POLAR_GAUSS /* Gauss-Legendre in radius times midpoint rule in angle */
+};
+
+enum br_integrator_kind {
+    BR_INTEGRATOR_RK4,  /* fixed-step classical Runge-Kutta, the memo's */
+    BR_INTEGRATOR_RK8PD /* adaptive Prince-Dormand 8(7) with dense output */
 };
 
 /* One rigid state as the memo's param_ic gives it. */
@@ -106,8 +112,14 @@ struct br_params {
     /* numerics */
     enum br_quadrature quadrature;
     int gauss_radial, gauss_angular; /* polar Gauss nodes N_r, N_t */
-    double step, final_time, output_dt; /* s (param_sim) */
+    enum br_integrator_kind integrator;
+    double tolerance;                   /* adaptive integrator: absolute error per step */
+    double max_step;                    /* adaptive integrator: largest step, s */
+    double step, final_time, output_dt; /* s (param_sim); step: RK4's */
     double bounce_check_dt;             /* s between single-bounce checks; 0 = every output */
+    /* boundedness: a run stops when the reflector CM leaves the cylinder of this radius about
+     * the beam axis or this height about its start (0: no bound), or tilts this far */
+    double bound_radius, bound_height, bound_tilt_deg;
     int stop_on_multiple_reflection;
 
     /* initial conditions (param_ic) */
@@ -118,8 +130,13 @@ struct br_params {
 };
 
 /* The memo's nominal configuration P*: 22 cm cone, 6 cm high, 33 cm mast, n = 2.5, source
- * 40 cm below, hinge locked; memo grid N = 25; RK4 at 5 ms for 100 s with 0.1 s output. */
+ * 40 cm below, hinge locked; 100 s with 0.1 s output. Numerics: beamrider's defaults, polar
+ * Gauss elements and the adaptive integrator. */
 struct br_params br_params_default(void);
+
+/* The memo's numerics exactly: its element grid (N = 25 unless the case says otherwise) and
+ * fixed-step RK4 at the case's step. Reading the memo's files selects them. */
+void br_params_use_memo_numerics(struct br_params *p);
 
 /* Fill `p` with a named built-in case: "p-star", "fig18" or "damped34". */
 enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err);
@@ -251,21 +268,38 @@ int br_model_bounce_check(const struct br_model *m, const struct br_state *s, in
 
 struct br_integrator;
 
+/* An integrator type (after GSL's step types): fixed-step RK4, the memo's method, and an
+ * adaptive embedded Runge-Kutta pair with dense output. */
 struct br_integrator_type {
     const char *name;
     int order;
-    size_t (*work_size)(int n); /* doubles of workspace for an n-component state */
-    enum br_status (*step)(const struct br_model *m, double *work, struct br_state *s,
-                           double h);
+    int adaptive; /* 1: chooses its own steps to meet a tolerance */
+    void *(*alloc)(int n);
+    void (*free)(void *work);
+    /* one step from s: exactly h (fixed) or at most h (adaptive); s->t advances */
+    enum br_status (*step)(void *work, const struct br_model *m, struct br_state *s, double h,
+                           double tolerance);
+    /* the state at t within the last step taken (NULL: no dense output) */
+    void (*interpolate)(void *work, double t, double *x);
 };
 
 extern const struct br_integrator_type br_rk4;
+/* Prince-Dormand 8(7) from GSL with its error control; dense output from a quintic Hermite
+ * polynomial through the last three steps' states and derivatives */
+extern const struct br_integrator_type br_rk8pd;
+
+const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
 
 struct br_integrator *br_integrator_create(const struct br_integrator_type *type, int n);
 void br_integrator_free(struct br_integrator *it);
-/* One step of size h; the quaternion is renormalised afterwards. */
+const struct br_integrator_type *br_integrator_type_of(const struct br_integrator *it);
+/* the absolute error tolerance per step of an adaptive integrator (state units) */
+void br_integrator_set_tolerance(struct br_integrator *it, double tolerance);
+/* One step: exactly h (fixed), at most h (adaptive); the quaternion is renormalised after. */
 enum br_status br_integrator_step(struct br_integrator *it, const struct br_model *m,
                                   struct br_state *s, double h);
+/* the state at time t within the last step (adaptive integrators); BR_ERR_UNSUPPORTED if none */
+enum br_status br_integrator_interpolate(struct br_integrator *it, double t, struct br_state *s);
 
 /* ---- time simulation ------------------------------------------------------------------------ */
 
@@ -301,10 +335,11 @@ struct br_sim_report {
     int first_violation_element; /* -1 when none */
 };
 
-/* Integrate from `s` (updated in place) with the model's step, final time and output interval. */
-enum br_status br_simulate(const struct br_model *m, const struct br_integrator_type *type,
-                           struct br_state *s, const struct br_sim_observer *obs,
-                           struct br_sim_report *report, struct br_error *err);
+/* Integrate from `s` (updated in place) to the final time with the model's integrator (fixed
+ * step, or adaptive with dense output at the output interval). */
+enum br_status br_simulate(const struct br_model *m, struct br_state *s,
+                           const struct br_sim_observer *obs, struct br_sim_report *report,
+                           struct br_error *err);
 
 /* ---- linear stability ----------------------------------------------------------------------- */
 

@@ -24,6 +24,8 @@ br_test(test_bounce physics/test_bounce.c)
 br_test(test_hinge physics/test_hinge.c)
 br_test(test_integrator analysis/test_integrator.c)
 br_test(test_stability analysis/test_stability.c)
+br_test(test_accuracy analysis/test_accuracy.c)
+target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 

@@ -34,9 +34,13 @@ struct br_params br_params_default(void)
     p.power_index[0] = p.power_index[1] = 2.5;
     p.reflectivity = 1.0;
     p.power_trim = 1;
-    p.quadrature = BR_QUAD_MEMO_GRID;
+    p.quadrature = BR_QUAD_POLAR_GAUSS;
     p.gauss_radial = 8;
     p.gauss_angular = 32;
+    p.integrator = BR_INTEGRATOR_RK8PD;
+    p.tolerance = 1e-10;
+    p.max_step = 0.5;
+    p.bound_tilt_deg = 90.0;
     p.step = 0.005;
     p.final_time = 100.0;
     p.output_dt = 0.1;
@@ -45,6 +49,12 @@ struct br_params br_params_default(void)
     p.boundary_start[0] = 0.055;
     p.boundary_increment[0] = p.boundary_increment[1] = 0.002;
     return p;
+}
+
+void br_params_use_memo_numerics(struct br_params *p)
+{
+    p->quadrature = BR_QUAD_MEMO_GRID;
+    p->integrator = BR_INTEGRATOR_RK4;
 }
 
 const char *const br_case_names[] = {"fig18", "p-star", "damped34", "damped34-released",
@@ -149,7 +159,16 @@ struct entry {
     X(REAL, reflectivity, "", "fraction reflected specularly (1 = perfect)", p->reflectivity)   \
     X(INTEGER, gauss_radial, "", "polar Gauss nodes in radius N_r", p->gauss_radial)            \
     X(INTEGER, gauss_angular, "", "polar Gauss nodes in angle N_t", p->gauss_angular)           \
-    X(REAL, step, "s", "integration step", p->step)                                             \
+    X(REAL, step, "s", "RK4's integration step", p->step)                                      \
+    X(REAL, max_step, "s", "the adaptive integrator's largest step", p->max_step)                \
+    X(REAL, tolerance, "", "adaptive integrator: absolute error per step (m, rad, m/s, rad/s)",  \
+      p->tolerance)                                                                             \
+    X(REAL, bound_radius, "m", "stop when the reflector CM is this far off the axis (0: never)", \
+      p->bound_radius)                                                                          \
+    X(REAL, bound_height, "m", "stop when the reflector CM moves this far vertically (0: never)",\
+      p->bound_height)                                                                          \
+    X(REAL, bound_tilt, "deg", "stop when the reflector axis tilts this far (fell over)",       \
+      p->bound_tilt_deg)                                                                        \
     X(REAL, final_time, "s", "simulation final time", p->final_time)                            \
     X(REAL, output_dt, "s", "output interval (a multiple of the step)", p->output_dt)           \
     X(REAL, bounce_check_dt, "s", "interval of the single-bounce check (0: every output)",      \
@@ -219,6 +238,11 @@ static void set_power(struct br_params *p, double v)
 }
 static double get_quadrature(const struct br_params *p) { return p->quadrature; }
 static void set_quadrature(struct br_params *p, double v) { p->quadrature = (enum br_quadrature)v; }
+static double get_integrator(const struct br_params *p) { return p->integrator; }
+static void set_integrator(struct br_params *p, double v)
+{
+    p->integrator = (enum br_integrator_kind)v;
+}
 
 #define ROW(kind, name, unit, help, lv) {{#name, unit, help}, kind, get_##name, set_##name},
 static const struct entry table[] = {
@@ -228,6 +252,8 @@ static const struct entry table[] = {
      set_elements},
     {{"quadrature", "", "element set: memo (memo grid) or gauss (polar Gauss)"}, CHOICE,
      get_quadrature, set_quadrature},
+    {{"integrator", "", "rk8pd (adaptive, dense output) or rk4 (fixed step, the memo's)"},
+     CHOICE, get_integrator, set_integrator},
     {{"distance", "m", "source distance D below the reflector CM"}, REAL, get_distance,
      set_distance},
     {{"mast_length", "m", "mast length L: hinge at (0, 0, -L) in frame A"}, REAL,
@@ -308,6 +334,12 @@ enum br_status br_params_set(struct br_params *p, const char *name, const char *
         return br_params_set_value(p, name, v, err);
     }
     if (e->set == set_power && !strcmp(text, "trim")) return br_params_set_value(p, name, NAN, err);
+    if (e->set == set_integrator) {
+        if (!strcmp(text, "rk4")) return br_params_set_value(p, name, BR_INTEGRATOR_RK4, err);
+        if (!strcmp(text, "rk8pd")) return br_params_set_value(p, name, BR_INTEGRATOR_RK8PD, err);
+        return br_fail(err, BR_ERR_INPUT, name, "integrator: expected 'rk8pd' or 'rk4', got '%s'",
+                       text);
+    }
     char *end;
     v = strtod(text, &end);
     if (end == text || *end != '\0')
@@ -325,6 +357,8 @@ void br_params_format(const struct br_params *p, const char *name, char *buf, si
     double v = e->get(p);
     if (e->set == set_quadrature)
         snprintf(buf, size, "%s", p->quadrature == BR_QUAD_MEMO_GRID ? "memo" : "gauss");
+    else if (e->set == set_integrator)
+        snprintf(buf, size, "%s", p->integrator == BR_INTEGRATOR_RK4 ? "rk4" : "rk8pd");
     else if (e->set == set_power && isnan(v))
         snprintf(buf, size, "trim");
     else if (e->kind != REAL)
@@ -430,6 +464,18 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
     if (p->gauss_radial < 1 || p->gauss_radial > 1000 || p->gauss_angular < 1 ||
         p->gauss_angular > 100000)
         return br_fail(err, bad, "gauss_radial", "polar Gauss node counts out of range");
+    if (p->integrator != BR_INTEGRATOR_RK4 && p->integrator != BR_INTEGRATOR_RK8PD)
+        return br_fail(err, bad, "integrator", "unknown integrator %d", (int)p->integrator);
+    if (!(p->max_step > 0) || !isfinite(p->max_step))
+        return br_fail(err, bad, "max_step", "the largest step must be positive, got %g s",
+                       p->max_step);
+    if (!(p->tolerance >= 1e-15 && p->tolerance <= 1e-2))
+        return br_fail(err, bad, "tolerance", "the tolerance must be 1e-15 to 1e-2, got %g",
+                       p->tolerance);
+    if (!(p->bound_radius >= 0) || !(p->bound_height >= 0) || !isfinite(p->bound_radius) ||
+        !isfinite(p->bound_height) || !(p->bound_tilt_deg > 0 && p->bound_tilt_deg <= 180))
+        return br_fail(err, bad, "bound_radius",
+                       "bounds: radius and height zero (off) or positive, tilt in (0, 180] deg");
     if (!(p->step > 0) || !isfinite(p->step))
         return br_fail(err, bad, "Integration Step Size", "the step must be positive, got %g s",
                        p->step);

@@ -14,6 +14,7 @@ const char *br_status_string(enum br_status s)
     case BR_ERR_IO: return "i/o error";
     case BR_ERR_NOMEM: return "out of memory";
     case BR_FELL_OVER: return "fell over";
+    case BR_LEFT_BEAM: return "left the beam";
     case BR_DIVERGED: return "diverged";
     case BR_MULTIPLE_REFLECTION: return "multiple reflection";
     case BR_INTERRUPTED: return "interrupted";

@@ -401,7 +401,7 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
         for (int i = 0; i < FIELD_COUNT; i++)
             if (seen[i] && fields[i].offset == AT(shape) + (size_t)k * sizeof(double))
                 p->shape_terms = k + 1;
-    p->quadrature = BR_QUAD_MEMO_GRID;
+    br_params_use_memo_numerics(p);
     enum br_status s = br_params_check(p, err);
     if (s) br_provenance_locate(pv, err);
     return s;

@@ -1,4 +1,5 @@
 /* building the constant model and the levitation trim */
+#include <gsl/gsl_errno.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -80,6 +81,8 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
                                struct br_error *err)
 {
     *out = NULL;
+    /* GSL's default error handler aborts; beamrider reports GSL's errors as statuses */
+    gsl_set_error_handler_off();
     enum br_status s = br_params_check(p, err);
     if (s) return s;
     struct br_model *m = calloc(1, sizeof *m);

@@ -68,6 +68,7 @@ int main(void)
 
     /* the driver: rows at t = 0, dt, ..., final, times exact multiples of the step */
     struct br_params q = p;
+    br_params_use_memo_numerics(&q); /* fixed steps: outputs on steps */
     q.final_time = 2.0;
     q.output_dt = 0.1;
     struct br_model *mq = model(q);
@@ -76,7 +77,7 @@ int main(void)
     struct br_sim_report r;
     struct br_state s;
     br_state_from_initial(mq, &q.initial, &s);
-    br_simulate(mq, &br_rk4, &s, &obs, &r, NULL);
+    br_simulate(mq, &s, &obs, &r, NULL);
     CHECK(r.status == BR_OK, "a 2-s run ends normally");
     CHECK_NEAR(c.rows, 21, 0, "21 rows for 2 s at 0.1 s");
     CHECK_NEAR(c.last_t, 2.0, 1e-15, "last row at the final time");
@@ -88,7 +89,7 @@ int main(void)
     struct counter cc = {0, 0, &cancel, 5};
     struct br_sim_observer obs2 = {&cc, count, NULL, &cancel};
     br_state_from_initial(mq, &q.initial, &s);
-    br_simulate(mq, &br_rk4, &s, &obs2, &r, NULL);
+    br_simulate(mq, &s, &obs2, &r, NULL);
     CHECK(r.status == BR_INTERRUPTED, "cancel flag interrupts");
     CHECK_NEAR(cc.rows, 5, 0, "no row after the interruption");
     br_model_free(mq);
@@ -99,7 +100,7 @@ int main(void)
     br_state_from_initial(mq, &q.initial, &s);
     struct counter cf = {0};
     struct br_sim_observer obs3 = {&cf, count, NULL, NULL};
-    br_simulate(mq, &br_rk4, &s, &obs3, &r, NULL);
+    br_simulate(mq, &s, &obs3, &r, NULL);
     CHECK(r.status == BR_FELL_OVER, "a reflector tilted 91 deg has fallen over");
     CHECK(cf.rows == 2, "the row at the event is kept");
     br_model_free(mq);

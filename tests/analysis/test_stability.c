@@ -45,6 +45,7 @@ int main(void)
 {
     struct br_params d34;
     br_params_case("damped34", &d34, NULL);
+    br_params_use_memo_numerics(&d34); /* the memo's numbers come from the memo's grid */
 
     /* the memo's 34 cm locked eigenvalues, memo grid: +-1.1646i (x2), +-3.1848i (x2),
      * +-6.4547i, printed with 4 decimals: agreement to 4 digits is within 1e-4 (this model
@@ -103,6 +104,7 @@ int main(void)
 
     /* P*: the numerical hopping mode is about 6.9 rad/s (the estimate says 6.6) */
     struct br_params ps = br_params_default();
+    br_params_use_memo_numerics(&ps);
     struct br_stability sp = eigen(&ps, BR_JACOBIAN_TANGENT);
     double hop = 0;
     for (int k = 0; k < sp.n; k++)
@@ -148,6 +150,7 @@ int main(void)
      * neutrally stable case and for an unstable one (span 0.25 m) */
     for (int c = 0; c < 2; c++) {
         struct br_params q = br_params_default();
+        br_params_use_memo_numerics(&q);
         if (c) q.half_span[0] = q.half_span[1] = 0.125;
         struct br_model *mq = model(&q);
         br_state_from_initial(mq, &q.linearization, &s);

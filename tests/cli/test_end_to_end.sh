@@ -30,7 +30,8 @@ check "awk 'END { if (\$1 != 100) exit 1 }' '$work/fig18/pos_data'" "last row at
 # the motion stays bounded near the beam (the memo's Figure 18: a neutrally stable ride)
 check "awk '{ if (\$2 > 0.1 || \$2 < -0.1 || \$3 > 0.1 || \$3 < -0.1) exit 1 }' '$work/fig18/pos_data'" "vehicle stays within 10 cm of the axis"
 # flux at the reflector CM at t = 0: P n(cos) / (4 pi |s|^2), s = (0.04, 0.02, 0.4), n = 2.3
-check "awk 'NR == 1 { s2 = 0.04^2 + 0.02^2 + 0.16; c = 0.4 / sqrt(s2); f = 662.6498e6 * c^2.3 / (4 * 3.14159265358979 * s2); if ((\$10 - f) / f > 1e-5 || (f - \$10) / f > 1e-5) exit 1 }' '$work/fig18/vel_data'" "flux column at t = 0"
+power=$("$br" info | sed -n 's/^levitation power: \([0-9.]*\) MW.*/\1/p')
+check "awk -v P=$power 'NR == 1 { s2 = 0.04^2 + 0.02^2 + 0.16; c = 0.4 / sqrt(s2); f = P * 1e6 * c^2.3 / (4 * 3.14159265358979 * s2); if ((\$10 - f) / f > 1e-5 || (f - \$10) / f > 1e-5) exit 1 }' '$work/fig18/vel_data'" "flux column at t = 0"
 
 # init writes the memo's files; simulating them gives the same rows as the built-in case
 "$br" init "$work/case" --case fig18 > /dev/null
@@ -38,7 +39,8 @@ check '[ $? -eq 0 ]' "init exits 0"
 "$br" init "$work/case" --case fig18 > /dev/null 2>&1
 check '[ $? -eq 2 ]' "init refuses to overwrite without --force"
 "$br" simulate "$work/case" --quiet --no-plot > /dev/null
-check "cmp -s '$work/case/pos_data' '$work/fig18/pos_data'" "written case reproduces the built-in run"
+"$br" simulate --memo-numerics --out "$work/fig18-memo" --quiet --no-plot > /dev/null
+check "cmp -s '$work/case/pos_data' '$work/fig18-memo/pos_data'" "written case = the built-in run in the memo's numerics"
 
 # examples/ holds exactly what init writes for each built-in case
 examples="$(cd "$(dirname "$0")/../../examples" && pwd)"
@@ -55,13 +57,13 @@ check '[ $? -eq 2 ] && [ ! -e "$work/never" ]' "bad --set: status 2, nothing wri
 check "grep -q 'span' '$work/err'" "bad --set names the parameter"
 
 # info reports the memo's numbers
-"$br" info > "$work/info"
-check "grep -q 'levitation power: 662.6' '$work/info'" "info: levitation power"
+"$br" info --memo-numerics > "$work/info"
+check "grep -q 'levitation power: 662.6' '$work/info'" "info: levitation power (memo numerics)"
 check "grep -q '^vehicle  *7.068' '$work/info'" "info: vehicle mass"
 check "grep -q 'single bounce' '$work/info'" "info: multiple-reflection margin"
 
 # linearize: eig_data.m defines A (17 x 17 raw form) and A_tangent; the memo's 34 cm values
-"$br" linearize --case damped34 --out "$work/lin" > "$work/lin.txt"
+"$br" linearize --case damped34 --memo-numerics --out "$work/lin" > "$work/lin.txt"
 check '[ $? -eq 0 ]' "linearize exits 0"
 check "grep -q '^A = \[' '$work/lin/eig_data.m' && grep -q '^A_tangent = \[' '$work/lin/eig_data.m'" "eig_data.m defines A and A_tangent"
 check "[ \$(sed -n '/^A = \[/,/^\];/p' '$work/lin/eig_data.m' | grep -c '^ ') -eq 17 ]" "A has 17 rows (the memo's form)"
@@ -69,7 +71,7 @@ check "grep -q '+1.16455' '$work/lin.txt' && grep -q '+6.45475' '$work/lin.txt'"
 check "grep -q '^verdict: neutrally stable' '$work/lin.txt'" "linearize prints the verdict"
 check "grep -q 'floquet' <(\"$br\" linearize --case p-star --set spin=1000 --out '$work/spin' | tr A-Z a-z)" "with spin, Floquet multipliers are shown"
 # sweep: the memo's span ranges, a CSV and the figure
-"$br" sweep --case p-star --param span --from 0.205 --to 0.230 --step 0.001 --out "$work/sw" > "$work/sw.txt"
+"$br" sweep --case p-star --memo-numerics --param span --from 0.205 --to 0.230 --step 0.001 --out "$work/sw" > "$work/sw.txt"
 check '[ $? -eq 0 ]' "sweep exits 0"
 check "grep -q 'ranges of span (m): 0.212 to 0.226' '$work/sw.txt'" "sweep prints the neutrally stable range"
 check "[ \$(wc -l < '$work/sw/sweep.csv') -eq 27 ] && [ -s '$work/sw/sweep.png' ]" "sweep.csv has 26 points, sweep.png is drawn"

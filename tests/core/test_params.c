@@ -13,7 +13,9 @@ int main(void)
     /* every numeric parameter reads back what was set */
     for (int i = 0; i < br_param_count(); i++) {
         const struct br_param_info *info = br_param_at(i);
-        if (!strcmp(info->name, "quadrature") || !strcmp(info->name, "power")) continue;
+        if (!strcmp(info->name, "quadrature") || !strcmp(info->name, "power") ||
+            !strcmp(info->name, "integrator"))
+            continue;
         struct br_params q = br_params_default();
         char text[64];
         br_params_format(&q, info->name, text, sizeof text);
@@ -37,8 +39,11 @@ int main(void)
     br_params_set(&p, "spin", "1000", &err);
     CHECK(p.initial.rate_deg_s[2] == 1000 && p.linearization.rate_deg_s[2] == 1000,
           "spin sets the initial and linearization rates");
-    br_params_set(&p, "quadrature", "gauss", &err);
-    CHECK(p.quadrature == BR_QUAD_POLAR_GAUSS, "quadrature gauss");
+    br_params_set(&p, "quadrature", "memo", &err);
+    CHECK(p.quadrature == BR_QUAD_MEMO_GRID, "quadrature memo");
+    br_params_set(&p, "integrator", "rk4", &err);
+    CHECK(p.integrator == BR_INTEGRATOR_RK4, "integrator rk4");
+    CHECK(br_params_set(&p, "integrator", "euler", &err) == BR_ERR_INPUT, "unknown integrator");
     br_params_set(&p, "power", "500", &err);
     CHECK(!p.power_trim && p.power_w == 5e8, "power in MW");
     br_params_set(&p, "power", "trim", &err);

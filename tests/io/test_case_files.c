@@ -36,6 +36,7 @@ int main(void)
     for (int i = 0; br_case_names[i]; i++) {
         struct br_params a, b;
         br_params_case(br_case_names[i], &a, &err);
+        br_params_use_memo_numerics(&a); /* what the memo's files select */
         a.linearization.rate_deg_s[2] = 1.0 / 3.0; /* a value without a short decimal form */
         CHECK(br_case_write(dir, &a, &err) == BR_OK, "case written");
         s = br_case_read(dir, &b, NULL, &err);

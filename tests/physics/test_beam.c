@@ -92,6 +92,7 @@ int main(void)
     br_params_case("fig18", &p, NULL);
     for (int variant = 0; variant < 4; variant++) {
         struct br_params q = p;
+        if (variant != 3) q.quadrature = BR_QUAD_MEMO_GRID;
         if (variant == 1) q.power_index[1] = 2.2;
         if (variant == 2) q.reflectivity = 0.9;
         if (variant == 3) q.quadrature = BR_QUAD_POLAR_GAUSS;

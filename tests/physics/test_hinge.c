@@ -77,6 +77,7 @@ int main(void)
     /* the memo's 34 cm configuration: k = 2.368e-7 N m/rad and c = 5.654e-8 N m s/rad on
      * both axes (4 printed digits) */
     br_params_case("damped34-released", &p, NULL);
+    br_params_use_memo_numerics(&p); /* the memo's numbers come from the memo's grid */
     struct br_model *m = model(&p);
     for (int j = 0; j < 2; j++) {
         double k, c;

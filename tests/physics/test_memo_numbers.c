@@ -9,6 +9,7 @@ static struct br_model *build(const char *name)
     struct br_params p;
     struct br_error err;
     br_params_case(name, &p, &err);
+    br_params_use_memo_numerics(&p); /* the memo's numbers come from the memo's grid */
     struct br_model *m = NULL;
     if (br_model_create(&p, &m, &err)) printf("model %s: %s\n", name, err.message);
     return m;
