@@ -121,6 +121,7 @@ int main(void)
     br_state_from_initial(m, &down, &s);
     br_model_radiation(m, &s, fd, t);
     CHECK_REL(hop, sqrt(-(fu[2] - fd[2]) / 2e-5 / m->mass), 1e-6, "hop^2 = -(dF_z/dz) / m");
+    br_model_free(m);
 
     /* a Jacobian with a known answer: no beam, no gravity, spin W about z. Then r' = v,
      * and Euler's equations give w_x' = -k w_y, w_y' = k w_x with k = (J_z - J_t) W / J_t */
