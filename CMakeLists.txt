@@ -39,8 +39,8 @@ set(BR_SOURCES
   src/core/status.c src/core/params.c
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
-  src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c
-  src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c)
+  src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
+  src/io/atomic.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)
 
 add_library(beamrider ${BR_SOURCES})
 target_include_directories(beamrider
@@ -52,10 +52,16 @@ set_source_files_properties(src/physics/radiation.c src/physics/bounce.c
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
-  app/cmd_stability.c app/cmd_memo.c)
+  app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)
+# MPI is the domain command's only: under mpirun its ranks share a map
+find_package(MPI COMPONENTS C)
+if(MPI_C_FOUND)
+  set_source_files_properties(app/cmd_domain.c PROPERTIES COMPILE_DEFINITIONS BR_WITH_MPI)
+  target_link_libraries(beamrider-cli PRIVATE MPI::MPI_C)
+endif()
 
 install(TARGETS beamrider beamrider-cli
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

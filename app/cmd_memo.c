@@ -10,8 +10,8 @@ static const char help[] =
     "\n"
     "Asks for the execution mode on standard input as the memo's program did, and runs it on\n"
     "the case, writing into the case directory: 1 = time simulation (pos_data, vel_data, ...),\n"
-    "3 = linearization (eig_data.m, ...). Mode 2 (stability boundary) is not available in this\n"
-    "version. Scripts may pipe the answer: echo 1 | beamrider memo mycase\n";
+    "2 = stability boundary (bnd_data.m, ...), 3 = linearization (eig_data.m, ...). Scripts\n"
+    "may pipe the answer: echo 1 | beamrider memo mycase\n";
 
 int cmd_memo(int argc, char **argv)
 {
@@ -50,10 +50,11 @@ int cmd_memo(int argc, char **argv)
         args[0] = name;
         return cmd_linearize(4, args);
     }
-    case 2:
-        fprintf(stderr, "beamrider memo: mode 2 (stability boundary) is not available in this "
-                        "version\n");
-        return EXIT_BAD_INPUT;
+    case 2: {
+        char name[] = "boundary";
+        args[0] = name;
+        return cmd_boundary(4, args);
+    }
     default:
         fprintf(stderr, "beamrider memo: the execution mode is 1, 2 or 3, not '%.*s'\n",
                 (int)strcspn(line, "\n"), line);

@@ -9,5 +9,8 @@ int cmd_linearize(int argc, char **argv);
 int cmd_floquet(int argc, char **argv);
 int cmd_sweep(int argc, char **argv);
 int cmd_memo(int argc, char **argv);
+int cmd_boundary(int argc, char **argv);
+int cmd_domain(int argc, char **argv);
+int cmd_overlay(int argc, char **argv);
 
 #endif

@@ -24,7 +24,11 @@ static const char usage[] =
     "                        for a spinning vehicle\n"
     "  sweep [CASE_DIR] --param NAME --from A --to B --step S\n"
     "                        stability against one or two parameters, in parallel\n"
-    "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1 or 3)\n"
+    "  boundary [CASE_DIR]   the memo's domain-of-stability boundary search (mode 2)\n"
+    "  domain [CASE_DIR]     a complete basin map over initial offsets, rays bisected;\n"
+    "                        parallel (OpenMP, mpirun) and resumable\n"
+    "  overlay --out DIR LABEL=DIR...  boundaries of several searches on one figure\n"
+    "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1, 2 or 3)\n"
     "  help [params]         this text, or the parameter table that --set takes\n"
     "\n"
     "A case directory holds the memo's param_inputs, param_sim and param_ic. Every command\n"
@@ -52,6 +56,9 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "floquet")) return cmd_floquet(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
     if (!strcmp(cmd, "memo")) return cmd_memo(argc - 1, argv + 1);
+    if (!strcmp(cmd, "boundary")) return cmd_boundary(argc - 1, argv + 1);
+    if (!strcmp(cmd, "domain")) return cmd_domain(argc - 1, argv + 1);
+    if (!strcmp(cmd, "overlay")) return cmd_overlay(argc - 1, argv + 1);
     if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         if (argc > 2 && !strcmp(argv[2], "params"))
             cli_help_params(stdout);

@@ -443,6 +443,60 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
 /* Threads for sweeps and maps (OpenMP); 0 or less keeps the default (OMP_NUM_THREADS). */
 void br_set_threads(int n);
 
+/* ---- domain of stability ----------------------------------------------------------------------- */
+
+/* One run from "Reflector Initial State" with the parameters of `names` set to `values`
+ * (initial-state parameters such as x0, y0, roll0, vx0): bounded or why not, and when. */
+struct br_domain_point {
+    double value[3];
+    enum br_status status; /* BR_OK: bounded for the whole run; else the criterion that ended it */
+    double t_end;
+};
+
+/* The bounds the domain searches use: the case's bound_radius, bound_height and bound_tilt, or
+ * where they are unset (0, or 90 deg for the tilt): max(a, b), D / 2 and 45 deg. */
+void br_params_domain_bounds(struct br_params *p);
+
+/* Results already known (from a checkpoint) and where new ones go as they finish. */
+struct br_domain_cache;
+struct br_domain_cache *br_domain_cache_create(int naxes);
+void br_domain_cache_free(struct br_domain_cache *c);
+/* add a known result; returns 0, or -1 without memory */
+int br_domain_cache_put(struct br_domain_cache *c, const struct br_domain_point *pt);
+
+struct br_domain_hooks {
+    void *ctx;
+    /* a new result (not from the cache); called from one thread at a time */
+    void (*finished)(void *ctx, const struct br_domain_point *pt);
+    void (*progress)(void *ctx, int done, int total);
+    const volatile sig_atomic_t *cancel;
+    int rank, ranks; /* this process's share of the points: index % ranks == rank */
+};
+
+/* Run one point (cached results are reused). */
+enum br_status br_domain_run(const struct br_model *m, const char *const *names, int naxes,
+                             struct br_domain_point *pt, struct br_domain_cache *cache,
+                             struct br_error *err);
+
+/* The memo's boundary search (its execution mode 2) over x0, y0 from "Inputs for stability
+ * analysis". Writes up to `max` boundary points (x*, y*) into `bx`, `by`; *n gets the count. */
+enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cache *cache,
+                                  const struct br_domain_hooks *hooks, double *bx, double *by,
+                                  int max, int *n, struct br_error *err);
+
+/* A complete map: every point of a grid of one to three initial-state parameters, in parallel
+ * (OpenMP threads; MPI ranks through hooks->rank/ranks, each rank fills its share). `out` holds
+ * the product of the counts, the first axis varying fastest. */
+enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axis *axes,
+                             int naxes, struct br_domain_point *out, struct br_domain_cache *cache,
+                             const struct br_domain_hooks *hooks, struct br_error *err);
+
+/* The boundary along `nrays` rays from the origin of the (x0, y0) plane, each bracketed at steps
+ * of `dr` out to `rmax` and bisected to `tol`: radii into r[] (NAN where no crossing). */
+enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, double dr,
+                              double tol, double *r, struct br_domain_cache *cache,
+                              const struct br_domain_hooks *hooks, struct br_error *err);
+
 /* ---- stability outputs -------------------------------------------------------------------------- */
 
 /* eig_data.m: the Jacobian as MATLAB/Octave `A` (raw form, the memo's) and `A_tangent`. */
@@ -456,6 +510,34 @@ enum br_status br_write_modes_csv(const char *dir, const struct br_stability *co
 enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes, int naxes,
                               const struct br_sweep_point *points, int count, int plot,
                               struct br_error *err);
+
+/* ---- domain outputs and checkpoints ------------------------------------------------------------ */
+
+/* A checkpoint: every finished point appended (and flushed) as it finishes, under a key that
+ * names the inputs. `resume`: load the points of every checkpoint file of that name in `dir`
+ * (any rank's) into `cache` first; without it an existing file is an error. */
+struct br_checkpoint;
+enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, const char *key,
+                                  int resume, struct br_domain_cache *cache, int *loaded,
+                                  struct br_checkpoint **out, struct br_error *err);
+/* a br_domain_hooks `finished` callback; ctx is the checkpoint */
+void br_checkpoint_append(void *ctx, const struct br_domain_point *pt);
+/* close; `done`: the run finished, so the checkpoint may be removed */
+void br_checkpoint_close(struct br_checkpoint *c, int done);
+/* a key for the inputs of a domain run: the parameters and a description of the grid */
+void br_domain_key(const struct br_params *p, const char *what, char *key, size_t size);
+
+/* bnd_data.m (`bndry`, and `bndry_full` reflected into all quadrants when `symmetric`),
+ * boundary.csv and boundary.png */
+enum br_status br_write_boundary(const char *dir, const double *x, const double *y, int n,
+                                 int symmetric, int plot, struct br_error *err);
+/* domain.csv and, for two axes, domain.png (with the ray boundary if `rays` is given) */
+enum br_status br_write_domain(const char *dir, const struct br_sweep_axis *axes, int naxes,
+                               const struct br_domain_point *pts, int count, double final_time,
+                               const double *rays, int nrays, int plot, struct br_error *err);
+/* overlay.png: the boundary.csv of several directories on one figure */
+enum br_status br_write_overlay(const char *out_dir, const char *const *dirs,
+                                const char *const *labels, int n, struct br_error *err);
 
 /* ---- the memo's case files ------------------------------------------------------------------ */
 

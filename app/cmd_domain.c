@@ -1,0 +1,481 @@
+/* beamrider boundary, domain and overlay: the domain of stability (the memo's execution mode 2,
+ * and complete maps). Under mpirun (Open MPI) the map's points and rays are shared by ranks. */
+#include <getopt.h>
+#include <limits.h>
+#include <math.h>
+#include <signal.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "commands.h"
+
+#ifdef BR_WITH_MPI
+#include <mpi.h>
+#endif
+
+static const char boundary_help[] =
+    "usage: beamrider boundary [CASE_DIR] [--out DIR] [--resume] [--threads N] [--no-plot]\n"
+    "                          [--set NAME=VALUE]... [--case NAME] [--memo-numerics] [--quiet]\n"
+    "\n"
+    "The memo's boundary search (its execution mode 2). From \"Initial value (x,y)\" of the\n"
+    "case's \"Inputs for stability analysis\", x steps by the x increment along the X axis until\n"
+    "the motion changes from bounded to unbounded, giving (x*, 0); then for y = dy, 2 dy, ...\n"
+    "the search starts from the previous row's x* and steps in or out to the row's boundary,\n"
+    "until x* reaches 0. Every point is a full run from \"Reflector Initial State\" with that\n"
+    "(x, y) offset; a run is bounded when it reaches the final time within bound_radius,\n"
+    "bound_height and bound_tilt (defaults for searches: max(a, b), D/2, 45 deg). Writes\n"
+    "bnd_data.m (bndry, and bndry_full reflected into all quadrants when the case is\n"
+    "symmetric), boundary.csv and boundary.png. Finished runs go to a checkpoint as they end;\n"
+    "--resume continues an interrupted search without repeating them.\n";
+
+static const char domain_help[] =
+    "usage: beamrider domain [CASE_DIR] [--axis NAME=FROM:TO:STEP]... [--rays K]\n"
+    "                        [--ray-tol METRES] [--out DIR] [--resume] [--threads N] [--fast]\n"
+    "                        [--no-plot] [--set NAME=VALUE]... [--case NAME] [--quiet]\n"
+    "\n"
+    "A complete map of the domain of stability: a run from \"Reflector Initial State\" at every\n"
+    "point of a grid of one to three initial-state parameters (x0, y0, z0, vx0, vy0, vz0,\n"
+    "roll0, pitch0, yaw0, wx0, wy0, spin; default: x0 and y0 over +-bound_radius in 21 steps),\n"
+    "each classified bounded or by the criterion that ended it (see 'boundary --help'). With\n"
+    "--rays K the boundary is also found along K rays from the origin of the (x0, y0) plane,\n"
+    "bracketed at the grid step and bisected to --ray-tol (default step / 64), so that its\n"
+    "resolution is not the grid's. Writes domain.csv, rays.csv and domain.png. --fast uses\n"
+    "polar Gauss 6 x 24 and tolerance 1e-8. Points run in parallel on threads (OpenMP) and,\n"
+    "under mpirun, on ranks; the results do not depend on how many. Finished points go to a\n"
+    "checkpoint as they end; --resume continues an interrupted map.\n";
+
+static const char overlay_help[] =
+    "usage: beamrider overlay --out DIR LABEL=RESULT_DIR...\n"
+    "\n"
+    "Draws the boundary.csv of several boundary searches on one figure (overlay.png), like the\n"
+    "memo's Figures 15 and 16.\n";
+
+static volatile sig_atomic_t interrupted;
+static void on_signal(int sig)
+{
+    (void)sig;
+    interrupted = 1;
+}
+
+struct run {
+    struct cli_case c;
+    const char *out;
+    int quiet, plot, resume, threads, fast;
+    int rank, ranks;
+    double start, last;
+    int shown;
+};
+
+/* the hooks' context: the checkpoint takes the points, the run shows progress */
+struct hooks_ctx {
+    struct br_checkpoint *ck;
+    struct run *run;
+    long runs; /* runs made now (not from the checkpoint) */
+};
+
+static void finished(void *ctx, const struct br_domain_point *pt)
+{
+    struct hooks_ctx *h = ctx;
+    h->runs++;
+    br_checkpoint_append(h->ck, pt);
+}
+
+static void progress(void *ctx, int done, int total)
+{
+    struct run *r = ((struct hooks_ctx *)ctx)->run;
+    double now = cli_now(), el = now - r->start;
+    if (r->quiet || r->rank != 0 || el < 1.0 || (now - r->last < 0.5 && done < total)) return;
+    r->last = now;
+    r->shown = 1;
+    fprintf(stderr, "\r%d of %d points, %.0f s, about %.0f s left   ", done, total, el,
+            el * (total - done) / (done > 0 ? done : 1));
+}
+
+static int parse_axis(const char *text, struct br_sweep_axis *a)
+{
+    static char names[3][64];
+    static int used;
+    const char *eq = strchr(text, '=');
+    if (!eq || eq == text || (size_t)(eq - text) >= sizeof names[0]) return -1;
+    char *name = names[used++ % 3];
+    memcpy(name, text, (size_t)(eq - text));
+    name[eq - text] = '\0';
+    char extra;
+    if (sscanf(eq + 1, "%lf:%lf:%lf%c", &a->from, &a->to, &a->step, &extra) != 3) return -1;
+    a->name = name;
+    return 0;
+}
+
+/* options of both searches; returns 1 if handled, -1 on error */
+static int search_option(struct run *r, int opt, const char *arg)
+{
+    int used = cli_common_option(&r->c, opt, arg);
+    if (used) return used;
+    switch (opt) {
+    case 'o': r->out = arg; return 1;
+    case 'q': r->quiet = 1; return 1;
+    case 'N': r->plot = 0; return 1;
+    case 'R': r->resume = 1; return 1;
+    case 'j': r->threads = atoi(arg); return 1;
+    case 'F': r->fast = 1; return 1;
+    default: return 0;
+    }
+}
+
+/* case, numerics, bounds and model; MPI rank */
+static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct br_model **m)
+{
+    if (optind < argc) r->c.dir = argv[optind++];
+    if (optind < argc || (r->c.dir && r->c.builtin)) {
+        fprintf(stderr, "beamrider %s: give at most one CASE_DIR, or --case (see --help)\n", cmd);
+        return EXIT_BAD_INPUT;
+    }
+    if (!r->out) r->out = r->c.dir ? r->c.dir : "beamrider-out";
+    int rc = cli_load(&r->c);
+    if (rc) return rc;
+    if (r->fast) {
+        r->c.p.quadrature = BR_QUAD_POLAR_GAUSS;
+        r->c.p.integrator = BR_INTEGRATOR_RK8PD;
+        r->c.p.gauss_radial = 6;
+        r->c.p.gauss_angular = 24;
+        r->c.p.tolerance = 1e-8;
+    }
+    br_params_domain_bounds(&r->c.p);
+    if ((rc = cli_model(&r->c, m))) return rc;
+    if (cli_mkdirs(r->out)) return EXIT_FAILURE_IO;
+    br_set_threads(r->threads);
+    return EXIT_OK;
+}
+
+static int symmetric(const struct br_params *p)
+{
+    const struct br_initial *ic = &p->initial;
+    int still = 1;
+    for (int i = 0; i < 3; i++)
+        still &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
+    return still && p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
+           p->source[0] == 0 && p->source[1] == 0 && p->joint_axis[0][0] != 0 &&
+           p->hinge_angle_deg[0] == 0 && p->hinge_angle_deg[1] == 0;
+}
+
+static int finish_checkpoint(struct br_checkpoint *ck, enum br_status st, int rc)
+{
+    br_checkpoint_close(ck, st == BR_OK && rc == EXIT_OK);
+    return rc;
+}
+
+int cmd_boundary(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'},  {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},
+        {"resume", no_argument, 0, 'R'},     {"threads", required_argument, 0, 'j'},
+        {"no-plot", no_argument, 0, 'N'},    {"quiet", no_argument, 0, 'q'},
+        {"help", no_argument, 0, 'h'},       {0, 0, 0, 0}};
+    struct run r = {0};
+    r.plot = 1;
+    int opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:j:qh", opts, NULL)) != -1) {
+        int used = search_option(&r, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        if (opt == 'h') {
+            fputs(boundary_help, stdout);
+            return EXIT_OK;
+        }
+        fputs(boundary_help, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    struct br_model *m = NULL;
+    int rc = prepare(&r, argc, argv, "boundary", &m);
+    if (rc) goto done;
+    struct br_error err = {0};
+    struct br_domain_cache *cache = br_domain_cache_create(2);
+    char key[64];
+    br_domain_key(&r.c.p, "boundary", key, sizeof key);
+    int loaded;
+    struct br_checkpoint *ck;
+    if (br_checkpoint_open(r.out, "boundary.ckpt", 0, key, r.resume, cache, &loaded, &ck, &err)) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
+        br_domain_cache_free(cache);
+        goto done;
+    }
+    if (loaded && !r.quiet) printf("resuming: %d finished runs from the checkpoint\n", loaded);
+    struct hooks_ctx hc = {ck, &r, 0};
+    struct br_domain_hooks hooks = {&hc, finished, NULL, &interrupted, 0, 1};
+    struct sigaction sa = {0}, old;
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old);
+    enum { MAX = 4096 };
+    double *bx = malloc(MAX * sizeof *bx), *by = malloc(MAX * sizeof *by);
+    int n = 0;
+    r.start = cli_now();
+    enum br_status st = bx && by ? br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err)
+                                 : BR_ERR_NOMEM;
+    sigaction(SIGINT, &old, NULL);
+    double wall = cli_now() - r.start;
+    if (st == BR_INTERRUPTED) {
+        fprintf(stderr, "beamrider boundary: interrupted; finished runs are in the checkpoint, "
+                        "--resume continues\n");
+        rc = EXIT_INTERRUPTED;
+    } else if (st) {
+        cli_report(&err);
+        rc = cli_exit_code(st);
+    } else {
+        if (br_write_boundary(r.out, bx, by, n, symmetric(&r.c.p), r.plot, &err)) {
+            cli_report(&err);
+            if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
+        }
+        printf("beamrider boundary: %d boundary points from %ld runs (%d from the checkpoint) "
+               "in %.2f s (%s)\n",
+               n, hc.runs, loaded, wall,
+               r.c.p.integrator == BR_INTEGRATOR_RK4 ? "memo numerics" : "default numerics");
+        for (int i = 0; i < n && !r.quiet; i++) printf("  x* = %.4f m, y* = %.4f m\n", bx[i], by[i]);
+        if (!r.quiet) printf("wrote %s/bnd_data.m and boundary.csv\n", r.out);
+    }
+    free(bx);
+    free(by);
+    rc = finish_checkpoint(ck, st, rc);
+    br_domain_cache_free(cache);
+done:
+    br_model_free(m);
+    cli_case_free(&r.c);
+    return rc;
+}
+
+#ifdef BR_WITH_MPI
+/* rank 0 gathers every rank's share; points not run by a rank carry INT_MAX / -inf */
+static void gather(struct br_domain_point *pts, int count, double *rays, int nrays, int rank,
+                   int ranks)
+{
+    int *st = malloc(sizeof *st * (size_t)count), *st_all = malloc(sizeof *st * (size_t)count);
+    double *te = malloc(sizeof *te * (size_t)count), *te_all = malloc(sizeof *te * (size_t)count);
+    for (int i = 0; i < count; i++) {
+        int mine = i % ranks == rank;
+        st[i] = mine ? (int)pts[i].status : INT_MAX;
+        te[i] = mine ? pts[i].t_end : -INFINITY;
+    }
+    MPI_Reduce(st, st_all, count, MPI_INT, MPI_MIN, 0, MPI_COMM_WORLD);
+    MPI_Reduce(te, te_all, count, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (rank == 0)
+        for (int i = 0; i < count; i++) {
+            pts[i].status = (enum br_status)st_all[i];
+            pts[i].t_end = te_all[i];
+        }
+    if (nrays > 0) {
+        double *rr = malloc(sizeof *rr * (size_t)nrays), *rr_all = malloc(sizeof *rr * (size_t)nrays);
+        for (int k = 0; k < nrays; k++)
+            rr[k] = k % ranks == rank ? (isnan(rays[k]) ? -1.0 : rays[k]) : -INFINITY;
+        MPI_Reduce(rr, rr_all, nrays, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+        if (rank == 0)
+            for (int k = 0; k < nrays; k++) rays[k] = rr_all[k] < 0 ? NAN : rr_all[k];
+        free(rr);
+        free(rr_all);
+    }
+    free(st);
+    free(st_all);
+    free(te);
+    free(te_all);
+}
+#endif
+
+int cmd_domain(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'},     {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'},    {"memo-numerics", no_argument, 0, 'M'},
+        {"axis", required_argument, 0, 'A'},    {"rays", required_argument, 0, 'K'},
+        {"ray-tol", required_argument, 0, 'T'}, {"resume", no_argument, 0, 'R'},
+        {"threads", required_argument, 0, 'j'}, {"fast", no_argument, 0, 'F'},
+        {"no-plot", no_argument, 0, 'N'},       {"quiet", no_argument, 0, 'q'},
+        {"help", no_argument, 0, 'h'},          {0, 0, 0, 0}};
+    struct run r = {0};
+    r.plot = 1;
+    r.ranks = 1;
+    struct br_sweep_axis axes[3];
+    int naxes = 0, nrays = 0, opt;
+    double ray_tol = 0;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:s:c:j:qh", opts, NULL)) != -1) {
+        int used = search_option(&r, opt, optarg);
+        if (used < 0) return EXIT_BAD_INPUT;
+        if (used) continue;
+        switch (opt) {
+        case 'A':
+            if (naxes == 3 || parse_axis(optarg, &axes[naxes])) {
+                fprintf(stderr, "beamrider domain: --axis NAME=FROM:TO:STEP, at most three\n");
+                return EXIT_BAD_INPUT;
+            }
+            naxes++;
+            break;
+        case 'K': nrays = atoi(optarg); break;
+        case 'T': ray_tol = atof(optarg); break;
+        case 'h': fputs(domain_help, stdout); return EXIT_OK;
+        default: fputs(domain_help, stderr); return EXIT_BAD_INPUT;
+        }
+    }
+#ifdef BR_WITH_MPI
+    int mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE");
+    if (mpi) {
+        int provided;
+        MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+        MPI_Comm_rank(MPI_COMM_WORLD, &r.rank);
+        MPI_Comm_size(MPI_COMM_WORLD, &r.ranks);
+    }
+#endif
+    struct br_model *m = NULL;
+    struct br_domain_point *pts = NULL;
+    double *rays = NULL;
+    int rc = prepare(&r, argc, argv, "domain", &m);
+    if (rc) goto done;
+    const struct br_params *p = br_model_params(m);
+    if (!naxes) {
+        double R = p->bound_radius;
+        axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
+        axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
+        naxes = 2;
+    }
+    int total = 1;
+    for (int a = 0; a < naxes; a++) total *= br_sweep_axis_count(&axes[a]);
+    pts = calloc((size_t)total, sizeof *pts);
+    rays = nrays > 0 ? calloc((size_t)nrays, sizeof *rays) : NULL;
+    if (!pts || (nrays > 0 && !rays)) {
+        fprintf(stderr, "beamrider domain: no memory for %d points\n", total);
+        rc = EXIT_FAILURE_IO;
+        goto done;
+    }
+    struct br_error err = {0};
+    struct br_domain_cache *cache = br_domain_cache_create(naxes);
+    char what[400], key[64];
+    snprintf(what, sizeof what, "domain %d rays %d tol %.17g", naxes, nrays, ray_tol);
+    for (int a = 0; a < naxes; a++)
+        snprintf(what + strlen(what), sizeof what - strlen(what), " %s %.17g %.17g %.17g",
+                 axes[a].name, axes[a].from, axes[a].to, axes[a].step);
+    br_domain_key(p, what, key, sizeof key);
+    int loaded;
+    struct br_checkpoint *ck;
+    if (br_checkpoint_open(r.out, "domain.ckpt", r.rank, key, r.resume, cache, &loaded, &ck,
+                           &err)) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
+        br_domain_cache_free(cache);
+        goto done;
+    }
+    if (loaded && !r.quiet && r.rank == 0)
+        printf("resuming: %d finished runs from the checkpoint\n", loaded);
+    struct hooks_ctx hc = {ck, &r, 0};
+    struct br_domain_hooks hooks = {&hc, finished, progress, &interrupted, r.rank, r.ranks};
+    struct sigaction sa = {0}, old;
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old);
+    sigaction(SIGTERM, &sa, NULL);
+    r.start = r.last = cli_now();
+    enum br_status st = br_domain_map(m, axes, naxes, pts, cache, &hooks, &err);
+    if (!st && nrays > 0) {
+        double dr = axes[0].step, rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
+        st = br_domain_rays(m, nrays, rmax, dr, ray_tol > 0 ? ray_tol : dr / 64, rays, cache,
+                            &hooks, &err);
+    }
+    sigaction(SIGINT, &old, NULL);
+    if (r.shown) fputc('\n', stderr);
+    double wall = cli_now() - r.start;
+#ifdef BR_WITH_MPI
+    if (mpi && !st) gather(pts, total, rays, nrays, r.rank, r.ranks);
+#endif
+    if (st == BR_INTERRUPTED) {
+        fprintf(stderr, "beamrider domain: interrupted; finished runs are in the checkpoint, "
+                        "--resume continues\n");
+        rc = EXIT_INTERRUPTED;
+    } else if (st) {
+        cli_report(&err);
+        rc = cli_exit_code(st);
+    } else if (r.rank == 0) {
+        if (br_write_domain(r.out, axes, naxes, pts, total, p->final_time, rays, nrays, r.plot,
+                            &err)) {
+            cli_report(&err);
+            if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
+        }
+        int nb = 0;
+        for (int i = 0; i < total; i++) nb += pts[i].status == BR_OK;
+        printf("beamrider domain: %d points (%d bounded), %ld runs on rank 0 (%d from the "
+               "checkpoint), %.2f s on %d rank%s\n",
+               total, nb, hc.runs, loaded, wall, r.ranks, r.ranks > 1 ? "s" : "");
+        if (!r.quiet) printf("wrote %s/domain.csv%s\n", r.out, nrays ? " and rays.csv" : "");
+    }
+    rc = finish_checkpoint(ck, st, rc);
+    br_domain_cache_free(cache);
+done:
+    free(pts);
+    free(rays);
+    br_model_free(m);
+    cli_case_free(&r.c);
+#ifdef BR_WITH_MPI
+    if (mpi) MPI_Finalize();
+#endif
+    return rc;
+}
+
+int cmd_overlay(int argc, char **argv)
+{
+    static const struct option opts[] = {{"out", required_argument, 0, 'o'},
+                                         {"help", no_argument, 0, 'h'},
+                                         {0, 0, 0, 0}};
+    const char *out = NULL;
+    int opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "o:h", opts, NULL)) != -1) {
+        if (opt == 'o') out = optarg;
+        else if (opt == 'h') {
+            fputs(overlay_help, stdout);
+            return EXIT_OK;
+        } else {
+            fputs(overlay_help, stderr);
+            return EXIT_BAD_INPUT;
+        }
+    }
+    int n = argc - optind;
+    if (!out || n < 1 || n > 32) {
+        fputs(overlay_help, stderr);
+        return EXIT_BAD_INPUT;
+    }
+    const char *labels[32], *dirs[32];
+    char *paths[32] = {0};
+    int rc = EXIT_OK;
+    for (int i = 0; i < n; i++) {
+        char *arg = argv[optind + i], *eq = strchr(arg, '=');
+        if (!eq) {
+            fprintf(stderr, "beamrider overlay: '%s' is not LABEL=RESULT_DIR\n", arg);
+            rc = EXIT_BAD_INPUT;
+            goto done;
+        }
+        *eq = '\0';
+        labels[i] = arg;
+        paths[i] = realpath(eq + 1, NULL);
+        char csv[1200];
+        snprintf(csv, sizeof csv, "%s/boundary.csv", paths[i] ? paths[i] : eq + 1);
+        if (!paths[i] || access(csv, R_OK) != 0) {
+            fprintf(stderr, "beamrider overlay: %s has no boundary.csv\n", eq + 1);
+            rc = EXIT_BAD_INPUT;
+            goto done;
+        }
+        dirs[i] = paths[i];
+    }
+    if (cli_mkdirs(out)) {
+        rc = EXIT_FAILURE_IO;
+        goto done;
+    }
+    struct br_error err = {0};
+    if (br_write_overlay(out, dirs, labels, n, &err)) {
+        cli_report(&err);
+        rc = EXIT_FAILURE_IO;
+    } else {
+        printf("wrote %s/overlay.png\n", out);
+    }
+done:
+    for (int i = 0; i < n; i++) free(paths[i]);
+    return rc;
+}
