@@ -86,8 +86,9 @@ enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, c
 {
     *loaded = 0;
     *out = NULL;
-    char prefix[300];
+    char prefix[300], own[320];
     snprintf(prefix, sizeof prefix, "%s.", name);
+    snprintf(own, sizeof own, "%s.%d", name, rank);
     DIR *d = opendir(dir);
     if (!d) return br_fail(err, BR_ERR_IO, NULL, "cannot read %s: %s", dir, strerror(errno));
     struct dirent *e;
@@ -96,11 +97,13 @@ enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, c
         if (strncmp(e->d_name, prefix, strlen(prefix)) != 0) continue;
         char path[1100];
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        if (!resume)
+        /* other ranks may be creating theirs right now: only this rank's own file refuses a
+         * fresh start; a resume reads every rank's (results are keyed to the inputs) */
+        if (!resume && !strcmp(e->d_name, own))
             s = br_fail(err, BR_ERR_INPUT, "checkpoint",
                         "%s exists: continue it with --resume, or remove it to start again",
                         path);
-        else
+        else if (resume)
             s = load(path, key, cache, loaded, err);
     }
     closedir(d);

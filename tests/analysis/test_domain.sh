@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# Domain maps: the same result on 1 and 2 threads and on 2 MPI ranks; a run killed part-way
+# and resumed gives the uninterrupted result without losing or repeating a point; the memo's
+# boundary search writes bnd_data.m.
+set -u
+br=$1
+work=$(mktemp -d)
+trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
+pass=0 fail=0
+check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+runs() { sed -n 's/.* \([0-9]*\) runs on rank 0 (\([0-9]*\) from the checkpoint).*/\1 \2/p' "$1"; }
+
+map="--case p-star --fast --axis x0=-0.06:0.06:0.01 --axis y0=-0.06:0.06:0.01 --rays 8 --quiet --no-plot"
+"$br" domain $map --set final_time=20 --threads 1 --out "$work/one" > "$work/one.txt"
+check '[ $? -eq 0 ]' "map on 1 thread"
+"$br" domain $map --set final_time=20 --threads 2 --out "$work/two" > /dev/null
+check "cmp -s '$work/one/domain.csv' '$work/two/domain.csv' && cmp -s '$work/one/rays.csv' '$work/two/rays.csv'" "2 threads: identical map and rays"
+check "[ \$(wc -l < '$work/one/domain.csv') -eq 170 ]" "169 points and a header"
+check "[ ! -e '$work/one/domain.ckpt.0' ]" "a finished map removes its checkpoint"
+
+# two MPI ranks on this machine
+if command -v mpirun > /dev/null; then
+  root=""
+  [ "$(id -u)" -eq 0 ] && root="--allow-run-as-root"
+  mpirun $root --oversubscribe -np 2 "$br" domain $map --set final_time=20 --threads 1 --out "$work/mpi" > "$work/mpi.txt" 2>&1
+  check '[ $? -eq 0 ]' "map on 2 MPI ranks"
+  check "grep -q 'on 2 ranks' '$work/mpi.txt'" "2 ranks took part"
+  check "cmp -s '$work/one/domain.csv' '$work/mpi/domain.csv' && cmp -s '$work/one/rays.csv' '$work/mpi/rays.csv'" "2 ranks: identical map and rays"
+else
+  echo "skip: no mpirun"
+fi
+
+# killed with SIGKILL part-way, then resumed: the uninterrupted result, every run exactly once
+"$br" domain $map --set final_time=60 --threads 1 --out "$work/full" > "$work/full.txt"
+read -r total_runs _ <<< "$(runs "$work/full.txt")"
+"$br" domain $map --set final_time=60 --threads 1 --out "$work/killed" > /dev/null &
+pid=$!
+for _ in $(seq 1 2000); do
+  n=$(($(cat "$work/killed/domain.ckpt.0" 2> /dev/null | wc -l) - 1))
+  [ "$n" -ge 40 ] && break
+  sleep 0.005
+done
+kill -9 "$pid" 2> /dev/null
+wait "$pid" 2> /dev/null
+check "[ ! -e '$work/killed/domain.csv' ]" "the killed run wrote no result files"
+"$br" domain $map --set final_time=60 --threads 1 --out "$work/killed" > "$work/again.txt" 2>&1
+check '[ $? -eq 2 ]' "an existing checkpoint without --resume: status 2"
+"$br" domain $map --set final_time=60 --threads 2 --resume --out "$work/killed" > "$work/resumed.txt"
+check '[ $? -eq 0 ]' "resumed run exits 0"
+read -r new loaded <<< "$(runs "$work/resumed.txt")"
+check "[ '$loaded' -ge 40 ] && [ \$((new + loaded)) -eq '$total_runs' ]" "resume: $loaded from the checkpoint + $new new = $total_runs runs, none lost or repeated"
+check "cmp -s '$work/full/domain.csv' '$work/killed/domain.csv' && cmp -s '$work/full/rays.csv' '$work/killed/rays.csv'" "resumed = uninterrupted"
+"$br" domain $map --set final_time=30 --resume --out "$work/full" > /dev/null 2>&1
+check '[ $? -eq 0 ]' "resume with no checkpoint: a fresh run"
+
+# the memo's boundary search, memo numerics, a coarse quadrant
+"$br" boundary --case p-star --memo-numerics --set final_time=20 --set boundary_dx=0.004 --set boundary_dy=0.004 --no-plot --out "$work/bnd" > "$work/bnd.txt"
+check '[ $? -eq 0 ]' "boundary search exits 0"
+check "grep -q '^bndry = \\[' '$work/bnd/bnd_data.m' && grep -q '^bndry_full = \\[' '$work/bnd/bnd_data.m'" "bnd_data.m has bndry and the reflected bndry_full"
+check "awk -F, 'NR > 1 && \$3 == 1 && \$1 == 0 { z = 1 } END { exit !z }' '$work/bnd/boundary.csv'" "the quadrant's boundary reaches the y axis"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
