@@ -40,6 +40,20 @@ static double time_kernel(kernel_fn *fn, const struct br_model *m, int calls, do
     return best * 1e9 / ((double)calls * m->el.n);
 }
 
+/* the core clock from a chain of dependent integer adds (one per cycle), GHz */
+static double clock_ghz(void)
+{
+    long n = 400000000, x = 0;
+    double t0 = now();
+#if defined(__x86_64__)
+    __asm__ volatile("1: add $1, %0\n add $1, %0\n add $1, %0\n add $1, %0\n sub $4, %1\n jnz 1b"
+                     : "+r"(x), "+r"(n));
+#else
+    for (long i = 0; i < n; i++) __asm__ volatile("" : "+r"(x) : "r"(i));
+#endif
+    return 4e8 / (now() - t0) * 1e-9;
+}
+
 int main(int argc, char **argv)
 {
     int n = argc > 1 ? atoi(argv[1]) : 25, calls = argc > 2 ? atoi(argv[2]) : 20000;
@@ -60,9 +74,13 @@ int main(int argc, char **argv)
     struct br_model *m2;
     br_model_create(&p, &m2, &err);
     double split = time_kernel(br_radiation_kernel, m2, calls, &sink);
-    printf("kernel, %d elements: vectorised %.3f ns/element, scalar %.3f ns/element (%.2fx), "
-           "n_x != n_y vectorised %.3f ns/element  [%g]\n",
-           m->el.n, vec, sca, sca / vec, split, sink > 0 ? 0.0 : 1.0);
+    double ghz = clock_ghz();
+    /* the bound (bench/README.md): 61 multiply-class vector ops per 8 elements on 2 FMA pipes */
+    double bound = 61.0 / 2.0 / 8.0 / ghz;
+    printf("kernel, %5d elements: vectorised %.3f ns/element (%.1f cycles at %.2f GHz; bound "
+           "%.2f ns, %.2fx it), scalar %.3f ns (%.1fx slower), n_x != n_y %.3f ns%s\n",
+           m->el.n, vec, vec * ghz, ghz, bound, vec / bound, sca, sca / vec, split,
+           sink > 0 ? "" : " ");
     br_model_free(m);
     br_model_free(m2);
     return 0;

@@ -32,7 +32,7 @@ __attribute__((always_inline)) static inline void kernel(const struct br_element
     const double spec = b->specular, absb = b->absorbed;
     double fnx = 0, fny = 0, fnz = 0, tnx = 0, tny = 0, tnz = 0; /* specular sums */
     double ga = 0, gpx = 0, gpy = 0, gpz = 0;                   /* absorbed sums */
-    double c2[BLOCK] __attribute__((aligned(64)));   /* cos^2 theta, then the bracket */
+    double c2[BLOCK] __attribute__((aligned(64)));   /* cos^2 theta, its log, the bracket */
     double amp[BLOCK] __attribute__((aligned(64)));  /* lit dA_e (s.n) / |s|^4 */
     double snv[BLOCK] __attribute__((aligned(64)));  /* s.n */
     double phi[BLOCK] __attribute__((aligned(64)));  /* cos^2 phi (split only) */
@@ -61,12 +61,15 @@ __attribute__((always_inline)) static inline void kernel(const struct br_element
                 phi[i] = sxr * sxr / (s2 - sa * sa + TINY); /* 0 on the beam axis */
             }
         }
+        /* log and exp in loops of their own: each chain is short enough for the core to
+         * overlap many elements */
+#pragma omp simd aligned(c2 : 64)
+        for (int i = 0; i < len; i++) c2[i] = fm_log(c2[i]);
 #pragma omp simd aligned(c2 : 64)
         for (int i = 0; i < len; i++) {
-            double logc2 = fm_log(c2[i]);
-            double bracket = fm_exp(hx * logc2);
+            double bracket = fm_exp(hx * c2[i]);
             if (split) {
-                double by = fm_exp(hy * logc2);
+                double by = fm_exp(hy * c2[i]);
                 bracket = by + phi[i] * (bracket - by);
             }
             c2[i] = bracket;
