@@ -52,7 +52,8 @@ set_source_files_properties(src/physics/radiation.c src/physics/bounce.c
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
-  app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c)
+  app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c
+  app/cmd_reproduce.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)

@@ -199,3 +199,22 @@ double cli_now(void)
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
+
+void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char *out, size_t size)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < n; i++) {
+        int j = i;
+        /* without spin the two tests agree: points with no Floquet result use the eigenvalues */
+        while (j < n && pt[j].status == BR_OK &&
+               (floquet && pt[j].has_floquet ? pt[j].floquet.verdict : pt[j].eig.verdict) !=
+                   BR_UNSTABLE)
+            j++;
+        if (j == i) continue;
+        used += (size_t)snprintf(out + used, used < size ? size - used : 0, "%s%.6g to %.6g",
+                                 used ? ", " : "", pt[i].value[0], pt[j - 1].value[0]);
+        i = j - 1;
+    }
+    if (!used) snprintf(out, size, "none");
+}

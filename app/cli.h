@@ -54,4 +54,8 @@ int cli_mkdirs(const char *dir);
 
 double cli_now(void);
 
+/* the ranges of a 1-D sweep's parameter where no mode grows: \"0.212 to 0.226, ...\" */
+void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char *out,
+                       size_t size);
+
 #endif

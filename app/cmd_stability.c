@@ -299,26 +299,12 @@ static void sweep_progress(void *ctx, int done, int total)
             el * (total - done) / done);
 }
 
-/* the ranges of the first parameter where no mode grows */
 static void print_ranges(const char *label, const struct br_sweep_point *pt, int n, int floquet,
                          const char *name, const char *unit)
 {
-    printf("%s ranges of %s (%s):", label, name, unit);
-    int any = 0;
-    for (int i = 0; i < n; i++) {
-        const struct br_stability *st = floquet ? &pt[i].floquet : &pt[i].eig;
-        int ok = pt[i].status == BR_OK && (!floquet || pt[i].has_floquet) &&
-                 st->verdict != BR_UNSTABLE;
-        if (!ok) continue;
-        int j = i;
-        while (j + 1 < n && pt[j + 1].status == BR_OK &&
-               (floquet ? pt[j + 1].floquet.verdict : pt[j + 1].eig.verdict) != BR_UNSTABLE)
-            j++;
-        printf("%s %.6g to %.6g", any ? "," : "", pt[i].value[0], pt[j].value[0]);
-        any = 1;
-        i = j;
-    }
-    printf("%s\n", any ? "" : " none");
+    char text[1024];
+    cli_stable_ranges(pt, n, floquet, text, sizeof text);
+    printf("%s ranges of %s (%s): %s\n", label, name, unit, text);
 }
 
 int cmd_sweep(int argc, char **argv)

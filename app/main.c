@@ -29,6 +29,7 @@ static const char usage[] =
     "                        parallel (OpenMP, mpirun) and resumable\n"
     "  overlay --out DIR LABEL=DIR...  boundaries of several searches on one figure\n"
     "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1, 2 or 3)\n"
+    "  reproduce [--quick]   the memo's studies as figures and one report\n"
     "  help [params]         this text, or the parameter table that --set takes\n"
     "\n"
     "A case directory holds the memo's param_inputs, param_sim and param_ic. Every command\n"
@@ -59,6 +60,7 @@ int main(int argc, char **argv)
     if (!strcmp(cmd, "boundary")) return cmd_boundary(argc - 1, argv + 1);
     if (!strcmp(cmd, "domain")) return cmd_domain(argc - 1, argv + 1);
     if (!strcmp(cmd, "overlay")) return cmd_overlay(argc - 1, argv + 1);
+    if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc - 1, argv + 1);
     if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
         if (argc > 2 && !strcmp(argv[2], "params"))
             cli_help_params(stdout);

@@ -341,6 +341,10 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
                            const struct br_sim_observer *obs, struct br_sim_report *report,
                            struct br_error *err);
 
+/* Run `gnuplot script` in dir; the script's output ('outfile') becomes `png` atomically. */
+enum br_status br_run_figure(const char *dir, const char *script, const char *png,
+                             struct br_error *err);
+
 /* ---- linear stability ----------------------------------------------------------------------- */
 
 /* The Jacobian's coordinates: the memo's raw state vector (17 components: position, the

@@ -36,3 +36,11 @@ add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_end_to_end.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
+
+# the slow end-to-end paths run once, not again under the sanitizers
+if(NOT BR_SANITIZE)
+  add_test(NAME reproduce_quick
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce.sh $<TARGET_FILE:beamrider-cli>)
+  add_test(NAME newcomer_readme
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_newcomer.sh ${PROJECT_SOURCE_DIR})
+endif()

@@ -175,3 +175,9 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
     if (s || tf < 300.0) return s;
     return plot_ends(dir, tf, err);
 }
+
+enum br_status br_run_figure(const char *dir, const char *script, const char *png,
+                             struct br_error *err)
+{
+    return br_run_gnuplot(dir, script, png, err);
+}
