@@ -85,52 +85,55 @@ static void tangent_rate(const double *z, const double *xdot, int n, double *zdo
     for (int i = BR_X_VEL; i < n; i++) zdot[i - 1] = xdot[i];
 }
 
-/* perturbation scale of each coordinate: lengths by the reflector size, angles, speeds, rates 1 */
-static double scale_of(const struct br_model *m, int i, enum br_jacobian_form form, double value)
+/* perturbation of coordinate i: relative to its value, at least FD_STEP times its scale
+ * (positions: the reflector size; angles, quaternion components, speeds and rates: 1) */
+static double scale_of(const struct br_model *m, int i, double value)
 {
     double L = fmax(m->p.half_span[0], m->p.half_span[1]);
-    double base = i < 3 ? L : 1.0;
-    (void)form;
-    return FD_STEP * fmax(fabs(value), base);
+    return FD_STEP * fmax(fabs(value), i < 3 ? L : 1.0);
+}
+
+/* the derivative in the form's coordinates at the point `at` moved by h along coordinate j */
+static enum br_status moved_rate(const struct br_model *m, const struct br_state *at,
+                                 enum br_jacobian_form form, quat q0, const double *z0, int j,
+                                 double h, double *out)
+{
+    const int n = m->nstate, nz = br_model_jacobian_size(m, form);
+    double x[BR_STATE_MAX], z[BR_STATE_MAX], xdot[BR_STATE_MAX];
+    if (form == BR_JACOBIAN_RAW) {
+        int sj = raw_to_state_index(m, j);
+        memcpy(x, at->x, sizeof x);
+        if (sj >= 0) x[sj] += h;
+        if (br_model_derivative(m, at->t, x, xdot)) return BR_DIVERGED;
+        /* a locked joint's coordinate has no column, and its rows stay zero */
+        for (int i = 0; i < nz; i++) {
+            int si = raw_to_state_index(m, i);
+            out[i] = sj < 0 || si < 0 ? 0.0 : xdot[si];
+        }
+        return BR_OK;
+    }
+    memcpy(z, z0, sizeof z);
+    z[j] += h;
+    tangent_to_raw(q0, z, n, x);
+    if (br_model_derivative(m, at->t, x, xdot)) return BR_DIVERGED;
+    tangent_rate(z, xdot, n, out);
+    return BR_OK;
 }
 
 enum br_status br_model_jacobian(const struct br_model *m, const struct br_state *at,
                                  enum br_jacobian_form form, double *A, struct br_error *err)
 {
-    const int n = m->nstate, nz = br_model_jacobian_size(m, form);
-    double x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];
-    double fp[BR_STATE_MAX + 2], fm[BR_STATE_MAX + 2], gp[BR_STATE_MAX];
+    const int nz = br_model_jacobian_size(m, form);
+    double z0[BR_STATE_MAX], plus[BR_STATE_MAX], minus[BR_STATE_MAX];
     quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
-    if (form == BR_JACOBIAN_TANGENT) raw_to_tangent(q0, at->x, n, z0);
+    if (form == BR_JACOBIAN_TANGENT) raw_to_tangent(q0, at->x, m->nstate, z0);
     for (int j = 0; j < nz; j++) {
-        double *plus = fp, *minus = fm, h;
-        for (int sgn = 0; sgn < 2; sgn++) {
-            double *out = sgn == 0 ? plus : minus;
-            if (form == BR_JACOBIAN_RAW) {
-                int sj = raw_to_state_index(m, j);
-                memcpy(x, at->x, sizeof x);
-                h = sj < 0 ? 1.0 : scale_of(m, sj, form, at->x[sj]);
-                if (sj >= 0) x[sj] += sgn == 0 ? h : -h;
-                if (br_model_derivative(m, at->t, x, gp))
-                    return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
-                /* a locked joint: no column, and its rows stay zero */
-                for (int i = 0; i < nz; i++) {
-                    int si = raw_to_state_index(m, i);
-                    out[i] = sj < 0 || si < 0 ? 0.0 : gp[si];
-                }
-            } else {
-                memcpy(z, z0, sizeof z);
-                h = scale_of(m, j, form, z0[j]);
-                z[j] += sgn == 0 ? h : -h;
-                tangent_to_raw(q0, z, n, x);
-                if (br_model_derivative(m, at->t, x, gp))
-                    return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
-                tangent_rate(z, gp, n, out);
-            }
-        }
         int sj = form == BR_JACOBIAN_RAW ? raw_to_state_index(m, j) : j;
-        h = form == BR_JACOBIAN_RAW ? (sj < 0 ? 1.0 : scale_of(m, sj, form, at->x[sj]))
-                                    : scale_of(m, j, form, z0[j]);
+        double value = form == BR_JACOBIAN_RAW ? (sj >= 0 ? at->x[sj] : 0.0) : z0[j];
+        double h = scale_of(m, sj >= 0 ? sj : 0, value);
+        if (moved_rate(m, at, form, q0, z0, j, h, plus) ||
+            moved_rate(m, at, form, q0, z0, j, -h, minus))
+            return br_fail(err, BR_DIVERGED, NULL, "non-finite derivative in the Jacobian");
         for (int i = 0; i < nz; i++) A[i * nz + j] = (plus[i] - minus[i]) / (2.0 * h);
     }
     return BR_OK;
@@ -353,11 +356,9 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
     memcpy(ref, at->x, sizeof ref);
     enum br_status s = flow(m, it, ref, at->t, h, steps);
     quat qT = q_normalize(q_load(ref + BR_X_QUAT));
-    double zref[BR_STATE_MAX];
-    raw_to_tangent(qT, ref, n, zref);
     raw_to_tangent(q0, at->x, n, z0);
     for (int j = 0; j < nz && !s; j++) {
-        double e = scale_of(m, j, BR_JACOBIAN_TANGENT, z0[j]);
+        double e = scale_of(m, j, z0[j]);
         for (int sgn = 0; sgn < 2 && !s; sgn++) {
             memcpy(z, z0, sizeof z);
             z[j] += sgn == 0 ? e : -e;
@@ -369,6 +370,5 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
     }
     br_integrator_free(it);
     if (s) return br_fail(err, s, NULL, "the flow diverged during the Floquet test");
-    (void)zref;
     return decompose(m, M, nz, q0, 0, 1, out, err);
 }
