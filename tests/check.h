@@ -37,6 +37,21 @@ static inline void check_true_at(const char *file, int line, int ok, const char 
     printf("FAIL %s:%d: %s (%s)\n", file, line, what, expr);
 }
 
+#ifdef BEAMRIDER_H
+#include <stdlib.h>
+/* a model the test cannot do without: a failure to build it ends the test */
+static inline struct br_model *test_model(const struct br_params *p)
+{
+    struct br_model *m = NULL;
+    struct br_error err;
+    if (br_model_create(p, &m, &err)) {
+        printf("FAIL: model: %s\n", err.message);
+        exit(1);
+    }
+    return m;
+}
+#endif
+
 static inline int check_summary(void)
 {
     printf("%d passed, %d failed\n", check_passed, check_failed);

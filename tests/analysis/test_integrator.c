@@ -5,17 +5,6 @@
 #include "beamrider.h"
 #include "check.h"
 
-static struct br_model *model(struct br_params p)
-{
-    struct br_model *m = NULL;
-    struct br_error err;
-    if (br_model_create(&p, &m, &err)) {
-        printf("model: %s\n", err.message);
-        exit(1);
-    }
-    return m;
-}
-
 static struct br_state run(const struct br_model *m, double h, double tf)
 {
     struct br_state s;
@@ -54,7 +43,7 @@ int main(void)
 {
     struct br_params p;
     br_params_case("fig18", &p, NULL);
-    struct br_model *m = model(p);
+    struct br_model *m = test_model(&p);
 
     /* fourth order: halving the step divides the error by ~16 (12 to 20 allows for the
      * next-order term at these steps) */
@@ -71,7 +60,7 @@ int main(void)
     br_params_use_memo_numerics(&q); /* fixed steps: outputs on steps */
     q.final_time = 2.0;
     q.output_dt = 0.1;
-    struct br_model *mq = model(q);
+    struct br_model *mq = test_model(&q);
     struct counter c = {0};
     struct br_sim_observer obs = {&c, count, NULL, NULL};
     struct br_sim_report r;
@@ -96,7 +85,7 @@ int main(void)
 
     /* tilted past the horizon: the vehicle has fallen over, a physical status */
     q.initial.attitude_deg[0] = 91.0;
-    mq = model(q);
+    mq = test_model(&q);
     br_state_from_initial(mq, &q.initial, &s);
     struct counter cf = {0};
     struct br_sim_observer obs3 = {&cf, count, NULL, NULL};

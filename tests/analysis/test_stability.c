@@ -9,20 +9,9 @@
 #include "check.h"
 #include "physics/model.h"
 
-static struct br_model *model(const struct br_params *p)
-{
-    struct br_model *m = NULL;
-    struct br_error err;
-    if (br_model_create(p, &m, &err)) {
-        printf("model: %s\n", err.message);
-        exit(1);
-    }
-    return m;
-}
-
 static struct br_stability eigen(const struct br_params *p, enum br_jacobian_form form)
 {
-    struct br_model *m = model(p);
+    struct br_model *m = test_model(p);
     struct br_state s;
     br_state_from_initial(m, &p->linearization, &s);
     struct br_stability st;
@@ -79,7 +68,7 @@ int main(void)
     struct br_stability sf = eigen(&g, BR_JACOBIAN_TANGENT);
     for (int k = 0; k < sg.n; k++)
         CHECK_NEAR(sf.mode[k].im, sg.mode[k].im, 1e-5, "8 x 32 nodes converged (against 16 x 64)");
-    struct br_model *mg = model(&g);
+    struct br_model *mg = test_model(&g);
     CHECK_NEAR(br_model_power(mg) * 1e-6, 309.35, 0.005, "polar Gauss 34 cm power 309.35 MW");
     br_model_free(mg);
 
@@ -112,7 +101,7 @@ int main(void)
     CHECK_NEAR(hop, 6.9, 0.05, "P* numerical hopping mode ~6.9 rad/s");
     /* and it is sqrt(-dF_z/dz / m): the vertical motion decouples by symmetry; dF_z/dz by
      * central differences of the force (step 1e-5 m: error ~1e-10 relative) */
-    struct br_model *m = model(&ps);
+    struct br_model *m = test_model(&ps);
     struct br_state s;
     double fu[3], fd[3], t[3];
     struct br_initial up = {{0, 0, 1e-5}, {0}, {0}, {0}}, down = {{0, 0, -1e-5}, {0}, {0}, {0}};
@@ -130,7 +119,7 @@ int main(void)
     nobeam.power_w = 0;
     nobeam.gravity[2] = 0;
     nobeam.linearization.rate_deg_s[2] = 300;
-    struct br_model *mf = model(&nobeam);
+    struct br_model *mf = test_model(&nobeam);
     br_state_from_initial(mf, &nobeam.linearization, &s);
     double A[BR_STATE_MAX * BR_STATE_MAX];
     struct br_error err;
@@ -153,7 +142,7 @@ int main(void)
         struct br_params q = br_params_default();
         br_params_use_memo_numerics(&q);
         if (c) q.half_span[0] = q.half_span[1] = 0.125;
-        struct br_model *mq = model(&q);
+        struct br_model *mq = test_model(&q);
         br_state_from_initial(mq, &q.linearization, &s);
         struct br_stability ev, fl;
         br_stability_eigen(mq, &s, BR_JACOBIAN_TANGENT, NULL, &ev, &err);

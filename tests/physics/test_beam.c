@@ -39,17 +39,6 @@ static double disk_power(double nx, double ny, double radius, double height)
     return result;
 }
 
-static struct br_model *model(struct br_params p)
-{
-    struct br_model *m = NULL;
-    struct br_error err;
-    if (br_model_create(&p, &m, &err)) {
-        printf("model: %s\n", err.message);
-        exit(1);
-    }
-    return m;
-}
-
 static double rel_diff3(const double *a, const double *b)
 {
     double num = 0, den = 0;
@@ -96,7 +85,7 @@ int main(void)
         if (variant == 1) q.power_index[1] = 2.2;
         if (variant == 2) q.reflectivity = 0.9;
         if (variant == 3) q.quadrature = BR_QUAD_POLAR_GAUSS;
-        struct br_model *m = model(q);
+        struct br_model *m = test_model(&q);
         double worst = 0;
         for (int k = 0; k < 50; k++) {
             struct br_initial ic = {{0.05 * sin(k), 0.04 * cos(3 * k), 0.02 * sin(7 * k)},
@@ -116,7 +105,7 @@ int main(void)
     }
 
     /* the trim: at the null state the beam holds exactly the weight */
-    struct br_model *m = model(p);
+    struct br_model *m = test_model(&p);
     struct br_state s;
     br_state_from_initial(m, NULL, &s);
     double f[3], t[3];
@@ -147,13 +136,13 @@ int main(void)
     flat.shape[1] = 0.0;
     flat.power_trim = 0;
     flat.power_w = 1e8;
-    m = model(flat);
+    m = test_model(&flat);
     br_state_from_initial(m, NULL, &s);
     double fr[3], fa[3];
     br_model_radiation(m, &s, fr, t);
     br_model_free(m);
     flat.reflectivity = 0.0;
-    m = model(flat);
+    m = test_model(&flat);
     br_model_radiation(m, &s, fa, t);
     CHECK_REL(fa[2], 0.5 * fr[2], 1e-13, "absorbing plate feels half the reflecting plate's push");
     CHECK_NEAR(hypot(fa[0], fa[1]), 0, 1e-13 * fa[2], "and no lateral force on the axis");

@@ -6,17 +6,6 @@
 #include "check.h"
 #include "physics/model.h"
 
-static struct br_model *model(struct br_params p)
-{
-    struct br_model *m = NULL;
-    struct br_error err;
-    if (br_model_create(&p, &m, &err)) {
-        printf("model: %s\n", err.message);
-        exit(1);
-    }
-    return m;
-}
-
 static void run(const struct br_model *m, struct br_state *s, double h, int steps)
 {
     struct br_integrator *it = br_integrator_create(&br_rk4, s->n);
@@ -53,7 +42,7 @@ int main(void)
     struct br_params q = p;
     q.power_trim = 0;
     q.power_w = 0;
-    struct br_model *m = model(q);
+    struct br_model *m = test_model(&q);
     struct br_state s;
     br_state_from_initial(m, &p.initial, &s);
     run(m, &s, 0.005, 400);
@@ -68,7 +57,7 @@ int main(void)
      * 20000 steps may drift ~1e-8 relative at worst. The state carries the reflector CM, so
      * the CM velocity is v_O + R (w x c): its error scales with m |w| |c|, not with |p| */
     q.gravity[2] = 0.0;
-    m = model(q);
+    m = test_model(&q);
     struct br_initial ic = {{0.01, 0.02, 0.0}, {0.01, -0.02, 0.03}, {5, -3, 0}, {20, -15, 120}};
     br_state_from_initial(m, &ic, &s);
     double p0[3], h0[3], k0, p1[3], h1[3], k1;
@@ -86,7 +75,7 @@ int main(void)
 
     /* torque-free axisymmetric body: w_x + i w_y turns in the body at (J_z - J_t)/J_t w_z
      * (Euler's equations); RK4 phase error over 10 s ~ 1e-10 */
-    m = model(q);
+    m = test_model(&q);
     struct br_initial spin = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {5.0, 0.0, 100.0}};
     br_state_from_initial(m, &spin, &s);
     const double deg = M_PI / 180;
@@ -101,7 +90,7 @@ int main(void)
     /* with the beam: d(momentum)/dt = F + m G and d(angular momentum)/dt = torque about the
      * CM, the rates from central differences of RK4 steps of +-1e-4 s (error ~ (1e-4)^2 times
      * the rate's second derivative ~ 1e-8 relative), the forces element by element */
-    m = model(p);
+    m = test_model(&p);
     struct br_initial off = {{0.03, -0.02, 0.01}, {0.01, 0.0, -0.02}, {4, -6, 10}, {3, 2, 30}};
     br_state_from_initial(m, &off, &s);
     vec3 F, T;

@@ -7,17 +7,6 @@
 #include "check.h"
 #include "physics/model.h"
 
-static struct br_model *model(const struct br_params *p)
-{
-    struct br_model *m = NULL;
-    struct br_error err;
-    if (br_model_create(p, &m, &err)) {
-        printf("model: %s\n", err.message);
-        exit(1);
-    }
-    return m;
-}
-
 /* total energy of the free vehicle: kinetic plus the joint springs */
 static double energy(const struct br_model *m, const struct br_state *s)
 {
@@ -57,7 +46,7 @@ int main(void)
     /* both axes locked: the tree's equations give the rigid vehicle's trajectory to round-off
      * (two different formulations: Newton-Euler about the CM and Kane's method) */
     br_params_case("fig18", &p, NULL);
-    struct br_model *rigid = model(&p), *tree = model(&p);
+    struct br_model *rigid = test_model(&p), *tree = test_model(&p);
     tree->multibody = 1;
     struct br_state a, b;
     br_state_from_initial(rigid, &p.initial, &a);
@@ -78,7 +67,7 @@ int main(void)
      * both axes (4 printed digits) */
     br_params_case("damped34-released", &p, NULL);
     br_params_use_memo_numerics(&p); /* the memo's numbers come from the memo's grid */
-    struct br_model *m = model(&p);
+    struct br_model *m = test_model(&p);
     for (int j = 0; j < 2; j++) {
         double k, c;
         br_model_joint_constants(m, j, &k, &c);
@@ -98,7 +87,7 @@ int main(void)
     p.initial.rate_deg_s[2] = 20;
     p.initial.velocity[0] = 0.01;
     p.step = 0.001;
-    m = model(&p);
+    m = test_model(&p);
     br_state_from_initial(m, &p.initial, &a);
     double p0[3], h0[3], k0, p1[3], h1[3], k1;
     br_state_momentum(m, &a, p0, h0, &k0);
@@ -122,7 +111,7 @@ int main(void)
      * integrates the loss to O(h^4), so the balance holds to ~1e-8 of what was lost */
     p.hinge_damping_ratio[0] = p.hinge_damping_ratio[1] = 0.05;
     p.slider_damping_ratio = 0.1;
-    m = model(&p);
+    m = test_model(&p);
     br_state_from_initial(m, &p.initial, &a);
     e0 = energy(m, &a);
     double lost = 0, d_prev = dissipation(m, &a);
@@ -152,7 +141,7 @@ int main(void)
     p.slider_locked = 1;
     p.hinge_locked[1] = 1;
     p.hinge_freq_hz[0] = 0.5;
-    m = model(&p);
+    m = test_model(&p);
     struct br_mass_props A, B;
     br_model_mass_props(m, BR_BODY_SUBSTRUCTURE_A, &A);
     br_model_mass_props(m, BR_BODY_SUBSTRUCTURE_B, &B);
@@ -176,7 +165,7 @@ int main(void)
     p.initial = (struct br_initial){{0}, {0}, {0}, {0}};
     p.hinge_rate_deg_s[0] = 0.5;
     br_model_free(m);
-    m = model(&p);
+    m = test_model(&p);
     br_state_from_initial(m, &p.initial, &a);
     double period = 2 * M_PI / sqrt(w2), hs = period / 400, first = -1, last = -1, prev = 0;
     int crossings = 0;
@@ -204,7 +193,7 @@ int main(void)
     p.initial.position[0] = p.initial.position[1] = 0;
     p.initial.position[2] = 0.003;
     p.quadrature = BR_QUAD_POLAR_GAUSS;
-    m = model(&p);
+    m = test_model(&p);
     br_state_from_initial(m, &p.linearization, &rest);
     br_stability_eigen(m, &rest, BR_JACOBIAN_TANGENT, NULL, &st, &err);
     double slow = -INFINITY;
