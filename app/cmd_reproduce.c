@@ -69,7 +69,7 @@ static void shapes(struct study *s)
         s->failures++;
         return;
     }
-    fprintf(gp, "set terminal pngcairo size 1400,1100 font ',10'\n"
+    fprintf(gp, "set terminal pngcairo noenhanced size 1400,1100 font ',10'\n"
                 "if (!exists('outfile')) outfile = 'shapes.png'\nset output outfile\n"
                 "set multiplot layout 2,2 title 'reflector shapes (frame A, m)'\n"
                 "set hidden3d\nset view 62, 30\nunset key\nset xlabel 'x'\nset ylabel 'y'\n"

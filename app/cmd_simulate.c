@@ -17,14 +17,16 @@ static const char help[] =
     "  pos_data        t, vehicle CM x y z (m), quaternion q1..q4 (scalar last), hinge (rad)\n"
     "  vel_data        t, reflector CM velocity (m/s), body rate (rad/s), hinge rates (rad/s),\n"
     "                  beam flux at the reflector CM (W/m^2)\n"
-    "  simulation.csv  all of it with a header naming each column and its unit\n"
+    "  simulation.csv  all of it, and the slider, with a header naming columns and units\n"
     "  simulation.png  the memo's Figure-18 layout (simulation.gp redraws it)\n"
+    "  simulation_ends.png  for runs of 300 s or more: the first and last 100 s side by side\n"
     "Each file is written whole or not at all. Without CASE_DIR the built-in Figure-18 case\n"
     "runs (or the one --case names).\n"
     "\n"
     "options:\n"
     "  --out DIR          output directory (default: CASE_DIR, or ./beamrider-out)\n"
-    "  --case NAME        built-in case: fig18 (default), p-star, damped34\n"
+    "  --case NAME        built-in case: fig18 (default), p-star, damped34,\n"
+    "                     damped34-released, damped34-slider\n"
     "  --set NAME=VALUE   change one parameter (see 'beamrider help params')\n"
     "  --memo-numerics    the memo's element grid and fixed-step RK4 (what its case files\n"
     "                     select anyway) instead of polar Gauss and the adaptive integrator\n"
@@ -182,7 +184,7 @@ int cmd_simulate(int argc, char **argv)
     }
     br_sim_writer_free(sink.writer);
     double wall = cli_now() - sink.progress.start;
-    if (plot && br_plot_simulation(out, m, &err)) {
+    if (plot && br_plot_simulation(out, m, report.t_end, &err)) {
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
     }
     if (!quiet || report.status) summary(m, &report, wall, out);

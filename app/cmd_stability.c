@@ -15,10 +15,13 @@ static const char linearize_help[] =
     "Trims the vehicle (levitation power at the null state), forms the Jacobian by central\n"
     "differences at the case's \"Inputs for linearization\" state and prints its eigenvalues:\n"
     "real part (1/s), imaginary part (rad/s), frequency (Hz), damping ratio, the mode (free\n"
-    "rotation, hopping, pendulum-yo-yo) and the verdict (unstable / neutrally stable / damped)\n"
-    "with the tolerance used. Two forms: raw, the memo's state vector with the quaternion's\n"
-    "four components (13 states; one spurious zero eigenvalue), and tangent, with the attitude\n"
-    "as a rotation vector (12 states). Writes eig_data.m (MATLAB/Octave: A is the raw form,\n"
+    "rotation, hopping, pendulum-yo-yo, hinge, slider; in the raw form also quaternion norm and\n"
+    "locked hinge) and the verdict (unstable / neutrally stable / damped) with the tolerance\n"
+    "used. Two forms: raw, the memo's state vector with the quaternion's four components and\n"
+    "both hinge angles and rates even when locked (17 states, 19 with a free slider: one\n"
+    "spurious zero from the quaternion and one per locked hinge coordinate), and tangent, with\n"
+    "the attitude as a rotation vector and free joints only (12, 16 or 18 states). Writes\n"
+    "eig_data.m (MATLAB/Octave: A is the raw form,\n"
     "A_tangent the other) and eigenvalues.csv into DIR (default: CASE_DIR or ./beamrider-out).\n"
     "\n"
     "With spin the null state is not an equilibrium and the Jacobian's eigenvalues depend on\n"
@@ -27,10 +30,12 @@ static const char linearize_help[] =
 
 static const char floquet_help[] =
     "usage: beamrider floquet [CASE_DIR] [--period T] [--out DIR] [--set NAME=VALUE]...\n"
+    "                         [--case NAME] [--memo-numerics] [--quiet]\n"
     "\n"
     "Floquet multipliers mu of the linearised flow from \"Inputs for linearization\": the\n"
     "monodromy matrix over two spin periods (the quaternion changes sign after one turn), by\n"
-    "central differences of the nonlinear flow in tangent coordinates (12 states). |mu| > 1 is\n"
+    "central differences of the nonlinear flow in tangent coordinates (12, 16 or 18 states).\n"
+    "|mu| > 1 is\n"
     "unstable. Without spin the period is --period (default 2 s), and mu = exp(lambda T)\n"
     "relates the multipliers to the Jacobian's eigenvalues. Writes eigenvalues.csv.\n";
 
@@ -168,8 +173,9 @@ int cmd_linearize(int argc, char **argv)
         goto free_model;
     }
     printf("beamrider linearize: %s\n", case_name(&o.c));
-    printf("levitation power %.4f MW; Jacobian at \"Inputs for linearization\" (spin %g deg/s)\n",
-           br_model_power(m) * 1e-6, o.c.p.linearization.rate_deg_s[2]);
+    printf("%s power %.4f MW; Jacobian at \"Inputs for linearization\" (spin %g deg/s)\n",
+           o.c.p.power_trim ? "levitation" : "transmitted (fixed)", br_model_power(m) * 1e-6,
+           o.c.p.linearization.rate_deg_s[2]);
     const char *inst = spin != 0 ? " - instantaneous: NOT a stability test with spin" : "";
     if (forms & 2) {
         printf("\neigenvalues, tangent form (%d states, attitude as a rotation vector)%s:\n", n_tan,
@@ -178,8 +184,8 @@ int cmd_linearize(int argc, char **argv)
         if (!spin) print_verdict("verdict", &tan, 0);
     }
     if (forms & 1) {
-        printf("\neigenvalues, raw form (%d states, the memo's; the quaternion norm gives one "
-               "spurious zero)%s:\n",
+        printf("\neigenvalues, raw form (%d states, the memo's; the quaternion norm and each "
+               "locked hinge coordinate give a spurious zero)%s:\n",
                n_raw, inst);
         print_modes(&raw, 0);
         if (!spin) print_verdict("verdict (raw form)", &raw, 0);
@@ -248,6 +254,7 @@ int cmd_floquet(int argc, char **argv)
     struct br_state s;
     br_state_from_initial(m, &o.c.p.linearization, &s);
     double spin = s.x[BR_X_RATE + 2];
+    int period_given = period > 0;
     if (!period) period = br_floquet_period(spin, 2.0);
     struct br_error err = {0};
     struct br_stability flo;
@@ -256,8 +263,10 @@ int cmd_floquet(int argc, char **argv)
         rc = cli_exit_code(err.status);
         goto free_model;
     }
+    int given = period_given;
     printf("beamrider floquet: %s\nFloquet multipliers over %.6g s (%s), tangent form:\n",
-           case_name(&o.c), period, spin ? "two spin periods" : "no spin: --period");
+           case_name(&o.c), period,
+           given ? "--period" : spin ? "two spin periods" : "no spin: the default 2 s");
     print_modes(&flo, 1);
     print_verdict("verdict", &flo, 1);
     const struct br_stability *results[1] = {&flo};
@@ -265,6 +274,8 @@ int cmd_floquet(int argc, char **argv)
     if (cli_mkdirs(o.out) || br_write_modes_csv(o.out, results, labels, 1, &err)) {
         if (err.message[0]) cli_report(&err);
         rc = EXIT_FAILURE_IO;
+    } else if (!o.quiet) {
+        printf("wrote %s/eigenvalues.csv\n", o.out);
     }
 free_model:
     br_model_free(m);
@@ -433,7 +444,7 @@ int cmd_sweep(int argc, char **argv)
     int failed = 0;
     for (int i = 0; i < total; i++) failed += pts[i].status != BR_OK;
     if (failed) printf("%d points have no result (see the status column of sweep.csv)\n", failed);
-    if (!o.quiet) printf("wrote %s/sweep.csv%s\n", o.out, plot ? " and sweep.png" : "");
+    if (!o.quiet) printf("wrote %s/sweep.csv%s\n", o.out, plot ? ", sweep.gp and sweep.png" : "");
 free_points:
     free(pts);
 done:

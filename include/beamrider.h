@@ -138,7 +138,8 @@ struct br_params br_params_default(void);
  * fixed-step RK4 at the case's step. Reading the memo's files selects them. */
 void br_params_use_memo_numerics(struct br_params *p);
 
-/* Fill `p` with a named built-in case: "p-star", "fig18" or "damped34". */
+/* Fill `p` with a named built-in case: "fig18", "p-star", "damped34", "damped34-released" or
+ * "damped34-slider" (br_case_names lists them). */
 enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err);
 
 /* The names of the built-in cases, NULL-terminated, and a one-line description of each. */
@@ -510,7 +511,7 @@ enum br_status br_write_eig_data(const char *dir, const double *A_raw, int n_raw
 enum br_status br_write_modes_csv(const char *dir, const struct br_stability *const *results,
                                   const char *const *labels, int count, struct br_error *err);
 /* sweep.csv, sweep.gp and sweep.png (the memo's two panels: real parts and |imaginary parts|
- * against the parameter; for 2-D sweeps a map of the verdict) */
+ * against the parameter; for 2-D sweeps a map of the largest growth rate, Floquet's with spin) */
 enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes, int naxes,
                               const struct br_sweep_point *points, int count, int plot,
                               struct br_error *err);
@@ -575,8 +576,9 @@ enum br_status br_sim_writer_commit(struct br_sim_writer *w, struct br_error *er
 void br_sim_writer_free(struct br_sim_writer *w);
 
 /* Draw the time simulation in `dir` (simulation.csv must be there) as a figure laid out like
- * the memo's Figure 18: writes simulation.gp and runs gnuplot to make simulation.png. */
-enum br_status br_plot_simulation(const char *dir, const struct br_model *m,
+ * the memo's Figure 18: writes simulation.gp and runs gnuplot to make simulation.png; a run
+ * that reached t_end >= 300 s also gets simulation_ends.png, its first and last 100 s. */
+enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
                                   struct br_error *err);
 
 #ifdef __cplusplus

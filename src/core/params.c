@@ -73,7 +73,7 @@ const char *br_case_description(const char *name)
         return "the 34 cm case with both hinge axes released: the springs and dashpots act";
     if (!strcmp(name, "damped34-slider"))
         return "the 34 cm case released, plus a 1 Hz / 0.2 sliding joint along the mast that "
-               "damps the hopping mode (completely damped)";
+               "damps the hopping mode, started 3 mm high (completely damped)";
     return NULL;
 }
 
@@ -96,7 +96,14 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
         if (!strcmp(name, "damped34")) return BR_OK;
         p->hinge_locked[0] = p->hinge_locked[1] = 0;
         if (!strcmp(name, "damped34-released")) return BR_OK;
+        /* started 3 mm high on the axis: the hop the slider is there to damp. (From the
+         * Figure-18 offset this 1 Hz slider falls over: its vertical motion locks onto twice
+         * the 0.51 Hz pendulum frequency; docs/model.md, the sliding joint) */
         p->slider_locked = 0;
+        p->initial.position[0] = p->initial.position[1] = 0.0;
+        p->initial.position[2] = 0.003;
+        p->final_time = 60.0;
+        p->output_dt = 0.05;
         if (!strcmp(name, "damped34-slider")) return BR_OK;
     }
     return br_fail(err, BR_ERR_INPUT, "case",

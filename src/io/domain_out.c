@@ -182,7 +182,7 @@ enum br_status br_write_boundary(const char *dir, const double *x, const double 
     if ((s = br_atomic_commit(&f, err)) || !plot) return s;
     if ((s = br_atomic_open(&f, dir, "boundary.gp", err))) return s;
     fprintf(f.fp, "# beamrider boundary; run again with: gnuplot boundary.gp (in this directory)\n"
-                  "set terminal pngcairo size 800,800 font ',10'\n"
+                  "set terminal pngcairo noenhanced size 800,800 font ',10'\n"
                   "if (!exists('outfile')) outfile = 'boundary.png'\n"
                   "set output outfile\n"
                   "set datafile separator ','\n"
@@ -232,7 +232,7 @@ enum br_status br_write_domain(const char *dir, const struct br_sweep_axis *axes
     const struct br_param_info *i0 = br_param_find(axes[0].name), *i1 = br_param_find(axes[1].name);
     fprintf(f.fp,
             "# beamrider basin map; run again with: gnuplot domain.gp (in this directory)\n"
-            "set terminal pngcairo size 900,800 font ',10'\n"
+            "set terminal pngcairo noenhanced size 900,800 font ',10'\n"
             "if (!exists('outfile')) outfile = 'domain.png'\n"
             "set output outfile\n"
             "set datafile separator ','\n"
@@ -258,7 +258,7 @@ enum br_status br_write_overlay(const char *out_dir, const char *const *dirs,
     enum br_status s = br_atomic_open(&f, out_dir, "overlay.gp", err);
     if (s) return s;
     fprintf(f.fp, "# beamrider: boundaries overlaid; run again with: gnuplot overlay.gp\n"
-                  "set terminal pngcairo size 900,900 font ',10'\n"
+                  "set terminal pngcairo noenhanced size 900,900 font ',10'\n"
                   "if (!exists('outfile')) outfile = 'overlay.png'\n"
                   "set output outfile\n"
                   "set datafile separator ','\n"

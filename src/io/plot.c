@@ -90,7 +90,7 @@ static enum br_status plot_ends(const char *dir, double tf, struct br_error *err
     fprintf(f.fp,
             "# beamrider: the first and the last 100 s of a long run (memo Figures 20a, 21).\n"
             "# Run again with: gnuplot simulation_ends.gp (in this directory)\n"
-            "set terminal pngcairo size 1400,1200 font ',10'\n"
+            "set terminal pngcairo noenhanced size 1400,1200 font ',10'\n"
             "if (!exists('outfile')) outfile = 'simulation_ends.png'\n"
             "set output outfile\n"
             "set datafile separator ','\n"
@@ -119,7 +119,8 @@ static enum br_status plot_ends(const char *dir, double tf, struct br_error *err
     return br_run_gnuplot(dir, "simulation_ends.gp", "simulation_ends.png", err);
 }
 
-enum br_status br_plot_simulation(const char *dir, const struct br_model *m, struct br_error *err)
+enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
+                                  struct br_error *err)
 {
     struct br_atomic_file f;
     enum br_status s = br_atomic_open(&f, dir, "simulation.gp", err);
@@ -132,7 +133,7 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
     profile_block(fp, "along_y", m, 0); /* x-z cut: the reflector seen along y */
     profile_block(fp, "along_x", m, 1); /* y-z cut: seen along x */
     fprintf(fp,
-            "set terminal pngcairo size 1500,1350 font ',10'\n"
+            "set terminal pngcairo noenhanced size 1500,1350 font ',10'\n"
             "if (!exists('outfile')) outfile = 'simulation.png'\n"
             "set output outfile\n"
             "set datafile separator ','\n"
@@ -171,9 +172,8 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, str
             v.cm[2]);
     s = br_atomic_commit(&f, err);
     if (!s) s = br_run_gnuplot(dir, "simulation.gp", "simulation.png", err);
-    const double tf = br_model_params(m)->final_time;
-    if (s || tf < 300.0) return s;
-    return plot_ends(dir, tf, err);
+    if (s || t_end < 300.0) return s;
+    return plot_ends(dir, t_end, err);
 }
 
 enum br_status br_run_figure(const char *dir, const char *script, const char *png,

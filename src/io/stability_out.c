@@ -70,7 +70,7 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
     }
     fprintf(f.fp, ",status,power_MW,verdict,max_growth_1_s");
     if (floquet) fprintf(f.fp, ",floquet_verdict,floquet_max_growth_1_s");
-    for (int k = 1; k <= nmodes; k++) fprintf(f.fp, ",re%d_1_s,im%d_1_s", k, k);
+    for (int k = 1; k <= nmodes; k++) fprintf(f.fp, ",re%d_1_s,im%d_rad_s", k, k);
     fputc('\n', f.fp);
     for (int i = 0; i < count; i++) {
         const struct br_sweep_point *pt = &points[i];
@@ -104,7 +104,7 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
     if (s) return s;
     const char *unit = i0 && i0->unit[0] ? i0->unit : "";
     fprintf(f.fp, "# beamrider sweep; run again with: gnuplot sweep.gp (in this directory)\n"
-                  "set terminal pngcairo size 1200,900 font ',10'\n"
+                  "set terminal pngcairo noenhanced size 1200,900 font ',10'\n"
                   "if (!exists('outfile')) outfile = 'sweep.png'\n"
                   "set output outfile\n"
                   "set datafile separator ','\n"
@@ -137,8 +137,9 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
                 "set title 'beamrider: largest growth rate (1/s); 0 = neutrally stable'\n"
                 "set xlabel '%s (%s)'; set ylabel '%s (%s)'\n"
                 "set view map\n"
-                "plot 'sweep.csv' using 1:2:(column(6) > 0 ? column(6) : 0) with image notitle\n",
-                axes[0].name, unit, axes[1].name, i1 && i1->unit[0] ? i1->unit : "");
+                "plot 'sweep.csv' using 1:2:(column(%d) > 0 ? column(%d) : 0) with image notitle\n",
+                axes[0].name, unit, axes[1].name, i1 && i1->unit[0] ? i1->unit : "",
+                floquet ? 8 : 6, floquet ? 8 : 6); /* with spin: the Floquet growth rate */
     }
     s = br_atomic_commit(&f, err);
     if (s) return s;

@@ -22,8 +22,11 @@ check "[ ! -e '$work/one/domain.ckpt.0' ]" "a finished map removes its checkpoin
 if command -v mpirun > /dev/null; then
   root=""
   [ "$(id -u)" -eq 0 ] && root="--allow-run-as-root"
-  mpirun $root --oversubscribe -np 2 "$br" domain $map --set final_time=20 --threads 1 --out "$work/mpi" > "$work/mpi.txt" 2>&1
+  # (under LeakSanitizer, Open MPI's own allocations at exit are not this program's leaks)
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" mpirun $root --oversubscribe -x ASAN_OPTIONS \
+    -np 2 "$br" domain $map --set final_time=20 --threads 1 --out "$work/mpi" > "$work/mpi.txt" 2>&1
   check '[ $? -eq 0 ]' "map on 2 MPI ranks"
+  [ -s "$work/mpi/domain.csv" ] || tail -20 "$work/mpi.txt"
   check "grep -q 'on 2 ranks' '$work/mpi.txt'" "2 ranks took part"
   check "cmp -s '$work/one/domain.csv' '$work/mpi/domain.csv' && cmp -s '$work/one/rays.csv' '$work/mpi/rays.csv'" "2 ranks: identical map and rays"
 else
