@@ -118,6 +118,17 @@ static int finish_args(struct common *o, int argc, char **argv, const char *cmd)
     return EXIT_OK;
 }
 
+/* the case, its model, and the state at "Inputs for linearization" */
+static int load_linearization(struct common *o, int argc, char **argv, const char *cmd,
+                              struct br_model **m, struct br_state *s)
+{
+    int rc = finish_args(o, argc, argv, cmd);
+    if (!rc) rc = cli_load(&o->c);
+    if (!rc) rc = cli_model(&o->c, m);
+    if (!rc) br_state_from_initial(*m, &o->c.p.linearization, s);
+    return rc;
+}
+
 static const char *case_name(const struct cli_case *c)
 {
     return c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
@@ -152,13 +163,10 @@ int cmd_linearize(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
     }
-    int rc = finish_args(&o, argc, argv, "linearize");
-    if (rc) return rc;
-    if ((rc = cli_load(&o.c))) goto done;
     struct br_model *m = NULL;
-    if ((rc = cli_model(&o.c, &m))) goto done;
     struct br_state s;
-    br_state_from_initial(m, &o.c.p.linearization, &s);
+    int rc = load_linearization(&o, argc, argv, "linearize", &m, &s);
+    if (rc) goto free_model;
     struct br_error err = {0};
     struct br_stability raw, tan, flo;
     double A_raw[BR_STATE_MAX * BR_STATE_MAX], A_tan[BR_STATE_MAX * BR_STATE_MAX];
@@ -211,7 +219,6 @@ int cmd_linearize(int argc, char **argv)
     if (!o.quiet) printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.out, o.out);
 free_model:
     br_model_free(m);
-done:
     cli_case_free(&o.c);
     return rc;
 }
@@ -246,13 +253,10 @@ int cmd_floquet(int argc, char **argv)
             return EXIT_BAD_INPUT;
         }
     }
-    int rc = finish_args(&o, argc, argv, "floquet");
-    if (rc) return rc;
-    if ((rc = cli_load(&o.c))) goto done;
     struct br_model *m = NULL;
-    if ((rc = cli_model(&o.c, &m))) goto done;
     struct br_state s;
-    br_state_from_initial(m, &o.c.p.linearization, &s);
+    int rc = load_linearization(&o, argc, argv, "floquet", &m, &s);
+    if (rc) goto free_model;
     double spin = s.x[BR_X_RATE + 2];
     int period_given = period > 0;
     if (!period) period = br_floquet_period(spin, 2.0);
@@ -279,7 +283,6 @@ int cmd_floquet(int argc, char **argv)
     }
 free_model:
     br_model_free(m);
-done:
     cli_case_free(&o.c);
     return rc;
 }

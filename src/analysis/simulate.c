@@ -54,6 +54,16 @@ static enum br_status bounds(const struct br_model *m, const struct br_state *s,
     return BR_OK;
 }
 
+/* the row at the start time, after its single-bounce check */
+static enum br_status first_sample(const struct br_model *m, const struct br_state *s,
+                                   const struct br_sim_observer *obs, struct br_sim_report *r,
+                                   int *stop)
+{
+    *stop = bounce(m, s, r);
+    if (emit(m, s, obs, r)) *stop = 1;
+    return *stop && r->bounce_violations ? BR_MULTIPLE_REFLECTION : BR_OK;
+}
+
 /* whole multiple of dt nearest t (for checks at output times) */
 static int on_grid(double t, double t0, double dt)
 {
@@ -73,10 +83,8 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
     const long progress_every = nsteps / 100 > 0 && nsteps / 100 < 2000 ? nsteps / 100 : 2000;
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
-    enum br_status status = BR_OK;
-    int stop = bounce(m, s, r);
-    if (emit(m, s, obs, r)) stop = 1;
-    if (stop && r->bounce_violations) status = BR_MULTIPLE_REFLECTION;
+    int stop = 0;
+    enum br_status status = first_sample(m, s, obs, r, &stop);
     for (long i = 1; i <= nsteps && !stop; i++) {
         if (obs && obs->cancel && *obs->cancel) {
             status = BR_INTERRUPTED;
@@ -108,10 +116,8 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     const long nout = (long)floor(p->final_time / dt + 1e-9);
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
-    enum br_status status = BR_OK;
-    int stop = bounce(m, s, r);
-    if (emit(m, s, obs, r)) stop = 1;
-    if (stop && r->bounce_violations) status = BR_MULTIPLE_REFLECTION;
+    int stop = 0;
+    enum br_status status = first_sample(m, s, obs, r, &stop);
     long k = 1;          /* next output */
     double last_progress = t0;
     struct br_state at;
