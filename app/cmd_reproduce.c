@@ -392,7 +392,7 @@ static void convergence(struct study *s)
            w[2]);
         br_model_free(m);
     }
-    md(s, "| the memo (memo grid, N = 25) | 663 (Figure-18 case) | 1.1646 | 3.1848 | 6.4547 |\n\n");
+    md(s, "| the memo (memo grid, N = 25) | (not given) | 1.1646 | 3.1848 | 6.4547 |\n\n");
 }
 
 int cmd_reproduce(int argc, char **argv)
