@@ -144,7 +144,6 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
     }
     br_params_domain_bounds(&r->c.p);
     if ((rc = cli_model(&r->c, m))) return rc;
-    if (cli_mkdirs(r->out)) return EXIT_FAILURE_IO;
     br_set_threads(r->threads);
     return EXIT_OK;
 }
@@ -194,6 +193,21 @@ int cmd_boundary(int argc, char **argv)
     if (rc) goto done;
     struct br_error err = {0};
     struct br_domain_cache *cache = br_domain_cache_create(2);
+    if (!(r.c.p.boundary_increment[0] > 0) || !(r.c.p.boundary_increment[1] > 0)) {
+        struct br_error e = {0};
+        snprintf(e.field, sizeof e.field, "Inputs for stability analysis: Increment");
+        snprintf(e.message, sizeof e.message, "the boundary search needs positive increments");
+        br_provenance_locate(r.c.pv, &e);
+        cli_report(&e);
+        rc = EXIT_BAD_INPUT;
+        br_domain_cache_free(cache);
+        goto done;
+    }
+    if (cli_mkdirs(r.out)) {
+        rc = EXIT_FAILURE_IO;
+        br_domain_cache_free(cache);
+        goto done;
+    }
     char key[64];
     br_domain_key(&r.c.p, "boundary", key, sizeof key);
     int loaded;
@@ -339,8 +353,20 @@ int cmd_domain(int argc, char **argv)
         axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
         naxes = 2;
     }
-    int total = 1;
-    for (int a = 0; a < naxes; a++) total *= br_sweep_axis_count(&axes[a]);
+    struct br_error err = {0};
+    if (br_domain_check_axes(axes, naxes, &err)) {
+        cli_report(&err);
+        rc = EXIT_BAD_INPUT;
+        goto done;
+    }
+    double points = 1;
+    for (int a = 0; a < naxes; a++) points *= br_sweep_axis_count(&axes[a]);
+    if (points > 1e8) {
+        fprintf(stderr, "beamrider domain: %.3g points is too many (at most 1e8)\n", points);
+        rc = EXIT_BAD_INPUT;
+        goto done;
+    }
+    int total = (int)points;
     pts = calloc((size_t)total, sizeof *pts);
     rays = nrays > 0 ? calloc((size_t)nrays, sizeof *rays) : NULL;
     if (!pts || (nrays > 0 && !rays)) {
@@ -348,7 +374,6 @@ int cmd_domain(int argc, char **argv)
         rc = EXIT_FAILURE_IO;
         goto done;
     }
-    struct br_error err = {0};
     struct br_domain_cache *cache = br_domain_cache_create(naxes);
     char what[400], key[64];
     snprintf(what, sizeof what, "domain %d rays %d tol %.17g", naxes, nrays, ray_tol);
@@ -356,6 +381,11 @@ int cmd_domain(int argc, char **argv)
         snprintf(what + strlen(what), sizeof what - strlen(what), " %s %.17g %.17g %.17g",
                  axes[a].name, axes[a].from, axes[a].to, axes[a].step);
     br_domain_key(p, what, key, sizeof key);
+    if (cli_mkdirs(r.out)) {
+        rc = EXIT_FAILURE_IO;
+        br_domain_cache_free(cache);
+        goto done;
+    }
     int loaded;
     struct br_checkpoint *ck;
     if (br_checkpoint_open(r.out, "domain.ckpt", r.rank, key, r.resume, cache, &loaded, &ck,

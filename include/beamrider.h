@@ -496,6 +496,10 @@ enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axi
                              int naxes, struct br_domain_point *out, struct br_domain_cache *cache,
                              const struct br_domain_hooks *hooks, struct br_error *err);
 
+/* Checks a map's axes: initial-state parameters only, ranges and steps that make sense. */
+enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
+                                    struct br_error *err);
+
 /* The boundary along `nrays` rays from the origin of the (x0, y0) plane, each bracketed at steps
  * of `dr` out to `rmax` and bisected to `tol`: radii into r[] (NAN where no crossing). */
 enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, double dr,

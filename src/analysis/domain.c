@@ -274,7 +274,8 @@ enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cac
     *n = 0;
     if (!(dx > 0) || !(dy > 0))
         return br_fail(err, BR_ERR_INPUT, "Inputs for stability analysis: Increment",
-                       "the boundary search needs positive increments");
+                       "the boundary search needs positive increments, got %g and %g m", dx,
+                       dy);
     double xs = p->boundary_start[0], y = p->boundary_start[1];
     for (int k = 0; *n < max; k++) {
         if (hooks && hooks->cancel && *hooks->cancel) return BR_INTERRUPTED;
@@ -301,7 +302,8 @@ enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cac
 
 /* ---- complete maps ------------------------------------------------------------------------- */
 
-static enum br_status check_axes(const struct br_sweep_axis *axes, int naxes, struct br_error *err)
+enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
+                                    struct br_error *err)
 {
     if (naxes < 1 || naxes > 3)
         return br_fail(err, BR_ERR_INPUT, "axis", "a map has one to three axes");
@@ -322,7 +324,7 @@ enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axi
                              int naxes, struct br_domain_point *out, struct br_domain_cache *cache,
                              const struct br_domain_hooks *hooks, struct br_error *err)
 {
-    enum br_status s = check_axes(axes, naxes, err);
+    enum br_status s = br_domain_check_axes(axes, naxes, err);
     if (s) return s;
     const char *names[3];
     int count[3] = {1, 1, 1}, total = 1;

@@ -15,7 +15,8 @@
 int br_sweep_axis_count(const struct br_sweep_axis *a)
 {
     if (!(a->step > 0) || !(a->to >= a->from)) return 1;
-    return (int)floor((a->to - a->from) / a->step + 1e-9) + 1;
+    double n = floor((a->to - a->from) / a->step + 1e-9) + 1;
+    return n < 1e9 ? (int)n : 1000000000; /* callers refuse what they cannot hold */
 }
 
 /* one sweep point, start to end */

@@ -62,5 +62,13 @@ check '[ $? -eq 0 ]' "boundary search exits 0"
 check "grep -q '^bndry = \\[' '$work/bnd/bnd_data.m' && grep -q '^bndry_full = \\[' '$work/bnd/bnd_data.m'" "bnd_data.m has bndry and the reflected bndry_full"
 check "awk -F, 'NR > 1 && \$3 == 1 && \$1 == 0 { z = 1 } END { exit !z }' '$work/bnd/boundary.csv'" "the quadrant's boundary reaches the y axis"
 
+# bad inputs: status 2 and nothing written
+"$br" domain --case p-star --axis spam=0:1:0.1 --out "$work/never1" 2> /dev/null
+check '[ $? -eq 2 ] && [ ! -e "$work/never1" ]' "a map over a non-initial-state parameter is refused"
+"$br" domain --case p-star --axis x0=0:1:1e-9 --axis y0=0:1:1e-9 --out "$work/never2" 2> /dev/null
+check '[ $? -eq 2 ] && [ ! -e "$work/never2" ]' "a map of 1e18 points is refused"
+"$br" boundary --case p-star --set boundary_dx=0 --out "$work/never3" 2> /dev/null
+check '[ $? -eq 2 ] && [ ! -e "$work/never3" ]' "a boundary search with a zero increment is refused"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
