@@ -75,8 +75,8 @@ int main(int argc, char **argv)
     br_model_create(&p, &m2, &err);
     double split = time_kernel(br_radiation_kernel, m2, calls, &sink);
     double ghz = clock_ghz();
-    /* the bound (bench/README.md): 61 multiply-class vector ops per 8 elements on 2 FMA pipes */
-    double bound = 61.0 / 2.0 / 8.0 / ghz;
+    /* the bound (bench/README.md): 55 multiply-class vector ops per 8 elements on 2 FMA pipes */
+    double bound = 55.0 / 2.0 / 8.0 / ghz;
     printf("kernel, %5d elements: vectorised %.3f ns/element (%.1f cycles at %.2f GHz; bound "
            "%.2f ns, %.2fx it), scalar %.3f ns (%.1fx slower), n_x != n_y %.3f ns%s\n",
            m->el.n, vec, vec * ghz, ghz, bound, vec / bound, sca, sca / vec, split,

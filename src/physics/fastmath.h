@@ -35,12 +35,13 @@ static inline double fm_log(double x)
     double m = fm_double(u - (tmp & 0xfff0000000000000ULL));
     /* log m = 2 atanh f, f = (m - 1)/(m + 1), |f| <= 0.1716 */
     double f = (m - 1.0) / (m + 1.0);
-    /* sum_k s^k / (2k + 3), k = 0..9, by Estrin's scheme: short dependency chains */
-    double s = f * f, s2 = s * s, s4 = s2 * s2, s8 = s4 * s4;
-    double a0 = 1.0 / 3 + s * (1.0 / 5), a1 = 1.0 / 7 + s * (1.0 / 9);
-    double a2 = 1.0 / 11 + s * (1.0 / 13), a3 = 1.0 / 15 + s * (1.0 / 17);
-    double a4 = 1.0 / 19 + s * (1.0 / 21);
-    double p = (a0 + s2 * a1) + s4 * (a2 + s2 * a3) + s8 * a4;
+    /* P(s) ~ sum_k s^k / (2k + 3) on s <= 0.02944, economised to degree 6 (error <= 1.6e-16,
+     * scripts/fastmath_coefficients.py), by Estrin's scheme: short dependency chains */
+    double s = f * f, s2 = s * s, s4 = s2 * s2;
+    double a0 = 0.33333333333333348 + s * 0.19999999999949494;
+    double a1 = 0.14285714313090075 + s * 0.11111105552485182;
+    double a2 = 0.090914455446258161 + s * 0.076658310012606382;
+    double p = (a0 + s2 * a1) + s4 * (a2 + s2 * 0.073085638928067381);
     double logm = 2.0 * f + 2.0 * f * s * p;
     return e * FM_LN2_HI + (e * FM_LN2_LO + logm);
 }
@@ -52,13 +53,15 @@ static inline double fm_exp(double y)
     double t = y * 1.44269504088896338700 + shifter;
     double k = t - shifter;
     double r = (y - k * FM_LN2_HI) - k * FM_LN2_LO; /* |r| <= ln2 / 2 */
-    /* sum_k r^k / k!, k = 0..13, by Estrin's scheme */
+    /* exp(r) on |r| <= 0.3466 economised to degree 11 (error <= 3.2e-18,
+     * scripts/fastmath_coefficients.py), by Estrin's scheme */
     double r2 = r * r, r4 = r2 * r2, r8 = r4 * r4;
-    double a0 = 1.0 + r, a1 = 1.0 / 2 + r * (1.0 / 6), a2 = 1.0 / 24 + r * (1.0 / 120);
-    double a3 = 1.0 / 720 + r * (1.0 / 5040), a4 = 1.0 / 40320 + r * (1.0 / 362880);
-    double a5 = 1.0 / 3628800 + r * (1.0 / 39916800);
-    double a6 = 1.0 / 479001600 + r * (1.0 / 6227020800);
-    double p = (a0 + r2 * a1) + r4 * (a2 + r2 * a3) + r8 * ((a4 + r2 * a5) + r4 * a6);
+    double a0 = 1.0 + r, a1 = 0.50000000000000189 + r * 0.16666666666666702;
+    double a2 = 0.041666666666488057 + r * 0.0083333333333095224;
+    double a3 = 0.0013888888952325088 + r * 0.00019841269909227387;
+    double a4 = 2.4801485471677305e-05 + r * 2.7557224949131394e-06;
+    double a5 = 2.7632643465014625e-07 + r * 2.5114872543703817e-08;
+    double p = (a0 + r2 * a1) + r4 * (a2 + r2 * a3) + r8 * (a4 + r2 * a5);
     /* 2^k from the low bits of t */
     uint64_t scale = (fm_bits(t) - fm_bits(shifter) + 0x3ff) << 52;
     return p * fm_double(scale);
