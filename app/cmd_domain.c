@@ -21,8 +21,9 @@ static const char boundary_help[] =
     "\n"
     "The memo's boundary search (its execution mode 2). From \"Initial value (x,y)\" of the\n"
     "case's \"Inputs for stability analysis\", x steps by the x increment along the X axis until\n"
-    "the motion changes from bounded to unbounded, giving (x*, 0); then for y = dy, 2 dy, ...\n"
-    "the search starts from the previous row's x* and steps in or out to the row's boundary,\n"
+    "the motion changes (outwards from a bounded start, inwards from an unbounded one), giving\n"
+    "(x*, 0); then for y = dy, 2 dy, ... the search starts from the previous row's x* and\n"
+    "steps in or out to the row's boundary,\n"
     "until x* reaches 0. Every point is a full run from \"Reflector Initial State\" with that\n"
     "(x, y) offset; a run is bounded when it reaches the final time within bound_radius,\n"
     "bound_height and bound_tilt (defaults for searches: max(a, b), D/2, 45 deg). Writes\n"
@@ -33,15 +34,17 @@ static const char boundary_help[] =
 static const char domain_help[] =
     "usage: beamrider domain [CASE_DIR] [--axis NAME=FROM:TO:STEP]... [--rays K]\n"
     "                        [--ray-tol METRES] [--out DIR] [--resume] [--threads N] [--fast]\n"
-    "                        [--no-plot] [--set NAME=VALUE]... [--case NAME] [--quiet]\n"
+    "                        [--no-plot] [--set NAME=VALUE]... [--case NAME] [--memo-numerics]\n"
+    "                        [--quiet]\n"
     "\n"
     "A complete map of the domain of stability: a run from \"Reflector Initial State\" at every\n"
     "point of a grid of one to three initial-state parameters (x0, y0, z0, vx0, vy0, vz0,\n"
-    "roll0, pitch0, yaw0, wx0, wy0, spin; default: x0 and y0 over +-bound_radius in 21 steps),\n"
+    "roll0, pitch0, yaw0, wx0, wy0, spin; default: x0 and y0 over +-bound_radius, 21 values),\n"
     "each classified bounded or by the criterion that ended it (see 'boundary --help'). With\n"
     "--rays K the boundary is also found along K rays from the origin of the (x0, y0) plane,\n"
     "bracketed at the grid step and bisected to --ray-tol (default step / 64), so that its\n"
-    "resolution is not the grid's. Writes domain.csv, rays.csv and domain.png. --fast uses\n"
+    "resolution is not the grid's. Writes domain.csv, rays.csv (with --rays) and, for two\n"
+    "axes, domain.png. --fast uses\n"
     "polar Gauss 6 x 24 and tolerance 1e-8. Points run in parallel on threads (OpenMP) and,\n"
     "under mpirun, on ranks; the results do not depend on how many. Finished points go to a\n"
     "checkpoint as they end; --resume continues an interrupted map.\n";
@@ -245,9 +248,10 @@ int cmd_boundary(int argc, char **argv)
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
         printf("beamrider boundary: %d boundary points from %ld runs (%d from the checkpoint) "
-               "in %.2f s (%s)\n",
+               "in %.2f s (%s elements, %s)\n",
                n, hc.runs, loaded, wall,
-               r.c.p.integrator == BR_INTEGRATOR_RK4 ? "memo numerics" : "default numerics");
+               r.c.p.quadrature == BR_QUAD_MEMO_GRID ? "memo grid" : "polar Gauss",
+               r.c.p.integrator == BR_INTEGRATOR_RK4 ? "RK4" : "rk8pd");
         for (int i = 0; i < n && !r.quiet; i++) printf("  x* = %.4f m, y* = %.4f m\n", bx[i], by[i]);
         if (!r.quiet) printf("wrote %s/bnd_data.m and boundary.csv\n", r.out);
     }
@@ -476,7 +480,7 @@ int cmd_overlay(int argc, char **argv)
     char *paths[32] = {0};
     int rc = EXIT_OK;
     for (int i = 0; i < n; i++) {
-        char *arg = argv[optind + i], *eq = strchr(arg, '=');
+        char *arg = argv[optind + i], *eq = strrchr(arg, '='); /* labels may hold '=' */
         if (!eq) {
             fprintf(stderr, "beamrider overlay: '%s' is not LABEL=RESULT_DIR\n", arg);
             rc = EXIT_BAD_INPUT;

@@ -7,10 +7,11 @@
 #include "commands.h"
 
 static const char help[] =
-    "usage: beamrider info [CASE_DIR] [--case NAME] [--set NAME=VALUE]...\n"
+    "usage: beamrider info [CASE_DIR] [--case NAME] [--set NAME=VALUE]... [--memo-numerics]\n"
     "\n"
     "Prints the mass (g), CM (m, frame A from the reflector CM) and inertia about the CM\n"
-    "(kg m^2, frame A axes) of each body and of the vehicle; the element count and true area;\n"
+    "(kg m^2, frame A axes) of each body and of the vehicle; the joints' physical spring and\n"
+    "dashpot constants; the element count and true area;\n"
     "the levitation power; the memo's hopping-frequency estimate; and the multiple-reflection\n"
     "margin: the cone height h against tan 30 deg * b = 0.577 b, and the per-element\n"
     "single-bounce check at the null state.\n";

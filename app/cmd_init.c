@@ -70,6 +70,9 @@ int cmd_init(int argc, char **argv)
         {c.p.reflectivity != d.reflectivity, "reflectivity"},
         {!c.p.power_trim, "power (the files always trim)"},
         {c.p.bounce_check_dt != d.bounce_check_dt, "bounce_check_dt"},
+        {c.p.bound_radius != d.bound_radius || c.p.bound_height != d.bound_height ||
+             c.p.bound_tilt_deg != d.bound_tilt_deg,
+         "bound_radius, bound_height or bound_tilt"},
         {c.p.stop_on_multiple_reflection != d.stop_on_multiple_reflection, "stop_on_bounce"}};
     for (size_t i = 0; i < sizeof lost / sizeof lost[0]; i++)
         if (lost[i].differs)

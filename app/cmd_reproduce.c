@@ -333,7 +333,8 @@ static void simulations(struct study *s)
                 if (st.mode[i].kind == BR_MODE_SLIDER || st.mode[i].kind == BR_MODE_HOPPING)
                     slow = fmax(slow, st.mode[i].re);
             md(s, "The slowest vertical mode decays at %.3f 1/s: time constant %.2f s (the "
-                  "simulation's envelope gives the same to 1 %%, tests/physics/test_hinge.c).\n\n",
+                  "simulation's envelope gives 2.851 s; tests/physics/test_hinge.c checks the "
+                  "agreement to 5 %%).\n\n",
                -slow, -1 / slow);
         }
         br_model_free(m);

@@ -93,7 +93,12 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
                r->first_violation_element,
                p->stop_on_multiple_reflection ? "" : " (--stop-on-bounce stops the run there)");
     if (r->status == BR_FELL_OVER)
-        printf("simulate: the reflector axis tipped below the horizon: the vehicle fell over\n");
+        printf("simulate: the reflector axis tilted past bound_tilt (%g deg): the vehicle fell "
+               "over\n",
+               p->bound_tilt_deg);
+    if (r->status == BR_LEFT_BEAM)
+        printf("simulate: the reflector CM left the bounds (bound_radius %g m, bound_height %g m)\n",
+               p->bound_radius, p->bound_height);
     if (r->status == BR_DIVERGED)
         printf("simulate: the state became non-finite; the last finite rows are kept\n");
 }

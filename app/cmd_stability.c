@@ -10,7 +10,7 @@
 
 static const char linearize_help[] =
     "usage: beamrider linearize [CASE_DIR] [--out DIR] [--form raw|tangent|both]\n"
-    "                           [--set NAME=VALUE]... [--case NAME] [--quiet]\n"
+    "                           [--set NAME=VALUE]... [--case NAME] [--memo-numerics] [--quiet]\n"
     "\n"
     "Trims the vehicle (levitation power at the null state), forms the Jacobian by central\n"
     "differences at the case's \"Inputs for linearization\" state and prints its eigenvalues:\n"
@@ -43,6 +43,7 @@ static const char sweep_help[] =
     "usage: beamrider sweep [CASE_DIR] --param NAME --from A --to B --step S\n"
     "                       [--param NAME2 --from A2 --to B2 --step S2] [--out DIR]\n"
     "                       [--threads N] [--form tangent|raw] [--no-plot] [--set ...]\n"
+    "                       [--case NAME] [--memo-numerics]\n"
     "\n"
     "Re-trims and linearises at every value of one parameter (any name of 'beamrider help\n"
     "params'), or on a grid of two. Writes sweep.csv (every eigenvalue's real and imaginary\n"

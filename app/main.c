@@ -40,8 +40,8 @@ static const char usage[] =
     "'beamrider COMMAND --help' tells more.\n"
     "\n"
     "Exit status: 0 done; 1 a file could not be written; 2 bad usage or input (nothing\n"
-    "written); 3 the run ended on a physical outcome (fell over, diverged, multiple\n"
-    "reflection); 130 interrupted (finished output kept).\n";
+    "written); 3 the run ended on a physical outcome (fell over, left the beam, diverged,\n"
+    "multiple reflection); 130 interrupted (finished output kept).\n";
 
 int main(int argc, char **argv)
 {

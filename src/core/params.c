@@ -479,10 +479,15 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
     if (!(p->tolerance >= 1e-15 && p->tolerance <= 1e-2))
         return br_fail(err, bad, "tolerance", "the tolerance must be 1e-15 to 1e-2, got %g",
                        p->tolerance);
-    if (!(p->bound_radius >= 0) || !(p->bound_height >= 0) || !isfinite(p->bound_radius) ||
-        !isfinite(p->bound_height) || !(p->bound_tilt_deg > 0 && p->bound_tilt_deg <= 180))
-        return br_fail(err, bad, "bound_radius",
-                       "bounds: radius and height zero (off) or positive, tilt in (0, 180] deg");
+    if (!(p->bound_radius >= 0) || !isfinite(p->bound_radius))
+        return br_fail(err, bad, "bound_radius", "zero (no bound) or positive, got %g m",
+                       p->bound_radius);
+    if (!(p->bound_height >= 0) || !isfinite(p->bound_height))
+        return br_fail(err, bad, "bound_height", "zero (no bound) or positive, got %g m",
+                       p->bound_height);
+    if (!(p->bound_tilt_deg > 0 && p->bound_tilt_deg <= 180))
+        return br_fail(err, bad, "bound_tilt", "between 0 (excluded) and 180 deg, got %g",
+                       p->bound_tilt_deg);
     if (!(p->step > 0) || !isfinite(p->step))
         return br_fail(err, bad, "Integration Step Size", "the step must be positive, got %g s",
                        p->step);
