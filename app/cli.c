@@ -218,3 +218,28 @@ void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char
     }
     if (!used) snprintf(out, size, "none");
 }
+
+void cli_progress_start(struct cli_progress *pg, int quiet)
+{
+    pg->start = pg->last = cli_now();
+    pg->quiet = quiet;
+    pg->shown = 0;
+}
+
+void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
+                       const char *unit)
+{
+    double now = cli_now(), elapsed = now - pg->start;
+    if (pg->quiet || elapsed < 1.0 || (now - pg->last < 0.5 && done < total)) return;
+    pg->last = now;
+    pg->shown = 1;
+    fprintf(stderr, "\r%s: %.6g of %.6g %s (%3.0f%%), %.0f s, about %.0f s left   ", what, done,
+            total, unit, 100.0 * done / total, elapsed,
+            done > 0 ? elapsed * (total - done) / done : 0.0);
+}
+
+void cli_progress_end(struct cli_progress *pg)
+{
+    if (pg->shown) fputc('\n', stderr);
+    pg->shown = 0;
+}

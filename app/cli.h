@@ -54,6 +54,18 @@ int cli_mkdirs(const char *dir);
 
 double cli_now(void);
 
+/* progress on stderr for long work: from the first second on, at most twice a second, with an
+ * estimate of the time left; quiet: never */
+struct cli_progress {
+    double start, last;
+    int quiet, shown;
+};
+void cli_progress_start(struct cli_progress *pg, int quiet);
+void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
+                       const char *unit);
+/* end the progress line, if one was shown */
+void cli_progress_end(struct cli_progress *pg);
+
 /* the ranges of a 1-D sweep's parameter where no mode grows: \"0.212 to 0.226, ...\" */
 void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char *out,
                        size_t size);

@@ -67,8 +67,7 @@ struct run {
     const char *out;
     int quiet, plot, resume, threads, fast;
     int rank, ranks;
-    double start, last;
-    int shown;
+    struct cli_progress progress;
 };
 
 /* the hooks' context: the checkpoint takes the points, the run shows progress */
@@ -88,12 +87,7 @@ static void finished(void *ctx, const struct br_domain_point *pt)
 static void progress(void *ctx, int done, int total)
 {
     struct run *r = ((struct hooks_ctx *)ctx)->run;
-    double now = cli_now(), el = now - r->start;
-    if (r->quiet || r->rank != 0 || el < 1.0 || (now - r->last < 0.5 && done < total)) return;
-    r->last = now;
-    r->shown = 1;
-    fprintf(stderr, "\r%d of %d points, %.0f s, about %.0f s left   ", done, total, el,
-            el * (total - done) / (done > 0 ? done : 1));
+    if (r->rank == 0) cli_progress_show(&r->progress, "domain", done, total, "runs");
 }
 
 static int parse_axis(const char *text, struct br_sweep_axis *a)
@@ -230,11 +224,11 @@ int cmd_boundary(int argc, char **argv)
     enum { MAX = 4096 };
     double *bx = malloc(MAX * sizeof *bx), *by = malloc(MAX * sizeof *by);
     int n = 0;
-    r.start = cli_now();
+    cli_progress_start(&r.progress, r.quiet);
     enum br_status st = bx && by ? br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err)
                                  : BR_ERR_NOMEM;
     sigaction(SIGINT, &old, NULL);
-    double wall = cli_now() - r.start;
+    double wall = cli_now() - r.progress.start;
     if (st == BR_INTERRUPTED) {
         fprintf(stderr, "beamrider boundary: interrupted; finished runs are in the checkpoint, "
                         "--resume continues\n");
@@ -407,7 +401,7 @@ int cmd_domain(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, &old);
     sigaction(SIGTERM, &sa, NULL);
-    r.start = r.last = cli_now();
+    cli_progress_start(&r.progress, r.quiet);
     enum br_status st = br_domain_map(m, axes, naxes, pts, cache, &hooks, &err);
     if (!st && nrays > 0) {
         double dr = axes[0].step, rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
@@ -415,8 +409,8 @@ int cmd_domain(int argc, char **argv)
                             &hooks, &err);
     }
     sigaction(SIGINT, &old, NULL);
-    if (r.shown) fputc('\n', stderr);
-    double wall = cli_now() - r.start;
+    cli_progress_end(&r.progress);
+    double wall = cli_now() - r.progress.start;
 #ifdef BR_WITH_MPI
     if (mpi && !st) gather(pts, total, rays, nrays, r.rank, r.ranks);
 #endif

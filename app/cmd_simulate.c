@@ -46,27 +46,10 @@ static void on_signal(int sig)
     interrupted = 1;
 }
 
-struct progress {
-    double start, last;
-    int quiet, shown;
-};
-
-static void show_progress(void *ctx, double t, double tf)
-{
-    struct progress *pg = ctx;
-    double now = cli_now(), elapsed = now - pg->start;
-    if (pg->quiet || elapsed < 1.0 || now - pg->last < 0.5) return;
-    pg->last = now;
-    pg->shown = 1;
-    double left = t > 0 ? elapsed * (tf - t) / t : 0.0;
-    fprintf(stderr, "\rsimulate: t = %.1f of %.1f s (%3.0f%%), about %.0f s left   ", t, tf,
-            100.0 * t / tf, left);
-}
-
 /* the writer's sample callback with progress on top */
 struct sink {
     struct br_sim_writer *writer;
-    struct progress progress;
+    struct cli_progress progress;
 };
 static int sink_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
 {
@@ -74,7 +57,7 @@ static int sink_sample(void *ctx, const struct br_model *m, const struct br_samp
 }
 static void sink_progress(void *ctx, double t, double tf)
 {
-    show_progress(&((struct sink *)ctx)->progress, t, tf);
+    cli_progress_show(&((struct sink *)ctx)->progress, "simulate", t, tf, "s");
 }
 
 static void summary(const struct br_model *m, const struct br_sim_report *r, double wall,
@@ -167,8 +150,7 @@ int cmd_simulate(int argc, char **argv)
         rc = EXIT_FAILURE_IO;
         goto free_model;
     }
-    sink.progress.start = sink.progress.last = cli_now();
-    sink.progress.quiet = quiet;
+    cli_progress_start(&sink.progress, quiet);
     struct sigaction sa = {0}, old_int, old_term;
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, &old_int);
@@ -180,7 +162,7 @@ int cmd_simulate(int argc, char **argv)
     enum br_status st = br_simulate(m, &s, &obs, &report, &err);
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
-    if (sink.progress.shown) fputc('\n', stderr);
+    cli_progress_end(&sink.progress);
     if (st || br_sim_writer_commit(sink.writer, &err)) {
         cli_report(&err);
         br_sim_writer_free(sink.writer);

@@ -299,19 +299,9 @@ static int parse_number(const char *opt, const char *arg, double *out)
     return 0;
 }
 
-struct sweep_progress {
-    double start, last;
-    int quiet, shown;
-};
 static void sweep_progress(void *ctx, int done, int total)
 {
-    struct sweep_progress *pg = ctx;
-    double now = cli_now(), el = now - pg->start;
-    if (pg->quiet || el < 1.0 || (now - pg->last < 0.5 && done < total)) return;
-    pg->last = now;
-    pg->shown = 1;
-    fprintf(stderr, "\rsweep: %d of %d points, about %.0f s left   ", done, total,
-            el * (total - done) / done);
+    cli_progress_show(ctx, "sweep", done, total, "points");
 }
 
 static void print_ranges(const char *label, const struct br_sweep_point *pt, int n, int floquet,
@@ -414,12 +404,13 @@ int cmd_sweep(int argc, char **argv)
     struct sigaction sa = {0}, old;
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, &old);
-    struct sweep_progress pg = {cli_now(), cli_now(), o.quiet, 0};
+    struct cli_progress pg;
+    cli_progress_start(&pg, o.quiet);
     struct br_error err = {0};
     enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, sweep_progress, &pg,
                                      &interrupted, &err);
     sigaction(SIGINT, &old, NULL);
-    if (pg.shown) fputc('\n', stderr);
+    cli_progress_end(&pg);
     if (st && st != BR_INTERRUPTED) {
         cli_report(&err);
         rc = cli_exit_code(st);
