@@ -435,6 +435,10 @@ int cmd_domain(int argc, char **argv)
         if (!r.quiet) printf("wrote %s/domain.csv%s\n", r.out, nrays ? " and rays.csv" : "");
     }
     rc = finish_checkpoint(ck, st, rc);
+#ifdef BR_WITH_MPI
+    if (mpi) MPI_Barrier(MPI_COMM_WORLD); /* every rank has closed its checkpoint */
+#endif
+    if (st == BR_OK && rc == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.out, "domain.ckpt");
     br_domain_cache_free(cache);
 done:
     free(pts);

@@ -533,6 +533,9 @@ enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, c
 void br_checkpoint_append(void *ctx, const struct br_domain_point *pt);
 /* close; `done`: the run finished, so the checkpoint may be removed */
 void br_checkpoint_close(struct br_checkpoint *c, int done);
+/* remove every rank's checkpoint file of that name in dir (a finished map, after a resume
+ * that may have run on fewer ranks than the run it continued) */
+void br_checkpoint_remove_all(const char *dir, const char *name);
 /* a key for the inputs of a domain run: the parameters and a description of the grid */
 void br_domain_key(const struct br_params *p, const char *what, char *key, size_t size);
 

@@ -497,12 +497,15 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
     if (p->final_time / p->step > 1e10)
         return br_fail(err, bad, "Simulation Final Time", "%g steps are too many",
                        p->final_time / p->step);
-    if (!(p->output_dt > 0) || !isfinite(p->output_dt) || !is_multiple(p->output_dt, p->step))
+    /* fixed steps land on the outputs; the adaptive integrator interpolates to them */
+    const int fixed = p->integrator == BR_INTEGRATOR_RK4;
+    if (!(p->output_dt > 0) || !isfinite(p->output_dt) ||
+        (fixed && !is_multiple(p->output_dt, p->step)))
         return br_fail(err, bad, "Simulation Output dt",
                        "the output interval %g s must be a whole multiple of the step %g s",
                        p->output_dt, p->step);
     if (!(p->bounce_check_dt >= 0) || !isfinite(p->bounce_check_dt) ||
-        (p->bounce_check_dt > 0 && !is_multiple(p->bounce_check_dt, p->step)))
+        (fixed && p->bounce_check_dt > 0 && !is_multiple(p->bounce_check_dt, p->step)))
         return br_fail(err, bad, "bounce_check_dt",
                        "the check interval %g s must be 0 or a whole multiple of the step",
                        p->bounce_check_dt);

@@ -146,6 +146,22 @@ void br_checkpoint_close(struct br_checkpoint *c, int done)
     free(c);
 }
 
+void br_checkpoint_remove_all(const char *dir, const char *name)
+{
+    char prefix[300];
+    snprintf(prefix, sizeof prefix, "%s.", name);
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    while ((e = readdir(d)))
+        if (!strncmp(e->d_name, prefix, strlen(prefix))) {
+            char path[1100];
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            unlink(path);
+        }
+    closedir(d);
+}
+
 /* ---- boundary -------------------------------------------------------------------------------- */
 
 enum br_status br_write_boundary(const char *dir, const double *x, const double *y, int n,

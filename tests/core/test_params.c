@@ -62,7 +62,9 @@ int main(void)
     /* checks of impossible values name the memo field */
     struct br_params q = br_params_default();
     q.output_dt = 0.0125;
-    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT, "output dt not a multiple of the step");
+    CHECK(br_params_check(&q, &err) == BR_OK, "the adaptive integrator outputs at any interval");
+    br_params_use_memo_numerics(&q);
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT, "RK4: output dt not a multiple of the step");
     CHECK(strcmp(err.field, "Simulation Output dt") == 0, "names the output dt field");
     q = br_params_default();
     q.ball_radius = -1e-3;
