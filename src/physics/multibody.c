@@ -175,7 +175,9 @@ enum br_status br_tree_derivative(const struct br_model *m, const double *x, dou
         br_joint_state(m, j, x, &q, &u);
         rhs[6 + jt->free_index] += jt->preload - jt->k * q - jt->c * u;
     }
-    lapack_int info = LAPACKE_dposv(LAPACK_ROW_MAJOR, 'U', nu, 1, M, nu, rhs, 1);
+    /* M is symmetric and filled whole, so its column-major reading is the same matrix; the
+     * _work entry point in column-major order solves in place without allocating */
+    lapack_int info = LAPACKE_dposv_work(LAPACK_COL_MAJOR, 'U', nu, 1, M, nu, rhs, nu);
     if (info != 0) return BR_DIVERGED;
 
     for (int i = 0; i < 3; i++) dxdt[BR_X_POS + i] = x[BR_X_VEL + i];
