@@ -177,7 +177,7 @@ struct entry {
     X(REAL, bound_tilt, "deg", "stop when the reflector axis tilts this far (fell over)",       \
       p->bound_tilt_deg)                                                                        \
     X(REAL, final_time, "s", "simulation final time", p->final_time)                            \
-    X(REAL, output_dt, "s", "output interval (a multiple of the step)", p->output_dt)           \
+    X(REAL, output_dt, "s", "output interval (with RK4 a multiple of the step)", p->output_dt)  \
     X(REAL, bounce_check_dt, "s", "interval of the single-bounce check (0: every output)",      \
       p->bounce_check_dt)                                                                       \
     X(FLAG, stop_on_bounce, "", "1: a multiple reflection stops the run",                      \

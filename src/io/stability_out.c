@@ -25,7 +25,8 @@ enum br_status br_write_eig_data(const char *dir, const double *A_raw, int n_raw
     fprintf(f.fp,
             "%% beamrider linearisation: the Jacobian d(xdot)/dx at \"Inputs for linearization\".\n"
             "%% A: the memo's raw state x = [r_O(3) q(4, scalar last) v_O(3) w(3) hinge...];\n"
-            "%%    the quaternion's four components give one spurious zero eigenvalue.\n"
+            "%%    the quaternion's four components give one spurious zero eigenvalue, and each\n"
+            "%%    locked hinge coordinate or rate another.\n"
             "%% A_tangent: attitude as a rotation vector, x = [r_O(3) theta(3) v_O(3) w(3) ...].\n"
             "%% eig(A) gives the eigenvalues (1/s).\n");
     matrix(f.fp, "A", A_raw, n_raw);
