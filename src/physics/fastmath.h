@@ -4,6 +4,7 @@
 #ifndef BR_FASTMATH_H
 #define BR_FASTMATH_H
 
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -46,8 +47,8 @@ static inline double fm_log(double x)
     return e * FM_LN2_HI + (e * FM_LN2_LO + logm);
 }
 
-/* e^y for y in [-700, 700] */
-static inline double fm_exp(double y)
+/* e^y for y in [-708.39, 709.08] */
+static inline double fm_exp_normal(double y)
 {
     const double shifter = 0x1.8p52;
     double t = y * 1.44269504088896338700 + shifter;
@@ -65,6 +66,18 @@ static inline double fm_exp(double y)
     /* 2^k from the low bits of t */
     uint64_t scale = (fm_bits(t) - fm_bits(shifter) + 0x3ff) << 52;
     return p * fm_double(scale);
+}
+
+/* e^y for every y: within a few ulp of libm on [-708.39, 709.08], 0 below (where libm's
+ * result is subnormal, under 2.3e-308) and +inf above (libm's is within 2x of the largest
+ * double there); NaN stays NaN. Selects, not branches: it vectorises. */
+static inline double fm_exp(double y)
+{
+    const double lowest = -708.3964185322641; /* log of the smallest normal double */
+    const double highest = 709.0895657128241; /* 1023.5 ln 2: 2^k stays a normal double */
+    double yc = y < lowest ? lowest : (y > highest ? highest : y);
+    double e = fm_exp_normal(yc);
+    return y < lowest ? 0.0 : (y > highest ? HUGE_VAL : e);
 }
 
 #endif
