@@ -49,7 +49,8 @@ int cli_exit_code(enum br_status s)
     case BR_FELL_OVER:
     case BR_LEFT_BEAM:
     case BR_DIVERGED:
-    case BR_MULTIPLE_REFLECTION: return EXIT_PHYSICAL;
+    case BR_MULTIPLE_REFLECTION:
+    case BR_STALLED: return EXIT_PHYSICAL;
     case BR_INTERRUPTED: return EXIT_INTERRUPTED;
     default: return EXIT_FAILURE_IO;
     }
@@ -242,4 +243,32 @@ void cli_progress_end(struct cli_progress *pg)
 {
     if (pg->shown) fputc('\n', stderr);
     pg->shown = 0;
+}
+
+void cli_bounce_report(FILE *fp, const struct br_sim_report *r)
+{
+    if (r->bounce_checks == 0) return;
+    if (r->bounce_checks_hit == 0) {
+        fprintf(fp, "multiple reflections: none - every reflected ray escapes (%ld checks)\n",
+                r->bounce_checks);
+        return;
+    }
+    double most = 100.0 * r->bounce_fraction_max, mean = 100.0 * r->bounce_fraction_mean;
+    fprintf(fp,
+            "multiple reflections: up to %.3g%% of the reflected power (at most %d elements) "
+            "strikes the reflector again, %.3g%% on average over %ld checks (%ld with hits; first "
+            "at t = %.6g s, element %d)\n",
+            most, r->bounce_elements_max, mean, r->bounce_checks, r->bounce_checks_hit,
+            r->first_violation_t, r->first_violation_element);
+    if (most < 0.1)
+        fprintf(fp, "multiple reflections: negligible - the single-bounce model lets that power "
+                    "escape, an error below 0.1%% of the radiation force\n");
+    else if (most < 1.0)
+        fprintf(fp, "multiple reflections: small - the single-bounce model lets that power "
+                    "escape, so the radiation force is uncertain by about that share\n");
+    else
+        fprintf(fp, "multiple reflections: SIGNIFICANT - the single-bounce model misses %.3g%% "
+                    "of the reflected power at times; treat these results with care "
+                    "(--stop-on-bounce ends a run at the first hit)\n",
+                most);
 }

@@ -64,26 +64,31 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
                     const char *out)
 {
     const struct br_params *p = br_model_params(m);
-    printf("simulate: %s at t = %.6g s after %ld steps (%.3f s wall), %ld output rows in %s\n",
-           br_status_string(r->status), r->t_end, r->steps, wall, r->samples, out);
-    if (r->bounce_violations == 0)
-        printf("single-bounce check: %ld checks, no reflected ray meets the reflector again\n",
-               r->bounce_checks);
+    if (r->status == BR_OK)
+        printf("simulate: bounded for the whole %g s", p->final_time);
     else
-        printf("single-bounce check: WARNING %ld violations in %ld checks; first at t = %.6g s, "
-               "element %d%s\n",
-               r->bounce_violations, r->bounce_checks, r->first_violation_t,
-               r->first_violation_element,
-               p->stop_on_multiple_reflection ? "" : " (--stop-on-bounce stops the run there)");
-    if (r->status == BR_FELL_OVER)
-        printf("simulate: the reflector axis tilted past bound_tilt (%g deg): the vehicle fell "
-               "over\n",
+        printf("simulate: %s at t = %.6g s", br_status_string(r->status), r->t_end);
+    printf(" after %ld steps (%.3f s wall), %ld output rows in %s\n", r->steps, wall, r->samples,
+           out);
+    if (r->criterion && !strcmp(r->criterion, "bound_tilt"))
+        printf("simulate: bound_tilt: the reflector axis tilted more than %g deg from the beam "
+               "axis: the vehicle fell over\n",
                p->bound_tilt_deg);
-    if (r->status == BR_LEFT_BEAM)
-        printf("simulate: the reflector CM left the bounds (bound_radius %g m, bound_height %g m)\n",
-               p->bound_radius, p->bound_height);
-    if (r->status == BR_DIVERGED)
+    else if (r->criterion && !strcmp(r->criterion, "bound_radius"))
+        printf("simulate: bound_radius: the reflector CM went more than %g m off the beam axis\n",
+               p->bound_radius);
+    else if (r->criterion && !strcmp(r->criterion, "bound_height"))
+        printf("simulate: bound_height: the reflector CM moved more than %g m vertically from "
+               "its start\n",
+               p->bound_height);
+    else if (r->status == BR_DIVERGED)
         printf("simulate: the state became non-finite; the last finite rows are kept\n");
+    else if (r->status == BR_STALLED)
+        printf("simulate: integration stalled at t = %.6g s: a step of %.3g s, below the minimum "
+               "%.3g s (%g of the final time); the motion there is too violent to follow\n",
+               r->t_end, r->last_step, BR_MIN_STEP_FRACTION * p->final_time,
+               BR_MIN_STEP_FRACTION);
+    cli_bounce_report(stdout, r);
 }
 
 int cmd_simulate(int argc, char **argv)
@@ -166,7 +171,7 @@ int cmd_simulate(int argc, char **argv)
     if (st || br_sim_writer_commit(sink.writer, &err)) {
         cli_report(&err);
         br_sim_writer_free(sink.writer);
-        rc = EXIT_FAILURE_IO;
+        rc = st ? cli_exit_code(st) : EXIT_FAILURE_IO;
         goto free_model;
     }
     br_sim_writer_free(sink.writer);

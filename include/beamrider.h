@@ -39,7 +39,8 @@ enum br_status {
     BR_LEFT_BEAM,           /* physical outcome: the reflector CM left the bounded region */
     BR_DIVERGED,            /* physical outcome: the state became non-finite */
     BR_MULTIPLE_REFLECTION, /* physical outcome: a reflected ray hit the reflector again */
-    BR_INTERRUPTED          /* the caller's cancel flag was raised */
+    BR_INTERRUPTED,         /* the caller's cancel flag was raised */
+    BR_STALLED              /* the adaptive integrator's step fell below its minimum */
 };
 
 /* A caller-owned error record. `field` names the input (a memo label or a parameter name);
@@ -118,7 +119,8 @@ struct br_params {
     double step, final_time, output_dt; /* s (param_sim); step: RK4's */
     double bounce_check_dt;             /* s between single-bounce checks; 0 = every output */
     /* boundedness: a run stops when the reflector CM leaves the cylinder of this radius about
-     * the beam axis or this height about its start (0: no bound), or tilts this far */
+     * the beam axis or moves this far vertically from its start, or its axis tilts this far.
+     * 0 (the default) for radius and height means max(a, b) and half the source distance */
     double bound_radius, bound_height, bound_tilt_deg;
     int stop_on_multiple_reflection;
 
@@ -145,6 +147,14 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
 /* The names of the built-in cases, NULL-terminated, and a one-line description of each. */
 extern const char *const br_case_names[];
 const char *br_case_description(const char *name);
+
+/* Limits that keep every run bounded in time and output: output rows of one run (final time
+ * over output interval) and steps (final time over the RK4 step or the adaptive integrator's
+ * largest step). The adaptive integrator stops with BR_STALLED when a step falls below
+ * BR_MIN_STEP_FRACTION of the final time. */
+#define BR_MAX_ROWS 1000000L
+#define BR_MAX_STEPS 1000000000L
+#define BR_MIN_STEP_FRACTION 1e-9
 
 /* Checks that every input is possible on its own (positive radii, whole element counts, an
  * output interval that is a multiple of the step, ...). The model checks the rest. */
@@ -265,6 +275,16 @@ void br_state_momentum(const struct br_model *m, const struct br_state *s, doubl
  * whose reflected ray meets the surface again; `first` gets the lowest such element (or -1). */
 int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first);
 
+/* The same check as a measurement: how many elements, and their share of the reflected power
+ * (the power the single-bounce model lets escape that would strike the reflector again). */
+struct br_bounce {
+    int elements;    /* lit elements whose reflected ray meets the surface again */
+    int first;       /* the lowest of them, -1 when none */
+    double fraction; /* their share of the power the reflector reflects, 0 to 1 */
+};
+void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
+                             struct br_bounce *out);
+
 /* ---- integrators ---------------------------------------------------------------------------- */
 
 struct br_integrator;
@@ -326,12 +346,20 @@ struct br_sim_observer {
 };
 
 struct br_sim_report {
-    enum br_status status; /* BR_OK or a physical outcome or BR_INTERRUPTED */
+    enum br_status status; /* BR_OK, a physical outcome, BR_STALLED or BR_INTERRUPTED */
+    /* what ended the run early: "bound_radius", "bound_height", "bound_tilt", "non-finite
+     * state", "minimum step", "multiple reflection", "interrupted"; NULL: it ran to the end */
+    const char *criterion;
     double t_end;          /* time reached */
+    double last_step;      /* s, the last step tried (the one below the minimum if stalled) */
     long steps;
     long samples;
     long bounce_checks;      /* single-bounce checks made */
     long bounce_violations;  /* (check, element) pairs that failed */
+    long bounce_checks_hit;  /* checks at which some reflected ray struck again */
+    int bounce_elements_max; /* most elements striking again at one check */
+    double bounce_fraction_max;  /* largest share of the reflected power striking again */
+    double bounce_fraction_mean; /* its mean over the checks */
     double first_violation_t;
     int first_violation_element; /* -1 when none */
 };
@@ -458,8 +486,8 @@ struct br_domain_point {
     double t_end;
 };
 
-/* The bounds the domain searches use: the case's bound_radius, bound_height and bound_tilt, or
- * where they are unset (0, or 90 deg for the tilt): max(a, b), D / 2 and 45 deg. */
+/* The bounds every run uses (the model resolves them itself): the case's bound_radius and
+ * bound_height, or where they are 0, max(a, b) and half the source distance. */
 void br_params_domain_bounds(struct br_params *p);
 
 /* Results already known (from a checkpoint) and where new ones go as they finish. */

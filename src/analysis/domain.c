@@ -14,13 +14,6 @@
 #include <omp.h>
 #endif
 
-void br_params_domain_bounds(struct br_params *p)
-{
-    if (!(p->bound_radius > 0)) p->bound_radius = fmax(p->half_span[0], p->half_span[1]);
-    if (!(p->bound_height > 0)) p->bound_height = 0.5 * hypot(hypot(p->source[0], p->source[1]), p->source[2]);
-    if (p->bound_tilt_deg == 90.0) p->bound_tilt_deg = 45.0;
-}
-
 /* ---- the cache: results by their exact values, open addressing ----------------------------- */
 
 struct br_domain_cache {

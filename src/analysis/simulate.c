@@ -17,51 +17,86 @@ static void fill_sample(const struct br_model *m, const struct br_state *s, stru
     out->tilt = br_state_tilt(s);
 }
 
-static int emit(const struct br_model *m, const struct br_state *s,
-                const struct br_sim_observer *obs, struct br_sim_report *r)
+/* every number a row would hold is finite (the speed too: |v| may overflow) */
+static int sample_finite(const struct br_sample *smp)
+{
+    const double *x = smp->state->x, *v = x + BR_X_VEL;
+    double sum = smp->t + smp->flux + smp->tilt + smp->slider + smp->slider_rate;
+    for (int i = 0; i < smp->state->n; i++) sum += x[i];
+    for (int i = 0; i < 3; i++) sum += smp->vehicle_cm[i];
+    for (int i = 0; i < 2; i++) sum += smp->hinge[i] + smp->hinge_rate[i];
+    return isfinite(sum) && isfinite(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+}
+
+/* a row to the observer. A row with a non-finite number is not handed on: the run ends there
+ * as diverged. *stop is raised when the observer asks to stop */
+static enum br_status emit(const struct br_model *m, const struct br_state *s,
+                           const struct br_sim_observer *obs, struct br_sim_report *r, int *stop)
 {
     struct br_sample smp;
     fill_sample(m, s, &smp);
-    r->samples++;
-    return obs && obs->sample ? obs->sample(obs->ctx, m, &smp) : 0;
-}
-
-/* count single-bounce violations; true when the run must stop for them */
-static int bounce(const struct br_model *m, const struct br_state *s, struct br_sim_report *r)
-{
-    int first, count = br_model_bounce_check(m, s, &first);
-    r->bounce_checks++;
-    if (count > 0) {
-        if (r->bounce_violations == 0) {
-            r->first_violation_t = s->t;
-            r->first_violation_element = first;
-        }
-        r->bounce_violations += count;
+    if (!sample_finite(&smp)) {
+        *stop = 1;
+        r->criterion = "non-finite state";
+        return BR_DIVERGED;
     }
-    return count > 0 && m->p.stop_on_multiple_reflection;
-}
-
-/* the boundedness criteria (docs/model.md): BR_OK while the motion stays in bounds */
-static enum br_status bounds(const struct br_model *m, const struct br_state *s, const double *x0)
-{
-    const struct br_params *p = &m->p;
-    const double *r = s->x + BR_X_POS;
-    if (br_state_tilt(s) > p->bound_tilt_deg * M_PI / 180.0) return BR_FELL_OVER;
-    double dx = r[0] - m->source.x, dy = r[1] - m->source.y;
-    if (p->bound_radius > 0 && dx * dx + dy * dy > p->bound_radius * p->bound_radius)
-        return BR_LEFT_BEAM;
-    if (p->bound_height > 0 && fabs(r[2] - x0[2]) > p->bound_height) return BR_LEFT_BEAM;
+    r->samples++;
+    if (obs && obs->sample && obs->sample(obs->ctx, m, &smp)) *stop = 1;
     return BR_OK;
 }
 
-/* the row at the start time, after its single-bounce check */
-static enum br_status first_sample(const struct br_model *m, const struct br_state *s,
-                                   const struct br_sim_observer *obs, struct br_sim_report *r,
-                                   int *stop)
+/* measure multiple reflections; true when the run must stop for them */
+static int bounce(const struct br_model *m, const struct br_state *s, struct br_sim_report *r)
 {
-    *stop = bounce(m, s, r);
-    if (emit(m, s, obs, r)) *stop = 1;
-    return *stop && r->bounce_violations ? BR_MULTIPLE_REFLECTION : BR_OK;
+    struct br_bounce b;
+    br_model_bounce_measure(m, s, &b);
+    r->bounce_checks++;
+    r->bounce_fraction_mean += (b.fraction - r->bounce_fraction_mean) / (double)r->bounce_checks;
+    if (b.elements > 0) {
+        if (r->bounce_violations == 0) {
+            r->first_violation_t = s->t;
+            r->first_violation_element = b.first;
+        }
+        r->bounce_violations += b.elements;
+        r->bounce_checks_hit++;
+        if (b.elements > r->bounce_elements_max) r->bounce_elements_max = b.elements;
+        if (b.fraction > r->bounce_fraction_max) r->bounce_fraction_max = b.fraction;
+    }
+    if (b.elements > 0 && m->p.stop_on_multiple_reflection) {
+        r->criterion = "multiple reflection";
+        return 1;
+    }
+    return 0;
+}
+
+/* the boundedness criteria (docs/model.md): BR_OK while the motion stays in bounds; the model
+ * has resolved the default bounds */
+static enum br_status bounds(const struct br_model *m, const struct br_state *s, const double *x0,
+                             struct br_sim_report *rep)
+{
+    const struct br_params *p = &m->p;
+    const double *r = s->x + BR_X_POS;
+    double dx = r[0] - m->source.x, dy = r[1] - m->source.y;
+    if (br_state_tilt(s) > p->bound_tilt_deg * M_PI / 180.0) {
+        rep->criterion = "bound_tilt";
+        return BR_FELL_OVER;
+    }
+    if (dx * dx + dy * dy > p->bound_radius * p->bound_radius) {
+        rep->criterion = "bound_radius";
+        return BR_LEFT_BEAM;
+    }
+    if (fabs(r[2] - x0[2]) > p->bound_height) {
+        rep->criterion = "bound_height";
+        return BR_LEFT_BEAM;
+    }
+    return BR_OK;
+}
+
+static int cancelled(const struct br_sim_observer *obs, struct br_sim_report *r)
+{
+    if (!(obs && obs->cancel && *obs->cancel)) return 0;
+    r->criterion = "interrupted";
+    return 1;
 }
 
 /* whole multiple of dt nearest t (for checks at output times) */
@@ -69,6 +104,21 @@ static int on_grid(double t, double t0, double dt)
 {
     double k = (t - t0) / dt;
     return fabs(k - nearbyint(k)) < 1e-6;
+}
+
+/* one output time: bounds, the single-bounce check when due, the row */
+static enum br_status output(const struct br_model *m, const struct br_state *s,
+                             const double *x0, int check, const struct br_sim_observer *obs,
+                             struct br_sim_report *r, int *stop)
+{
+    enum br_status status = bounds(m, s, x0, r);
+    if (status) *stop = 1;
+    if (check && bounce(m, s, r)) {
+        if (!status) status = BR_MULTIPLE_REFLECTION;
+        *stop = 1;
+    }
+    enum br_status e = emit(m, s, obs, r, stop);
+    return e ? e : status;
 }
 
 static enum br_status fixed_steps(const struct br_model *m, struct br_integrator *it,
@@ -84,22 +134,26 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
     int stop = 0;
-    enum br_status status = first_sample(m, s, obs, r, &stop);
+    r->last_step = h;
+    enum br_status status = output(m, s, x0, 1, obs, r, &stop);
     for (long i = 1; i <= nsteps && !stop; i++) {
-        if (obs && obs->cancel && *obs->cancel) {
-            status = BR_INTERRUPTED;
-            break;
-        }
+        if (cancelled(obs, r)) return BR_INTERRUPTED;
         status = br_integrator_step(it, m, s, h);
         s->t = t0 + (double)i * h; /* no drift from summing steps */
         r->steps = i;
-        if (status) break; /* diverged: the last finite sample stands */
-        if ((status = bounds(m, s, x0))) stop = 1;
+        if (status) { /* diverged: the last finite row stands */
+            r->criterion = "non-finite state";
+            break;
+        }
+        if ((status = bounds(m, s, x0, r))) stop = 1;
         if (i % check_every == 0 && bounce(m, s, r)) {
             status = status ? status : BR_MULTIPLE_REFLECTION;
             stop = 1;
         }
-        if ((i % out_every == 0 || stop) && emit(m, s, obs, r)) stop = 1;
+        if (i % out_every == 0 || stop) {
+            enum br_status e = emit(m, s, obs, r, &stop);
+            if (e) status = e;
+        }
         if (obs && obs->progress && i % progress_every == 0)
             obs->progress(obs->ctx, s->t, t0 + nsteps * h);
     }
@@ -113,38 +167,43 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     const struct br_params *p = &m->p;
     const double t0 = s->t, tf = t0 + p->final_time, dt = p->output_dt;
     const double check_dt = p->bounce_check_dt > 0 ? p->bounce_check_dt : dt;
-    const long nout = (long)floor(p->final_time / dt + 1e-9);
+    const double min_step = BR_MIN_STEP_FRACTION * p->final_time;
+    const long nout = (long)floor(p->final_time / dt + 1e-9); /* at most BR_MAX_ROWS */
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
     int stop = 0;
-    enum br_status status = first_sample(m, s, obs, r, &stop);
-    long k = 1;          /* next output */
+    enum br_status status = output(m, s, x0, 1, obs, r, &stop);
+    long k = 1; /* next output */
     double last_progress = t0;
     struct br_state at;
     while (!stop && s->t < tf) {
-        if (obs && obs->cancel && *obs->cancel) {
-            status = BR_INTERRUPTED;
+        if (cancelled(obs, r)) return BR_INTERRUPTED;
+        /* steps are limited by max_step and end exactly at the final time */
+        const double t_before = s->t, h_max = fmin(p->max_step, tf - s->t);
+        status = br_integrator_step(it, m, s, h_max);
+        r->steps++;
+        r->last_step = s->t - t_before;
+        if (status) {
+            r->criterion = "non-finite state";
             break;
         }
-        /* steps are limited by max_step and end exactly at the final time */
-        status = br_integrator_step(it, m, s, fmin(p->max_step, tf - s->t));
-        r->steps++;
-        if (status) break;
         if (tf - s->t < 1e-12 * fmax(1.0, tf)) s->t = tf;
+        if (s->t < tf && r->last_step < min_step && r->last_step < h_max) {
+            r->criterion = "minimum step";
+            status = BR_STALLED;
+            stop = 1;
+        }
         /* outputs inside the step, from the dense output */
         while (!stop && k <= nout && t0 + k * dt <= s->t + 1e-12) {
+            if (cancelled(obs, r)) return BR_INTERRUPTED;
             br_integrator_interpolate(it, t0 + k * dt, &at);
-            if ((status = bounds(m, &at, x0))) stop = 1;
-            if (on_grid(at.t, t0, check_dt) && bounce(m, &at, r)) {
-                status = status ? status : BR_MULTIPLE_REFLECTION;
-                stop = 1;
-            }
-            if (emit(m, &at, obs, r)) stop = 1;
+            status = output(m, &at, x0, on_grid(at.t, t0, check_dt), obs, r, &stop);
             k++;
         }
-        if (!stop && (status = bounds(m, s, x0))) {
+        if (!stop && (status = bounds(m, s, x0, r))) {
             stop = 1; /* the event between outputs: the state where it was seen */
-            if (emit(m, s, obs, r)) stop = 1;
+            enum br_status e = emit(m, s, obs, r, &stop);
+            if (e) status = e;
         }
         if (obs && obs->progress && s->t - last_progress >= 0.01 * p->final_time) {
             obs->progress(obs->ctx, s->t, tf);
@@ -154,6 +213,22 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     return status;
 }
 
+/* the start must give finite numbers everywhere: otherwise it is the input that is wrong */
+static enum br_status check_start(const struct br_model *m, const struct br_state *s,
+                                  struct br_error *err)
+{
+    double dxdt[BR_STATE_MAX];
+    struct br_sample smp;
+    fill_sample(m, s, &smp);
+    int ok = sample_finite(&smp) && br_model_derivative(m, s->t, s->x, dxdt) == BR_OK;
+    if (ok) return BR_OK;
+    return br_fail(err, BR_ERR_INPUT, "Reflector Initial State",
+                   "the initial state (reflector CM at %g, %g, %g m) gives non-finite values "
+                   "(flux, vehicle CM, speed or accelerations): it is too far from the beam or "
+                   "too fast to compute with",
+                   s->x[BR_X_POS], s->x[BR_X_POS + 1], s->x[BR_X_POS + 2]);
+}
+
 enum br_status br_simulate(const struct br_model *m, struct br_state *s,
                            const struct br_sim_observer *obs, struct br_sim_report *r,
                            struct br_error *err)
@@ -161,6 +236,8 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
     memset(r, 0, sizeof *r);
     r->first_violation_element = -1;
     r->first_violation_t = NAN;
+    enum br_status st = check_start(m, s, err);
+    if (st) return st;
     struct br_integrator *it = br_integrator_create(br_integrator_of(m->p.integrator), s->n);
     if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");
     br_integrator_set_tolerance(it, m->p.tolerance);

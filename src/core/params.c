@@ -40,7 +40,7 @@ struct br_params br_params_default(void)
     p.integrator = BR_INTEGRATOR_RK8PD;
     p.tolerance = 1e-10;
     p.max_step = 0.5;
-    p.bound_tilt_deg = 90.0;
+    p.bound_tilt_deg = 45.0;
     p.step = 0.005;
     p.final_time = 100.0;
     p.output_dt = 0.1;
@@ -112,6 +112,13 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
                    name);
 }
 
+void br_params_domain_bounds(struct br_params *p)
+{
+    if (p->bound_radius == 0.0) p->bound_radius = fmax(p->half_span[0], p->half_span[1]);
+    if (p->bound_height == 0.0)
+        p->bound_height = 0.5 * hypot(hypot(p->source[0], p->source[1]), p->source[2]);
+}
+
 /* ---- the parameter table ----------------------------------------------------------------- */
 
 enum kind { REAL, INTEGER, FLAG, CHOICE };
@@ -170,9 +177,9 @@ struct entry {
     X(REAL, max_step, "s", "the adaptive integrator's largest step", p->max_step)                \
     X(REAL, tolerance, "", "adaptive integrator: absolute error per step (m, rad, m/s, rad/s)",  \
       p->tolerance)                                                                             \
-    X(REAL, bound_radius, "m", "stop when the reflector CM is this far off the axis (0: never)", \
+    X(REAL, bound_radius, "m", "stop when the reflector CM is this far off the axis (0: max(a, b))", \
       p->bound_radius)                                                                          \
-    X(REAL, bound_height, "m", "stop when the reflector CM moves this far vertically (0: never)",\
+    X(REAL, bound_height, "m", "stop when the reflector CM moves this far vertically (0: D / 2)",\
       p->bound_height)                                                                          \
     X(REAL, bound_tilt, "deg", "stop when the reflector axis tilts this far (fell over)",       \
       p->bound_tilt_deg)                                                                        \
@@ -480,10 +487,10 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         return br_fail(err, bad, "tolerance", "the tolerance must be 1e-15 to 1e-2, got %g",
                        p->tolerance);
     if (!(p->bound_radius >= 0) || !isfinite(p->bound_radius))
-        return br_fail(err, bad, "bound_radius", "zero (no bound) or positive, got %g m",
+        return br_fail(err, bad, "bound_radius", "zero (the default) or positive, got %g m",
                        p->bound_radius);
     if (!(p->bound_height >= 0) || !isfinite(p->bound_height))
-        return br_fail(err, bad, "bound_height", "zero (no bound) or positive, got %g m",
+        return br_fail(err, bad, "bound_height", "zero (the default) or positive, got %g m",
                        p->bound_height);
     if (!(p->bound_tilt_deg > 0 && p->bound_tilt_deg <= 180))
         return br_fail(err, bad, "bound_tilt", "between 0 (excluded) and 180 deg, got %g",
@@ -494,11 +501,24 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
     if (!(p->final_time > 0) || !isfinite(p->final_time))
         return br_fail(err, bad, "Simulation Final Time",
                        "the final time must be positive, got %g s", p->final_time);
-    if (p->final_time / p->step > 1e10)
-        return br_fail(err, bad, "Simulation Final Time", "%g steps are too many",
-                       p->final_time / p->step);
     /* fixed steps land on the outputs; the adaptive integrator interpolates to them */
     const int fixed = p->integrator == BR_INTEGRATOR_RK4;
+    if (fixed && p->final_time / p->step > (double)BR_MAX_STEPS)
+        return br_fail(err, bad, "Integration Step Size",
+                       "%g s in steps of %g s are %.3g steps, more than the %.0e a run may take",
+                       p->final_time, p->step, p->final_time / p->step, (double)BR_MAX_STEPS);
+    if (!fixed && p->max_step < BR_MIN_STEP_FRACTION * p->final_time)
+        return br_fail(err, bad, "max_step",
+                       "a largest step of %g s would need more than %.0e steps for %g s (at "
+                       "least %g s)",
+                       p->max_step, (double)BR_MAX_STEPS, p->final_time,
+                       BR_MIN_STEP_FRACTION * p->final_time);
+    if (p->output_dt > 0 && p->final_time / p->output_dt > (double)BR_MAX_ROWS)
+        return br_fail(err, bad, "Simulation Output dt",
+                       "%g s at %g s intervals are %.3g output rows, more than the %ld a run may "
+                       "write (at least %g s)",
+                       p->final_time, p->output_dt, p->final_time / p->output_dt, BR_MAX_ROWS,
+                       p->final_time / (double)BR_MAX_ROWS);
     if (!(p->output_dt > 0) || !isfinite(p->output_dt) ||
         (fixed && !is_multiple(p->output_dt, p->step)))
         return br_fail(err, bad, "Simulation Output dt",

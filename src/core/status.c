@@ -18,6 +18,7 @@ const char *br_status_string(enum br_status s)
     case BR_DIVERGED: return "diverged";
     case BR_MULTIPLE_REFLECTION: return "multiple reflection";
     case BR_INTERRUPTED: return "interrupted";
+    case BR_STALLED: return "integration stalled";
     }
     return "unknown status";
 }

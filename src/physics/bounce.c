@@ -5,9 +5,11 @@
  * lowest surface point; g(t) = z_ray(t) - z_surface(x(t), y(t)) is sampled there and a hit is
  * g >= 0. For a cone (f linear in u with c1 <= 0, u convex along a line) g is convex along the
  * ray, so its end point alone decides exactly, and that case runs vectorised; other shapes are
- * sampled. */
+ * sampled. Each hit is weighed by the power the element reflects, so that the report can say
+ * what share of the reflected power would strike the reflector again. */
 #include <math.h>
 
+#include "fastmath.h"
 #include "model.h"
 
 enum { SAMPLES = 12 };
@@ -41,6 +43,20 @@ static inline double ray_end(const struct region *g, vec3 p, vec3 r)
     return r.z < 0.0 && tlow < texit ? tlow : texit;
 }
 
+/* the power an element reflects, up to the factor P rho / (4 pi) common to all: the beam
+ * bracket times dA_e cos(psi) / |s|^2, with s the source-to-element vector in frame A */
+static inline double reflected_power(const struct br_beam_view *b, double sx, double sy,
+                                     double sz, double sn, double w)
+{
+    double s2 = sx * sx + sy * sy + sz * sz;
+    double sa = sx * b->axis.x + sy * b->axis.y + sz * b->axis.z;
+    double sxr = sx * b->xref.x + sy * b->xref.y + sz * b->xref.z;
+    double lc = fm_log(sa * sa / s2 + 0x1p-1000); /* (keeps the log finite off the beam) */
+    double bx = fm_exp(b->half_n[0] * lc), by = fm_exp(b->half_n[1] * lc);
+    double cos2phi = sxr * sxr / (s2 - sa * sa + 0x1p-1000);
+    return (by + cos2phi * (bx - by)) * w * sn / (s2 * sqrt(s2));
+}
+
 /* the reflected direction at an element and whether the element is lit */
 static inline int reflected(vec3 p, vec3 n, const struct br_beam_view *b, vec3 *r)
 {
@@ -51,22 +67,24 @@ static inline int reflected(vec3 p, vec3 n, const struct br_beam_view *b, vec3 *
     return (sa > 0.0) & (sn > 0.0);
 }
 
-int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first)
+void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
+                             struct br_bounce *out)
 {
     const struct br_beam_view b = br_beam_view(m, s->x, 1.0);
     const struct br_params *p = &m->p;
     const struct region g = {1.0 / p->half_span[0], 1.0 / p->half_span[1], m->surface_offset,
                              m->surface_zmin};
     const double *px = m->el.px, *py = m->el.py, *pz = m->el.pz;
-    const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz;
+    const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz, *w = m->el.w;
     const int n = m->el.n;
     const double tol = 1e-12 * (p->half_span[0] + p->half_span[1]);
     int cone = p->shape[1] <= 0.0;
     for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= p->shape[k] == 0.0;
     int count = 0, lowest = n;
+    double total = 0.0, again = 0.0;
     if (cone) {
         const double c0 = p->shape[0], c1 = p->shape[1];
-#pragma omp simd reduction(+ : count) reduction(min : lowest)
+#pragma omp simd reduction(+ : count, total, again) reduction(min : lowest)
         for (int i = 0; i < n; i++) {
             /* reflected direction r at element i (written out: vectorises) */
             double sx = px[i] + b.d.x, sy = py[i] + b.d.y, sz = pz[i] + b.d.z;
@@ -79,13 +97,19 @@ int br_model_bounce_check(const struct br_model *m, const struct br_state *s, in
             double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
             double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
             int hit = (lit > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol);
+            double power = lit * reflected_power(&b, sx, sy, sz, sn, w[i]);
+            total += power;
+            again += hit ? power : 0.0;
             count += hit;
             lowest = hit && i < lowest ? i : lowest;
         }
     } else {
         for (int i = 0; i < n; i++) {
-            vec3 pe = v3(px[i], py[i], pz[i]), r;
-            if (!reflected(pe, v3(nx[i], ny[i], nz[i]), &b, &r)) continue;
+            vec3 pe = v3(px[i], py[i], pz[i]), nv = v3(nx[i], ny[i], nz[i]), r;
+            if (!reflected(pe, nv, &b, &r)) continue;
+            vec3 sv = v3_add(pe, b.d);
+            double power = reflected_power(&b, sv.x, sv.y, sv.z, v3_dot(sv, nv), w[i]);
+            total += power;
             double t = ray_end(&g, pe, r);
             int hit = 0;
             for (int k = 1; k <= SAMPLES && !hit && t > 0.0; k++) {
@@ -93,9 +117,19 @@ int br_model_bounce_check(const struct br_model *m, const struct br_state *s, in
                 hit = q.z - surface_z(p, g.off, q.x, q.y) >= tol;
             }
             count += hit;
+            again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;
         }
     }
-    *first = count ? lowest : -1;
-    return count;
+    out->elements = count;
+    out->first = count ? lowest : -1;
+    out->fraction = total > 0.0 ? again / total : 0.0;
+}
+
+int br_model_bounce_check(const struct br_model *m, const struct br_state *s, int *first)
+{
+    struct br_bounce b;
+    br_model_bounce_measure(m, s, &b);
+    *first = b.first;
+    return b.elements;
 }

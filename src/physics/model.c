@@ -64,6 +64,39 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
     return BR_OK;
 }
 
+static int finite_props(const struct br_mass_props *b)
+{
+    double sum = b->mass;
+    for (int i = 0; i < 3; i++) {
+        sum += b->cm[i];
+        for (int j = 0; j < 3; j++) sum += b->inertia[i][j];
+    }
+    return isfinite(sum);
+}
+
+/* masses, centres and inertias computable: extreme densities or sizes can overflow them, or
+ * leave a body so light that its centre is 0/0 */
+static enum br_status check_mass(const struct br_model *m, struct br_error *err)
+{
+    static const struct { enum br_body body; const char *field; } inputs[] = {
+        {BR_BODY_REFLECTOR, "Mass / Area"}, {BR_BODY_TUBE_A, "tube density"},
+        {BR_BODY_BALL, "ball density"},     {BR_BODY_TUBE_B, "tube density"},
+        {BR_BODY_VEHICLE, "ball density"}};
+    int ok_inverse = 1;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) ok_inverse &= isfinite(m->inertia_inv.m[i][j]);
+    for (unsigned k = 0; k < sizeof inputs / sizeof inputs[0]; k++) {
+        const struct br_mass_props *b = &m->body[inputs[k].body];
+        int ok = finite_props(b) && (inputs[k].body != BR_BODY_VEHICLE || (b->mass > 0 && ok_inverse));
+        if (!ok)
+            return br_fail(err, BR_ERR_INPUT, inputs[k].field,
+                           "the %s's mass properties cannot be computed (mass %g kg): check the "
+                           "densities and sizes",
+                           br_body_name(inputs[k].body), b->mass);
+    }
+    return BR_OK;
+}
+
 /* the source must see the concave side: below every element at the null state */
 static enum br_status check_source(const struct br_model *m, struct br_error *err)
 {
@@ -88,6 +121,7 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     struct br_model *m = calloc(1, sizeof *m);
     if (!m) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the model");
     m->p = *p;
+    br_params_domain_bounds(&m->p);
     s = br_elements_build(p, &m->el, err);
     if (s) {
         free(m);
@@ -103,7 +137,8 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     br_model_vehicle_build(m);
     m->source = v3_load(p->source);
     m->gravity = v3_load(p->gravity);
-    s = check_source(m, err);
+    s = check_mass(m, err);
+    if (!s) s = check_source(m, err);
     if (!s) s = trim(m, err);
     if (s) {
         br_model_free(m);

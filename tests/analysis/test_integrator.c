@@ -91,7 +91,7 @@ int main(void)
     struct br_sim_observer obs3 = {&cf, count, NULL, NULL};
     br_simulate(mq, &s, &obs3, &r, NULL);
     CHECK(r.status == BR_FELL_OVER, "a reflector tilted 91 deg has fallen over");
-    CHECK(cf.rows == 2, "the row at the event is kept");
+    CHECK(cf.rows == 1 && r.t_end == 0.0, "the bounds hold at the start: one row, at t = 0");
     br_model_free(mq);
     br_model_free(m);
     return check_summary();

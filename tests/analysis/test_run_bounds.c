@@ -1,0 +1,169 @@
+/* every run ends: the bounds the searches use hold for simulate too, a stalled integrator
+ * stops with a status of its own, inputs that cannot be computed are refused, and the
+ * single-bounce measurement weighs each hit by the power it reflects */
+#include <float.h>
+#include <string.h>
+
+#include "beamrider.h"
+#include "check.h"
+#include "physics/model.h"
+
+static struct br_sim_report run(const struct br_params *p, enum br_status *st)
+{
+    struct br_model *m = test_model(p);
+    struct br_state s;
+    br_state_from_initial(m, &p->initial, &s);
+    struct br_sim_report r;
+    struct br_error err = {0};
+    *st = br_simulate(m, &s, NULL, &r, &err);
+    br_model_free(m);
+    return r;
+}
+
+/* bracket * dA_e cos(psi) / |s|^2 of element i with libm's pow: its reflected power up to a
+ * common factor (0 when unlit) */
+static double element_power(const struct br_model *m, const struct br_beam_view *b, int i)
+{
+    vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
+    vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]);
+    vec3 sv = v3_add(p, b->d);
+    double s2 = v3_dot(sv, sv), sa = v3_dot(sv, b->axis), sn = v3_dot(sv, nv);
+    if (sa <= 0 || sn <= 0) return 0.0;
+    double c = sa / sqrt(s2), sxr = v3_dot(sv, b->xref), perp = s2 - sa * sa;
+    double cos2phi = perp > 0 ? sxr * sxr / perp : 1.0;
+    double bracket =
+        cos2phi * pow(c, m->p.power_index[0]) + (1 - cos2phi) * pow(c, m->p.power_index[1]);
+    return bracket * m->el.w[i] * sn / (s2 * sqrt(s2));
+}
+
+/* share of the reflected power on elements whose ray strikes again, element by element: the
+ * hit set from the check's count and lowest hit, peeled one element at a time */
+static double fraction_brute(const struct br_model *m, const struct br_state *s)
+{
+    struct br_beam_view b = br_beam_view(m, s->x, 1.0);
+    const int n = m->el.n;
+    const size_t size = sizeof(double) * (size_t)n;
+    double total = 0, again = 0;
+    for (int i = 0; i < n; i++) total += element_power(m, &b, i);
+    /* ask for the lowest hitting element, count it, turn it away from the source (unlit, so
+     * the check skips it) and ask again */
+    struct br_model copy = *m;
+    double *nx = malloc(size), *ny = malloc(size), *nz = malloc(size);
+    memcpy(nx, m->el.nx, size);
+    memcpy(ny, m->el.ny, size);
+    memcpy(nz, m->el.nz, size);
+    copy.el.nx = nx;
+    copy.el.ny = ny;
+    copy.el.nz = nz;
+    int first;
+    while (br_model_bounce_check(&copy, s, &first) > 0) {
+        again += element_power(m, &b, first);
+        nx[first] = -b.d.x, ny[first] = -b.d.y, nz[first] = -b.d.z;
+    }
+    free(nx);
+    free(ny);
+    free(nz);
+    return total > 0 ? again / total : 0;
+}
+
+int main(void)
+{
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    p.final_time = 20.0;
+    enum br_status st;
+
+    /* 5 m off the axis: outside bound_radius = max(a, b) = 0.11 m at once (it ran 100 s and
+     * "ended ok" 49 km down before the bounds were the default) */
+    struct br_params q = p;
+    q.initial.position[0] = 5.0;
+    struct br_sim_report r = run(&q, &st);
+    CHECK(st == BR_OK && r.status == BR_LEFT_BEAM, "5 m off the axis: left the beam");
+    CHECK(r.criterion && !strcmp(r.criterion, "bound_radius"), "named: bound_radius");
+    CHECK_NEAR(r.t_end, 0.0, 0.0, "at the start");
+
+    /* n = 2.7 is outside P*'s stable range: the run leaves the beam well before it could fall
+     * tens of metres; the default bounds are max(a, b) and D / 2 */
+    q = p;
+    q.power_index[0] = q.power_index[1] = 2.7;
+    q.final_time = 50.0;
+    struct br_model *m = test_model(&q);
+    CHECK_NEAR(br_model_params(m)->bound_radius, 0.11, 0.0, "default bound_radius = max(a, b)");
+    CHECK_NEAR(br_model_params(m)->bound_height, 0.2, 1e-15, "default bound_height = D / 2");
+    br_model_free(m);
+    r = run(&q, &st);
+    CHECK(r.status == BR_LEFT_BEAM || r.status == BR_FELL_OVER, "n = 2.7 does not stay bounded");
+    CHECK(r.criterion != NULL && r.t_end < 50.0, "and the run says which bound ended it");
+
+    /* the Figure-18 run itself stays within every default bound */
+    r = run(&p, &st);
+    CHECK(r.status == BR_OK && r.criterion == NULL, "Figure-18 case bounded for 20 s");
+
+    /* a 1-m lead ball: the adaptive steps collapse; the run stops at once as stalled instead
+     * of crawling (567 k steps in 20 s to t = 1e-4 s before the minimum step) */
+    br_params_case("damped34-released", &q, NULL);
+    q.ball_radius = 1.005;
+    r = run(&q, &st);
+    CHECK(r.status == BR_STALLED, "a collapsing step ends the run as stalled");
+    CHECK(r.steps < 1000, "within a few steps");
+    CHECK(r.last_step < BR_MIN_STEP_FRACTION * q.final_time, "at a step below the minimum");
+
+    /* starts that cannot be computed are input errors, not runs */
+    q = p;
+    q.initial.velocity[0] = 1e308; /* |v|^2 overflows */
+    r = run(&q, &st);
+    CHECK(st == BR_ERR_INPUT, "vx0 = 1e308 refused");
+    q = p;
+    q.initial.position[0] = 1e308; /* the flux is 0/0 */
+    r = run(&q, &st);
+    CHECK(st == BR_ERR_INPUT, "x0 = 1e308 refused");
+    q = p;
+    q.ball_density = 2.2e-308; /* the ball's CM is 0/0 */
+    struct br_error err;
+    CHECK(br_model_create(&q, &m, &err) == BR_ERR_INPUT && !strcmp(err.field, "ball density"),
+          "a subnormal ball density refused, the field named");
+
+    /* limits on rows and steps, refused up front */
+    q = p;
+    q.output_dt = 1e-300;
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && strstr(err.field, "Output dt"),
+          "1e302 output rows refused");
+    q = p;
+    q.max_step = 4.9e-324;
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && !strcmp(err.field, "max_step"),
+          "a subnormal max_step refused");
+
+    /* the single-bounce measurement: polar Gauss puts nodes close to the apex, whose
+     * reflections at the Figure-18 offset graze the far side; their share of the reflected
+     * power against an element-by-element computation with libm's pow (the two use the same
+     * hit verdicts; the weights agree to the kernel's exp and log, ~1e-15 relative) */
+    for (int deep = 0; deep < 2; deep++) {
+        q = p;
+        if (deep) q.shape[1] = -0.09; /* deeper than tan 30 b: many rays strike again */
+        m = test_model(&q);
+        struct br_state s;
+        br_state_from_initial(m, &q.initial, &s);
+        struct br_bounce b;
+        br_model_bounce_measure(m, &s, &b);
+        double ref = fraction_brute(m, &s);
+        CHECK(b.fraction >= 0 && b.fraction <= 1, "a share is between 0 and 1");
+        CHECK_NEAR(b.fraction, ref, 1e-13 + 1e-12 * ref, "share of the reflected power");
+        CHECK(deep ? b.fraction > 0.01 : b.fraction < 1e-3,
+              deep ? "a 9-cm cone on a 22-cm span reflects more than 1 % onto itself"
+                   : "the Figure-18 cone reflects under 0.1 % onto itself");
+        br_model_free(m);
+    }
+
+    /* the memo grid has no nodes that close to the apex: none at the Figure-18 offset */
+    q = p;
+    br_params_use_memo_numerics(&q);
+    r = run(&q, &st);
+    CHECK(r.bounce_checks > 0 && r.bounce_checks_hit == 0 && r.bounce_fraction_max == 0,
+          "memo grid: no reflected ray strikes again");
+    q = p;
+    r = run(&q, &st);
+    CHECK(r.bounce_fraction_max > 0 && r.bounce_fraction_max < 1e-3,
+          "polar Gauss: a share under 0.1 %");
+    CHECK(r.bounce_fraction_mean <= r.bounce_fraction_max, "the mean below the largest");
+    return check_summary();
+}
