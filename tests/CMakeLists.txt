@@ -28,6 +28,7 @@ br_test(test_stability analysis/test_stability.c)
 br_test(test_run_bounds analysis/test_run_bounds.c)
 br_test(test_accuracy analysis/test_accuracy.c)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+br_test(test_format io/test_format.c)
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 

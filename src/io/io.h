@@ -23,6 +23,11 @@ void br_atomic_abort(struct br_atomic_file *f);
 enum br_status br_run_gnuplot(const char *dir, const char *script, const char *png,
                               struct br_error *err);
 
+/* x as printf's "%.<prec>e" (with the ' ' flag when `space`) and "%.<prec>g" would write it,
+ * byte for byte, only faster; buf holds at least 32 characters. Return the length. */
+int br_format_e(char *buf, double x, int prec, int space);
+int br_format_g(char *buf, double x, int prec);
+
 /* the shortest decimal text that reads back as exactly x */
 void br_format_exact(double x, char *buf, size_t size);
 

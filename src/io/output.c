@@ -34,13 +34,16 @@ enum br_status br_sim_writer_open(const char *dir, struct br_sim_writer **out,
     return BR_OK;
 }
 
-static void row(FILE *fp, const double *v, int n, const char *fmt, char sep)
+/* one row: the memo's files in "% .12e" separated by spaces, the CSV in "%.15g" */
+static void row(FILE *fp, const double *v, int n, int memo)
 {
+    char line[64 * 32], *s = line;
     for (int i = 0; i < n; i++) {
-        if (i) fputc(sep, fp);
-        fprintf(fp, fmt, v[i]);
+        if (i) *s++ = memo ? ' ' : ',';
+        s += memo ? br_format_e(s, v[i], 12, 1) : br_format_g(s, v[i], 15);
     }
-    fputc('\n', fp);
+    *s++ = '\n';
+    fwrite(line, 1, (size_t)(s - line), fp);
 }
 
 int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
@@ -58,9 +61,9 @@ int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sa
                       s->vehicle_cm[2], q[0], q[1], q[2], q[3], s->tilt * 180.0 / M_PI,
                       s->hinge[0], s->hinge[1], v[0], v[1], v[2], speed, om[0], om[1], om[2],
                       s->hinge_rate[0], s->hinge_rate[1], s->flux, s->slider, s->slider_rate};
-    row(w->f[POS].fp, pos, 10, "% .12e", ' ');
-    row(w->f[VEL].fp, vel, 10, "% .12e", ' ');
-    row(w->f[CSV].fp, csv, 26, "%.15g", ',');
+    row(w->f[POS].fp, pos, 10, 1);
+    row(w->f[VEL].fp, vel, 10, 1);
+    row(w->f[CSV].fp, csv, 26, 0);
     return ferror(w->f[POS].fp) || ferror(w->f[VEL].fp) || ferror(w->f[CSV].fp);
 }
 
