@@ -40,7 +40,7 @@ set(BR_SOURCES
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
-  src/io/atomic.c src/io/format.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)
+  src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)
 
 add_library(beamrider ${BR_SOURCES})
 target_include_directories(beamrider

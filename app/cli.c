@@ -6,6 +6,84 @@
 
 #include "cli.h"
 
+/* edit distance (insertions, deletions, substitutions; '-' and '_' alike) */
+static int distance(const char *a, const char *b)
+{
+    int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la > 63 || lb > 63) return 99;
+    int row[64];
+    for (int j = 0; j <= lb; j++) row[j] = j;
+    for (int i = 1; i <= la; i++) {
+        int diag = row[0];
+        row[0] = i;
+        for (int j = 1; j <= lb; j++) {
+            int same = a[i - 1] == b[j - 1] ||
+                       (strchr("-_", a[i - 1]) && a[i - 1] && strchr("-_", b[j - 1]));
+            int best = diag + !same;
+            if (row[j] + 1 < best) best = row[j] + 1;
+            if (row[j - 1] + 1 < best) best = row[j - 1] + 1;
+            diag = row[j];
+            row[j] = best;
+        }
+    }
+    return row[lb];
+}
+
+const char *cli_nearest(const char *word, const char *const *candidates, int n)
+{
+    const char *best = NULL;
+    int bd = 99, limit = (int)strlen(word) / 3 > 2 ? (int)strlen(word) / 3 : 2;
+    for (int i = 0; i < n; i++) {
+        int d = distance(word, candidates[i]);
+        if (d < bd) {
+            bd = d;
+            best = candidates[i];
+        }
+    }
+    return bd <= limit ? best : NULL;
+}
+
+/* the parameter name nearest to a misspelt one */
+static const char *nearest_param(const char *name)
+{
+    const char *names[256];
+    int n = 0;
+    for (int i = 0; i < br_param_count() && n < 256; i++) names[n++] = br_param_at(i)->name;
+    return cli_nearest(name, names, n);
+}
+
+static int count_names(const char *const *names)
+{
+    int n = 0;
+    while (names[n]) n++;
+    return n;
+}
+
+/* parameters that do nothing under the numerics in use: refused, not silently ignored */
+static int check_effect(const struct cli_case *c, const char *name)
+{
+    const struct br_params *p = &c->p;
+    const char *why = NULL;
+    if (p->quadrature == BR_QUAD_POLAR_GAUSS &&
+        (!strcmp(name, "elements") || !strcmp(name, "elements_x") || !strcmp(name, "elements_y")))
+        why = "the memo grid's elements; this run uses polar Gauss elements (gauss_radial, "
+              "gauss_angular; quadrature=memo or --memo-numerics selects the memo grid)";
+    else if (p->quadrature == BR_QUAD_MEMO_GRID &&
+             (!strcmp(name, "gauss_radial") || !strcmp(name, "gauss_angular")))
+        why = "polar Gauss nodes; this run uses the memo grid (elements; quadrature=gauss "
+              "selects polar Gauss)";
+    else if (p->integrator == BR_INTEGRATOR_RK8PD && !strcmp(name, "step"))
+        why = "RK4's fixed step; this run uses the adaptive integrator (max_step, tolerance; "
+              "integrator=rk4 or --memo-numerics selects RK4)";
+    else if (p->integrator == BR_INTEGRATOR_RK4 &&
+             (!strcmp(name, "max_step") || !strcmp(name, "tolerance")))
+        why = "the adaptive integrator's; this run uses fixed-step RK4 (step; integrator=rk8pd "
+              "selects the adaptive one)";
+    if (!why) return 0;
+    fprintf(stderr, "beamrider: --set %s has no effect: it sets %s\n", name, why);
+    return -1;
+}
+
 int cli_common_option(struct cli_case *c, int opt, const char *arg)
 {
     switch (opt) {
@@ -57,7 +135,7 @@ int cli_exit_code(enum br_status s)
 }
 
 /* errors about inputs that --set may have changed say so */
-static void report_input(const struct cli_case *c, struct br_error *err)
+void cli_report_input(const struct cli_case *c, struct br_error *err)
 {
     br_provenance_locate(c->pv, err);
     cli_report(err);
@@ -72,6 +150,24 @@ int cli_load(struct cli_case *c)
 {
     struct br_error err = {0};
     enum br_status s;
+    struct stat st;
+    if (c->dir && stat(c->dir, &st) != 0 && br_case_description(c->dir)) {
+        fprintf(stderr,
+                "beamrider: %s: no such case directory; did you mean the built-in case "
+                "'--case %s'?\n",
+                c->dir, c->dir);
+        return EXIT_BAD_INPUT;
+    }
+    if (c->builtin && !br_case_description(c->builtin)) {
+        const char *near = cli_nearest(c->builtin, br_case_names, count_names(br_case_names));
+        fprintf(stderr, "beamrider: --case %s: no such built-in case", c->builtin);
+        if (near) fprintf(stderr, "; did you mean '%s'?", near);
+        fprintf(stderr, " (known: ");
+        for (int i = 0; br_case_names[i]; i++)
+            fprintf(stderr, "%s%s", i ? ", " : "", br_case_names[i]);
+        fprintf(stderr, ")\n");
+        return EXIT_BAD_INPUT;
+    }
     if (c->dir) {
         c->pv = br_provenance_create();
         s = br_case_read(c->dir, &c->p, c->pv, &err);
@@ -100,13 +196,21 @@ int cli_load(struct cli_case *c)
         s = br_params_set(&c->p, name, eq + 1, &err);
         if (s) {
             fprintf(stderr, "beamrider: --set %s: %s\n", c->sets[i], err.message);
+            const char *near = br_param_find(name) ? NULL : nearest_param(name);
+            if (near) fprintf(stderr, "beamrider: did you mean '%s'?\n", near);
             if (!br_param_find(name)) fprintf(stderr, "beamrider: see 'beamrider help params'\n");
             return EXIT_BAD_INPUT;
         }
     }
+    for (int i = 0; i < c->nsets; i++) {
+        char name[128];
+        size_t n = strcspn(c->sets[i], "=");
+        snprintf(name, sizeof name, "%.*s", (int)n, c->sets[i]);
+        if (check_effect(c, name)) return EXIT_BAD_INPUT;
+    }
     s = br_params_check(&c->p, &err);
     if (s) {
-        report_input(c, &err);
+        cli_report_input(c, &err);
         return cli_exit_code(s);
     }
     return EXIT_OK;
@@ -117,7 +221,7 @@ int cli_model(struct cli_case *c, struct br_model **m)
     struct br_error err = {0};
     enum br_status s = br_model_create(&c->p, m, &err);
     if (s) {
-        report_input(c, &err);
+        cli_report_input(c, &err);
         return cli_exit_code(s);
     }
     return EXIT_OK;
@@ -192,6 +296,45 @@ int cli_mkdirs(const char *dir)
         return -1;
     }
     return 0;
+}
+
+static double epoch_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_REALTIME, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+void cli_run_init(struct cli_run *r, const char *command, int argc, char **argv,
+                  const struct cli_case *c, const char *out)
+{
+    r->command = command;
+    r->argc = argc;
+    r->argv = argv;
+    r->start = epoch_now();
+    if (out) snprintf(r->out, sizeof r->out, "%s", out);
+    else if (c->dir) snprintf(r->out, sizeof r->out, "%s", c->dir);
+    else
+        snprintf(r->out, sizeof r->out, "beamrider-out/%s-%s", command,
+                 c->builtin ? c->builtin : "fig18");
+}
+
+int cli_run_start(struct cli_run *r)
+{
+    if (cli_mkdirs(r->out)) return -1;
+    br_output_dir_clean(r->out);
+    return 0;
+}
+
+void cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
+                    const char *status, int exit_code)
+{
+    struct br_run_info info = {r->command, r->argc, r->argv,
+                               c->dir ? c->dir : (c->builtin ? c->builtin : "fig18"),
+                               used ? used : &c->p, status, exit_code, r->start, epoch_now()};
+    struct br_error err = {0};
+    if (br_run_record_write(r->out, &info, &err))
+        fprintf(stderr, "beamrider: warning: no run record: %s\n", err.message);
 }
 
 double cli_now(void)

@@ -38,9 +38,14 @@ int cli_load(struct cli_case *c);
 int cli_model(struct cli_case *c, struct br_model **m);
 void cli_case_free(struct cli_case *c);
 
+/* the candidate nearest to a misspelt word, or NULL when none is near */
+const char *cli_nearest(const char *word, const char *const *candidates, int n);
+
 /* "file:line: field: message" on stderr */
 void cli_report(const struct br_error *err);
 int cli_exit_code(enum br_status s);
+/* an input error, located in the case files, naming the --set options that changed inputs */
+void cli_report_input(const struct cli_case *c, struct br_error *err);
 
 /* the echo of inputs: every parameter of the table with its value and unit */
 void cli_echo_params(FILE *fp, const struct br_params *p);
@@ -51,6 +56,24 @@ void cli_help_params(FILE *fp);
 
 /* make a directory and its parents; returns 0 or prints an error and returns -1 */
 int cli_mkdirs(const char *dir);
+
+/* one command's run into an output directory */
+struct cli_run {
+    const char *command;
+    int argc;
+    char **argv;
+    double start; /* seconds since the epoch */
+    char out[1024];
+};
+/* the output directory: `out` if given, else the case directory (where the memo's program
+ * wrote), else beamrider-out/COMMAND-CASE for a built-in case */
+void cli_run_init(struct cli_run *r, const char *command, int argc, char **argv,
+                  const struct cli_case *c, const char *out);
+/* make the directory and remove what killed runs left there; prints the error, returns -1 */
+int cli_run_start(struct cli_run *r);
+/* run.json: the run as done, with `used` the parameters as used (NULL: the case's) */
+void cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
+                    const char *status, int exit_code);
 
 double cli_now(void);
 

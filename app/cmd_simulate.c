@@ -24,7 +24,8 @@ static const char help[] =
     "runs (or the one --case names).\n"
     "\n"
     "options:\n"
-    "  --out DIR          output directory (default: CASE_DIR, or ./beamrider-out)\n"
+    "  --out DIR          output directory (default: CASE_DIR, or\n"
+    "                     ./beamrider-out/simulate-CASE for a built-in case)\n"
     "  --case NAME        built-in case: fig18 (default), p-star, damped34,\n"
     "                     damped34-released, damped34-slider\n"
     "  --set NAME=VALUE   change one parameter (see 'beamrider help params')\n"
@@ -91,6 +92,27 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
     cli_bounce_report(stdout, r);
 }
 
+/* rows further apart than half the fastest mode's period cannot show it: say so */
+static void warn_aliasing(const struct br_model *m)
+{
+    const struct br_params *p = br_model_params(m);
+    struct br_state at;
+    struct br_stability st;
+    struct br_error err;
+    br_state_from_initial(m, &p->linearization, &at);
+    if (br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) return;
+    double fastest = 0.0;
+    for (int i = 0; i < st.n; i++) fastest = fmax(fastest, st.mode[i].freq);
+    if (!(fastest > 0 && p->output_dt > M_PI / fastest)) return;
+    /* a tenth of the period, rounded down to 1, 2 or 5 times a power of ten */
+    double tenth = 0.2 * M_PI / fastest, decade = pow(10.0, floor(log10(tenth)));
+    double nice = tenth >= 5 * decade ? 5 * decade : (tenth >= 2 * decade ? 2 * decade : decade);
+    fprintf(stderr,
+            "beamrider: warning: output every %g s is slower than half the period of the "
+            "fastest mode (%.3g Hz, %.3g s): the rows alias it; --set output_dt=%g shows it\n",
+            p->output_dt, fastest / (2 * M_PI), 2 * M_PI / fastest, nice);
+}
+
 int cmd_simulate(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -129,7 +151,16 @@ int cmd_simulate(int argc, char **argv)
     if (stop_bounce) c.p.stop_on_multiple_reflection = 1;
     struct br_model *m = NULL;
     if ((rc = cli_model(&c, &m))) goto done;
-    if (!out) out = c.dir ? c.dir : "beamrider-out";
+    struct br_error err = {0};
+    struct br_state s;
+    br_state_from_initial(m, &c.p.initial, &s);
+    if (br_state_check(m, &s, &err)) {
+        cli_report_input(&c, &err);
+        rc = EXIT_BAD_INPUT;
+        goto free_model;
+    }
+    struct cli_run run;
+    cli_run_init(&run, "simulate", argc, argv, &c, out);
 
     if (!quiet) {
         printf("beamrider simulate: %s%s\n", c.dir ? "case " : "built-in case ",
@@ -144,13 +175,13 @@ int cmd_simulate(int argc, char **argv)
         cli_echo_joints(stdout, m);
         fflush(stdout);
     }
-    if (cli_mkdirs(out)) {
+    warn_aliasing(m);
+    if (cli_run_start(&run)) {
         rc = EXIT_FAILURE_IO;
         goto free_model;
     }
-    struct br_error err = {0};
     struct sink sink = {0};
-    if (br_sim_writer_open(out, &sink.writer, &err)) {
+    if (br_sim_writer_open(run.out, &sink.writer, &err)) {
         cli_report(&err);
         rc = EXIT_FAILURE_IO;
         goto free_model;
@@ -160,27 +191,32 @@ int cmd_simulate(int argc, char **argv)
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, &old_int);
     sigaction(SIGTERM, &sa, &old_term);
-    struct br_state s;
-    br_state_from_initial(m, &c.p.initial, &s);
     struct br_sim_observer obs = {&sink, sink_sample, sink_progress, &interrupted};
     struct br_sim_report report;
     enum br_status st = br_simulate(m, &s, &obs, &report, &err);
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
     cli_progress_end(&sink.progress);
     if (st || br_sim_writer_commit(sink.writer, &err)) {
         cli_report(&err);
         br_sim_writer_free(sink.writer);
         rc = st ? cli_exit_code(st) : EXIT_FAILURE_IO;
-        goto free_model;
+        goto restore;
     }
     br_sim_writer_free(sink.writer);
     double wall = cli_now() - sink.progress.start;
-    if (plot && br_plot_simulation(out, m, report.t_end, &err)) {
+    if (plot && !interrupted && br_plot_simulation(run.out, m, report.t_end, &err))
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
-    }
-    if (!quiet || report.status) summary(m, &report, wall, out);
+    if (!quiet || report.status) summary(m, &report, wall, run.out);
     rc = cli_exit_code(report.status);
+    char status[160];
+    if (report.criterion)
+        snprintf(status, sizeof status, "%s at t = %.6g s (%s)", br_status_string(report.status),
+                 report.t_end, report.criterion);
+    else
+        snprintf(status, sizeof status, "bounded to t = %.6g s", report.t_end);
+    cli_run_finish(&run, &c, br_model_params(m), status, rc);
+restore:
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
 free_model:
     br_model_free(m);
 done:

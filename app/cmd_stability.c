@@ -93,8 +93,9 @@ static void print_verdict(const char *what, const struct br_stability *st, int f
 
 struct common {
     struct cli_case c;
-    const char *out;
+    const char *out; /* --out */
     int quiet;
+    struct cli_run run;
 };
 
 /* options every stability command shares; returns 1 if handled */
@@ -115,7 +116,7 @@ static int finish_args(struct common *o, int argc, char **argv, const char *cmd)
         fprintf(stderr, "beamrider %s: give at most one CASE_DIR, or --case (see --help)\n", cmd);
         return EXIT_BAD_INPUT;
     }
-    if (!o->out) o->out = o->c.dir ? o->c.dir : "beamrider-out";
+    cli_run_init(&o->run, cmd, argc, argv, &o->c, o->out);
     return EXIT_OK;
 }
 
@@ -204,20 +205,23 @@ int cmd_linearize(int argc, char **argv)
         print_modes(&flo, 1);
         print_verdict("verdict (Floquet)", &flo, 1);
     }
-    if (cli_mkdirs(o.out)) {
+    if (cli_run_start(&o.run)) {
         rc = EXIT_FAILURE_IO;
         goto free_model;
     }
     const struct br_stability *results[3] = {&tan, &raw, &flo};
     const char *labels[3] = {spin ? "tangent_instantaneous" : "tangent",
                              spin ? "raw_instantaneous" : "raw", "floquet"};
-    if (br_write_eig_data(o.out, A_raw, n_raw, A_tan, n_tan, &err) ||
-        br_write_modes_csv(o.out, results, labels, spin ? 3 : 2, &err)) {
+    if (br_write_eig_data(o.run.out, A_raw, n_raw, A_tan, n_tan, &err) ||
+        br_write_modes_csv(o.run.out, results, labels, spin ? 3 : 2, &err)) {
         cli_report(&err);
         rc = EXIT_FAILURE_IO;
         goto free_model;
     }
-    if (!o.quiet) printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.out, o.out);
+    if (!o.quiet)
+        printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.run.out, o.run.out);
+    cli_run_finish(&o.run, &o.c, br_model_params(m),
+                   br_verdict_name(spin ? flo.verdict : tan.verdict), rc);
 free_model:
     br_model_free(m);
     cli_case_free(&o.c);
@@ -276,11 +280,12 @@ int cmd_floquet(int argc, char **argv)
     print_verdict("verdict", &flo, 1);
     const struct br_stability *results[1] = {&flo};
     const char *labels[1] = {"floquet"};
-    if (cli_mkdirs(o.out) || br_write_modes_csv(o.out, results, labels, 1, &err)) {
+    if (cli_run_start(&o.run) || br_write_modes_csv(o.run.out, results, labels, 1, &err)) {
         if (err.message[0]) cli_report(&err);
         rc = EXIT_FAILURE_IO;
-    } else if (!o.quiet) {
-        printf("wrote %s/eigenvalues.csv\n", o.out);
+    } else {
+        if (!o.quiet) printf("wrote %s/eigenvalues.csv\n", o.run.out);
+        cli_run_finish(&o.run, &o.c, br_model_params(m), br_verdict_name(flo.verdict), rc);
     }
 free_model:
     br_model_free(m);
@@ -416,16 +421,21 @@ int cmd_sweep(int argc, char **argv)
         rc = cli_exit_code(st);
         goto free_points;
     }
-    if (st == BR_INTERRUPTED) {
-        fprintf(stderr, "beamrider sweep: interrupted; nothing written\n");
-        rc = EXIT_INTERRUPTED;
-        goto free_points;
-    }
     double wall = cli_now() - pg.start;
-    if (cli_mkdirs(o.out) || br_write_sweep(o.out, axes, naxes, pts, total, plot, &err)) {
+    int finished = 0;
+    for (int i = 0; i < total; i++) finished += pts[i].status != BR_INTERRUPTED;
+    /* interrupted: the finished points are written all the same (the rest say so) */
+    if (cli_run_start(&o.run) || br_write_sweep(o.run.out, axes, naxes, pts, total, plot, &err)) {
         if (err.message[0]) cli_report(&err);
         /* a missing figure is no reason to fail once the table is written */
         rc = err.message[0] && strstr(err.message, "gnuplot") ? EXIT_OK : EXIT_FAILURE_IO;
+    }
+    if (st == BR_INTERRUPTED) {
+        fprintf(stderr,
+                "beamrider sweep: interrupted after %d of %d points; the finished ones are in "
+                "%s/sweep.csv (the others' status says interrupted)\n",
+                finished, total, o.run.out);
+        if (!rc) rc = EXIT_INTERRUPTED;
     }
     const struct br_param_info *info = br_param_find(axes[0].name);
     printf("beamrider sweep: %s, %d points in %.3f s\n", case_name(&o.c), total, wall);
@@ -439,7 +449,12 @@ int cmd_sweep(int argc, char **argv)
     int failed = 0;
     for (int i = 0; i < total; i++) failed += pts[i].status != BR_OK;
     if (failed) printf("%d points have no result (see the status column of sweep.csv)\n", failed);
-    if (!o.quiet) printf("wrote %s/sweep.csv%s\n", o.out, plot ? ", sweep.gp and sweep.png" : "");
+    if (!o.quiet)
+        printf("wrote %s/sweep.csv%s\n", o.run.out, plot ? ", sweep.gp and sweep.png" : "");
+    char status[64];
+    snprintf(status, sizeof status, "%d of %d points%s", finished, total,
+             st == BR_INTERRUPTED ? " (interrupted)" : "");
+    if (rc != EXIT_FAILURE_IO) cli_run_finish(&o.run, &o.c, &o.c.p, status, rc);
 free_points:
     free(pts);
 done:

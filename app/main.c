@@ -1,4 +1,5 @@
 /* beamrider: the command-line program, one more client of the library */
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -43,35 +44,72 @@ static const char usage[] =
     "written); 3 the run ended on a physical outcome (fell over, left the beam, diverged,\n"
     "multiple reflection); 130 interrupted (finished output kept).\n";
 
+static const char *const commands[] = {"simulate", "info",     "init",    "linearize",
+                                       "floquet",  "sweep",    "memo",    "boundary",
+                                       "domain",   "overlay",  "reproduce", NULL};
+
+/* run the command argv[0]; -1 when there is no such command */
+static int dispatch(int argc, char **argv)
+{
+    const char *cmd = argv[0];
+    if (!strcmp(cmd, "simulate")) return cmd_simulate(argc, argv);
+    if (!strcmp(cmd, "info")) return cmd_info(argc, argv);
+    if (!strcmp(cmd, "init")) return cmd_init(argc, argv);
+    if (!strcmp(cmd, "linearize")) return cmd_linearize(argc, argv);
+    if (!strcmp(cmd, "floquet")) return cmd_floquet(argc, argv);
+    if (!strcmp(cmd, "sweep")) return cmd_sweep(argc, argv);
+    if (!strcmp(cmd, "memo")) return cmd_memo(argc, argv);
+    if (!strcmp(cmd, "boundary")) return cmd_boundary(argc, argv);
+    if (!strcmp(cmd, "domain")) return cmd_domain(argc, argv);
+    if (!strcmp(cmd, "overlay")) return cmd_overlay(argc, argv);
+    if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc, argv);
+    return -1;
+}
+
 int main(int argc, char **argv)
 {
+    /* a file-size limit is a write error to report, not a signal to die of */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc < 2) {
         fputs(usage, stderr);
         return EXIT_BAD_INPUT;
     }
     const char *cmd = argv[1];
-    if (!strcmp(cmd, "simulate")) return cmd_simulate(argc - 1, argv + 1);
-    if (!strcmp(cmd, "info")) return cmd_info(argc - 1, argv + 1);
-    if (!strcmp(cmd, "init")) return cmd_init(argc - 1, argv + 1);
-    if (!strcmp(cmd, "linearize")) return cmd_linearize(argc - 1, argv + 1);
-    if (!strcmp(cmd, "floquet")) return cmd_floquet(argc - 1, argv + 1);
-    if (!strcmp(cmd, "sweep")) return cmd_sweep(argc - 1, argv + 1);
-    if (!strcmp(cmd, "memo")) return cmd_memo(argc - 1, argv + 1);
-    if (!strcmp(cmd, "boundary")) return cmd_boundary(argc - 1, argv + 1);
-    if (!strcmp(cmd, "domain")) return cmd_domain(argc - 1, argv + 1);
-    if (!strcmp(cmd, "overlay")) return cmd_overlay(argc - 1, argv + 1);
-    if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc - 1, argv + 1);
     if (!strcmp(cmd, "help") || !strcmp(cmd, "--help") || !strcmp(cmd, "-h")) {
-        if (argc > 2 && !strcmp(argv[2], "params"))
-            cli_help_params(stdout);
-        else
+        if (argc <= 2) {
             fputs(usage, stdout);
-        return EXIT_OK;
+            return EXIT_OK;
+        }
+        if (!strcmp(argv[2], "params")) {
+            cli_help_params(stdout);
+            return EXIT_OK;
+        }
+        for (int i = 0; commands[i]; i++) /* help COMMAND = COMMAND --help */
+            if (!strcmp(argv[2], commands[i])) {
+                char *args[] = {argv[2], "--help", NULL};
+                return dispatch(2, args);
+            }
+        const char *topics[32];
+        int n = 0;
+        topics[n++] = "params";
+        for (int i = 0; commands[i] && n < 32; i++) topics[n++] = commands[i];
+        const char *near = cli_nearest(argv[2], topics, n);
+        fprintf(stderr, "beamrider: help: no topic '%s'", argv[2]);
+        if (near) fprintf(stderr, "; did you mean '%s'?", near);
+        fprintf(stderr, " ('beamrider help' lists the commands, 'beamrider help params' the "
+                        "parameters)\n");
+        return EXIT_BAD_INPUT;
     }
     if (!strcmp(cmd, "--version")) {
         printf("beamrider %s\n", BR_VERSION);
         return EXIT_OK;
     }
-    fprintf(stderr, "beamrider: unknown command '%s'\n\n%s", cmd, usage);
+    int rc = dispatch(argc - 1, argv + 1);
+    if (rc != -1) return rc;
+    const char *near = cli_nearest(cmd, commands, (int)(sizeof commands / sizeof *commands) - 1);
+    if (near)
+        fprintf(stderr, "beamrider: unknown command '%s'; did you mean '%s'?\n", cmd, near);
+    else
+        fprintf(stderr, "beamrider: unknown command '%s'\n\n%s", cmd, usage);
     return EXIT_BAD_INPUT;
 }

@@ -364,6 +364,11 @@ struct br_sim_report {
     int first_violation_element; /* -1 when none */
 };
 
+/* A start the run can compute with: every quantity of its row and its derivative finite;
+ * otherwise BR_ERR_INPUT naming "Reflector Initial State" (br_simulate checks it too). */
+enum br_status br_state_check(const struct br_model *m, const struct br_state *s,
+                              struct br_error *err);
+
 /* Integrate from `s` (updated in place) to the final time with the model's integrator (fixed
  * step, or adaptive with dense output at the output interval). */
 enum br_status br_simulate(const struct br_model *m, struct br_state *s,
@@ -615,6 +620,31 @@ void br_sim_writer_free(struct br_sim_writer *w);
  * that reached t_end >= 300 s also gets simulation_ends.png, its first and last 100 s. */
 enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
                                   struct br_error *err);
+
+/* ---- the run record --------------------------------------------------------------------- */
+
+/* One command's run into an output directory, for run.json. */
+struct br_run_info {
+    const char *command;           /* "simulate", "sweep", ... */
+    int argc;
+    char *const *argv;             /* the command line after "beamrider" */
+    const char *case_name;         /* a built-in case's name or the case directory */
+    const struct br_params *params; /* every parameter as used (NULL: none) */
+    const char *status;            /* the outcome in words */
+    int exit_code;
+    double start, end;             /* seconds since the epoch */
+};
+
+/* Write run.json in `dir`: the run's entry (command line, version, case, parameters, times,
+ * status, and the files of `dir` written since its start) beside the entries of other commands
+ * run there. The previous entry of the same command is replaced, and the files it listed that
+ * this run did not write are removed. */
+enum br_status br_run_record_write(const char *dir, const struct br_run_info *run,
+                                   struct br_error *err);
+
+/* Remove the temporaries that an interrupted or killed run left in `dir` (name.tmpXXXXXX,
+ * name.png.tmp). */
+void br_output_dir_clean(const char *dir);
 
 #ifdef __cplusplus
 }

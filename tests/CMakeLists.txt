@@ -37,6 +37,8 @@ add_test(NAME malformed_inputs
           ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed)
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_end_to_end.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME cli_first_contact
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_first_contact.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
 

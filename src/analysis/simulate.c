@@ -213,9 +213,8 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     return status;
 }
 
-/* the start must give finite numbers everywhere: otherwise it is the input that is wrong */
-static enum br_status check_start(const struct br_model *m, const struct br_state *s,
-                                  struct br_error *err)
+enum br_status br_state_check(const struct br_model *m, const struct br_state *s,
+                              struct br_error *err)
 {
     double dxdt[BR_STATE_MAX];
     struct br_sample smp;
@@ -236,7 +235,7 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
     memset(r, 0, sizeof *r);
     r->first_violation_element = -1;
     r->first_violation_t = NAN;
-    enum br_status st = check_start(m, s, err);
+    enum br_status st = br_state_check(m, s, err);
     if (st) return st;
     struct br_integrator *it = br_integrator_create(br_integrator_of(m->p.integrator), s->n);
     if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");

@@ -91,7 +91,7 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
     if (!strncmp(name, "damped34", 8)) {
         p->half_span[0] = p->half_span[1] = 0.17;
         p->shape[1] = -0.09;
-        p->output_dt = 1.0;
+        p->output_dt = 0.1; /* the memo's 1 s would alias the 1 Hz hop */
         p->final_time = 4560.0;
         if (!strcmp(name, "damped34")) return BR_OK;
         p->hinge_locked[0] = p->hinge_locked[1] = 0;
@@ -377,8 +377,11 @@ void br_params_format(const struct br_params *p, const char *name, char *buf, si
         snprintf(buf, size, "trim");
     else if (e->kind != REAL)
         snprintf(buf, size, "%.0f", v);
-    else
-        snprintf(buf, size, "%.10g", v);
+    else /* the shortest text that reads back as exactly v */
+        for (int prec = 1; prec <= 17; prec++) {
+            snprintf(buf, size, "%.*g", prec, v);
+            if (strtod(buf, NULL) == v) break;
+        }
 }
 
 /* ---- input checks ------------------------------------------------------------------------ */

@@ -30,20 +30,36 @@ enum br_status br_atomic_open(struct br_atomic_file *f, const char *dir, const c
     return BR_OK;
 }
 
-enum br_status br_atomic_commit(struct br_atomic_file *f, struct br_error *err)
+enum br_status br_atomic_finish(struct br_atomic_file *f, struct br_error *err)
 {
     int bad = ferror(f->fp);
     bad |= fflush(f->fp) != 0;
     bad |= fsync(fileno(f->fp)) != 0;
     bad |= fclose(f->fp) != 0;
     f->fp = NULL;
-    if (bad || rename(f->tmp, f->path) != 0) {
+    if (bad) {
+        int e = errno;
+        br_atomic_abort(f);
+        return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", f->path, strerror(e));
+    }
+    return BR_OK;
+}
+
+enum br_status br_atomic_publish(struct br_atomic_file *f, struct br_error *err)
+{
+    if (rename(f->tmp, f->path) != 0) {
         int e = errno;
         br_atomic_abort(f);
         return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", f->path, strerror(e));
     }
     f->tmp[0] = '\0';
     return BR_OK;
+}
+
+enum br_status br_atomic_commit(struct br_atomic_file *f, struct br_error *err)
+{
+    enum br_status s = br_atomic_finish(f, err);
+    return s ? s : br_atomic_publish(f, err);
 }
 
 void br_atomic_abort(struct br_atomic_file *f)

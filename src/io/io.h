@@ -17,6 +17,10 @@ enum br_status br_atomic_open(struct br_atomic_file *f, const char *dir, const c
                               struct br_error *err);
 /* flush, close and rename; on any failure the temporary is removed */
 enum br_status br_atomic_commit(struct br_atomic_file *f, struct br_error *err);
+/* the two halves, for sets of files that appear together: write out and close (every file of
+ * the set), then rename (every file) */
+enum br_status br_atomic_finish(struct br_atomic_file *f, struct br_error *err);
+enum br_status br_atomic_publish(struct br_atomic_file *f, struct br_error *err);
 void br_atomic_abort(struct br_atomic_file *f);
 
 /* run `gnuplot script` in dir; the script writes `png`.tmp, renamed on success */

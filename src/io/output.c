@@ -67,10 +67,19 @@ int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sa
     return ferror(w->f[POS].fp) || ferror(w->f[VEL].fp) || ferror(w->f[CSV].fp);
 }
 
+/* all or nothing: every file written out before any is renamed into place (a full disk
+ * fails the writing, not the renames) */
 enum br_status br_sim_writer_commit(struct br_sim_writer *w, struct br_error *err)
 {
     for (int i = 0; i < OUT_COUNT; i++) {
-        enum br_status s = br_atomic_commit(&w->f[i], err);
+        enum br_status s = br_atomic_finish(&w->f[i], err);
+        if (s) {
+            for (int k = 0; k < OUT_COUNT; k++) br_atomic_abort(&w->f[k]);
+            return s;
+        }
+    }
+    for (int i = 0; i < OUT_COUNT; i++) {
+        enum br_status s = br_atomic_publish(&w->f[i], err);
         if (s) {
             for (int k = i + 1; k < OUT_COUNT; k++) br_atomic_abort(&w->f[k]);
             return s;

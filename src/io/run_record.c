@@ -1,0 +1,211 @@
+/* run.json: what each command run into a directory did - enough to run it again - and which
+ * files it wrote. A directory keeps one entry per command; a new run of a command replaces its
+ * entry and removes the files the old one wrote that the new one did not (a stale rays.csv
+ * must not pass for part of a later map). One entry per line, so that the file is read back
+ * line by line. */
+#include <dirent.h>
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "core/error.h"
+#include "io.h"
+
+enum { MAX_FILES = 256, MAX_ENTRIES = 32 };
+
+static const char record_name[] = "run.json";
+
+/* temporaries of br_atomic_open (name.tmpXXXXXX) and of figures (name.png.tmp) */
+static int is_temporary(const char *name)
+{
+    size_t n = strlen(name);
+    const char *t = strstr(name, ".tmp");
+    if (n > 4 && !strcmp(name + n - 4, ".tmp")) return 1;
+    return t && strlen(t) == 10 && !strchr(t + 1, '.');
+}
+
+void br_output_dir_clean(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    char path[2048];
+    while ((e = readdir(d)))
+        if (e->d_name[0] != '.' && is_temporary(e->d_name)) {
+            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+            unlink(path);
+        }
+    closedir(d);
+}
+
+static void put_string(FILE *fp, const char *s)
+{
+    fputc('"', fp);
+    for (; s && *s; s++) {
+        unsigned char c = (unsigned char)*s;
+        if (c == '"' || c == '\\') fprintf(fp, "\\%c", c);
+        else if (c < 0x20) fprintf(fp, "\\u%04x", c);
+        else fputc(c, fp);
+    }
+    fputc('"', fp);
+}
+
+static void put_time(FILE *fp, double t)
+{
+    time_t s = (time_t)t;
+    struct tm tm;
+    char buf[64];
+    gmtime_r(&s, &tm);
+    strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+    fprintf(fp, "\"%s.%03dZ\"", buf, (int)((t - (double)s) * 1000));
+}
+
+/* the files of dir written since `start` (seconds since the epoch), sorted by name */
+static int written_since(const char *dir, double start, char names[][256], int max)
+{
+    DIR *d = opendir(dir);
+    if (!d) return 0;
+    int n = 0;
+    struct dirent *e;
+    char path[2048];
+    while ((e = readdir(d)) && n < max) {
+        struct stat st;
+        if (e->d_name[0] == '.' || !strcmp(e->d_name, record_name) || is_temporary(e->d_name) ||
+            strlen(e->d_name) >= 256)
+            continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (stat(path, &st) || !S_ISREG(st.st_mode)) continue;
+        double mtime = (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
+        if (mtime + 1e-3 < start) continue;
+        snprintf(names[n++], 256, "%s", e->d_name);
+    }
+    closedir(d);
+    qsort(names, (size_t)n, 256, (int (*)(const void *, const void *))strcmp);
+    return n;
+}
+
+/* the earlier entries of the record, one line each ("    {"command": ...}") */
+static int read_entries(const char *path, char **lines, int max)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp) return 0;
+    int n = 0;
+    char *line = NULL;
+    size_t cap = 0;
+    while (getline(&line, &cap, fp) > 0 && n < max)
+        if (!strncmp(line, "    {\"command\": \"", 17)) {
+            line[strcspn(line, "\n")] = '\0';
+            size_t len = strlen(line);
+            if (len && line[len - 1] == ',') line[len - 1] = '\0';
+            lines[n++] = strdup(line);
+        }
+    free(line);
+    fclose(fp);
+    return n;
+}
+
+/* the command an entry line names */
+static int entry_is(const char *line, const char *command)
+{
+    size_t n = strlen(command);
+    return !strncmp(line + 17, command, n) && line[17 + n] == '"';
+}
+
+/* remove the files an old entry lists that the new run did not write */
+static void remove_stale(const char *dir, const char *line, char names[][256], int n)
+{
+    const char *list = strstr(line, "\"outputs\": [");
+    if (!list) return;
+    list += 12;
+    char path[2048];
+    while (*list == '"') {
+        const char *end = strchr(list + 1, '"');
+        if (!end) return;
+        char name[256];
+        size_t len = (size_t)(end - list - 1);
+        if (len > 0 && len < sizeof name) {
+            memcpy(name, list + 1, len);
+            name[len] = '\0';
+            int kept = 0;
+            for (int i = 0; i < n && !kept; i++) kept = !strcmp(names[i], name);
+            if (!kept && !strchr(name, '/') && strcmp(name, record_name)) {
+                snprintf(path, sizeof path, "%s/%s", dir, name);
+                unlink(path);
+            }
+        }
+        list = end + 1;
+        if (*list == ',') list += 2;
+    }
+}
+
+static void put_entry(FILE *fp, const struct br_run_info *run, char names[][256], int n)
+{
+    fputs("    {\"command\": ", fp);
+    put_string(fp, run->command);
+    fputs(", \"version\": \"" BR_VERSION "\", \"argv\": [\"beamrider\"", fp);
+    for (int i = 0; i < run->argc; i++) {
+        fputs(", ", fp);
+        put_string(fp, run->argv[i]);
+    }
+    fputs("], \"case\": ", fp);
+    put_string(fp, run->case_name);
+    fputs(", \"start\": ", fp);
+    put_time(fp, run->start);
+    fputs(", \"end\": ", fp);
+    put_time(fp, run->end);
+    fputs(", \"status\": ", fp);
+    put_string(fp, run->status);
+    fprintf(fp, ", \"exit_code\": %d", run->exit_code);
+    if (run->params) {
+        fputs(", \"parameters\": {", fp);
+        for (int i = 0; i < br_param_count(); i++) {
+            const struct br_param_info *info = br_param_at(i);
+            char value[64];
+            br_params_format(run->params, info->name, value, sizeof value);
+            fprintf(fp, "%s\"%s\": ", i ? ", " : "", info->name);
+            char *end;
+            double v = strtod(value, &end);
+            if (*end == '\0' && end != value && v == v) fputs(value, fp);
+            else put_string(fp, value);
+        }
+        fputs("}", fp);
+    }
+    fputs(", \"outputs\": [", fp);
+    for (int i = 0; i < n; i++) {
+        if (i) fputs(", ", fp);
+        put_string(fp, names[i]);
+    }
+    fputs("]}", fp);
+}
+
+enum br_status br_run_record_write(const char *dir, const struct br_run_info *run,
+                                   struct br_error *err)
+{
+    char(*names)[256] = calloc(MAX_FILES, sizeof *names);
+    if (!names) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the run record");
+    char path[2048];
+    snprintf(path, sizeof path, "%s/%s", dir, record_name);
+    char *old[MAX_ENTRIES];
+    int nold = read_entries(path, old, MAX_ENTRIES);
+    int n = written_since(dir, run->start, names, MAX_FILES);
+    struct br_atomic_file f;
+    enum br_status s = br_atomic_open(&f, dir, record_name, err);
+    if (!s) {
+        fputs("{\n  \"beamrider_run_record\": 1,\n  \"runs\": [\n", f.fp);
+        for (int i = 0; i < nold; i++)
+            if (!entry_is(old[i], run->command)) fprintf(f.fp, "%s,\n", old[i]);
+        put_entry(f.fp, run, names, n);
+        fputs("\n  ]\n}\n", f.fp);
+        s = br_atomic_commit(&f, err);
+    }
+    /* the new record is in place: the old run's leftovers can go */
+    for (int i = 0; i < nold; i++) {
+        if (!s && entry_is(old[i], run->command)) remove_stale(dir, old[i], names, n);
+        free(old[i]);
+    }
+    free(names);
+    return s;
+}

@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# What a new user meets: typos answered with a suggestion, runs that end on their bounds, a
+# run record in every output directory, no stale or half-written files, bad starts refused.
+set -u
+br=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+pass=0 fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+check() { if eval "$1"; then ok; else bad "$2"; fi; }
+
+# typos: a suggestion and status 2
+expect_hint() { # hint, then the command
+  local hint=$1; shift
+  "$@" > out.txt 2>&1
+  local rc=$?
+  check "[ $rc -eq 2 ] && grep -q -- \"$hint\" out.txt" "'$*' gives status 2 and suggests $hint"
+}
+expect_hint "did you mean 'simulate'" "$br" simulte
+expect_hint "did you mean 'power_index'" "$br" simulate --set powr_index=2.7
+expect_hint "did you mean 'power_index'" "$br" simulate --set power-index=2.7
+expect_hint "did you mean the built-in case '--case p-star'" "$br" simulate p-star
+expect_hint "did you mean 'p-star'" "$br" simulate --case pstar
+expect_hint "did you mean 'params'" "$br" help parms
+expect_hint "has no effect" "$br" simulate --set elements=30
+expect_hint "has no effect" "$br" simulate --memo-numerics --set gauss_radial=4
+check "[ ! -e beamrider-out ]" "refused runs write nothing"
+
+# a run that leaves its bounds ends there, with status 3 and the criterion named
+"$br" simulate --quiet --no-plot --set x0=5 --out far > out.txt 2>&1
+check "[ $? -eq 3 ] && grep -q 'bound_radius' out.txt" "x0 = 5 m: status 3, bound_radius named"
+"$br" simulate --quiet --no-plot --set x0=1e308 --out huge > out.txt 2>&1
+check "[ $? -eq 2 ] && [ ! -e huge ] && grep -q 'Reflector Initial State' out.txt" \
+  "x0 = 1e308: refused, nothing written"
+
+# each command's default directory, and its run record
+"$br" simulate --quiet --set final_time=5 > /dev/null 2>&1
+check "[ -s beamrider-out/simulate-fig18/pos_data ] && [ -s beamrider-out/simulate-fig18/run.json ]" \
+  "simulate writes into beamrider-out/simulate-fig18 with run.json"
+rec=beamrider-out/simulate-fig18/run.json
+check "grep -q '\"argv\": \\[\"beamrider\", \"simulate\", \"--quiet\", \"--set\", \"final_time=5\"\\]' $rec" \
+  "run.json holds the command line"
+check "grep -q '\"final_time\": 5,' $rec && grep -q '\"bound_radius\": 0.11,' $rec" \
+  "run.json holds the parameters as used (bounds resolved)"
+check "grep -q '\"outputs\": \\[\"pos_data\", \"simulation.csv\", \"simulation.gp\", \"simulation.png\", \"vel_data\"\\]' $rec" \
+  "run.json lists the files written"
+check "python3 -c 'import json,sys; json.load(open(sys.argv[1]))' $rec" "run.json is JSON"
+
+# a later run of the same command removes what the earlier one wrote and it does not; a
+# killed run's temporaries go; another command's outputs stay
+d=beamrider-out/simulate-fig18
+touch "$d/pos_data.tmpAb12Cd" "$d/simulation.png.tmp"
+"$br" simulate --quiet --no-plot --set final_time=5 > /dev/null 2>&1
+check "[ ! -e $d/simulation.png ] && [ ! -e $d/simulation.gp ]" "the earlier run's figure is removed"
+check "[ ! -e $d/pos_data.tmpAb12Cd ] && [ ! -e $d/simulation.png.tmp ]" "stale temporaries removed"
+"$br" linearize --quiet --out "$d" > /dev/null 2>&1
+check "[ -s $d/pos_data ] && [ -s $d/eig_data.m ]" "linearize beside simulate keeps simulate's files"
+check "grep -q '\"command\": \"simulate\"' $d/run.json && grep -q '\"command\": \"linearize\"' $d/run.json" \
+  "the record holds both commands"
+
+# a full file system: the old output set stays whole, status 1 and a message
+"$br" simulate --quiet --no-plot --set final_time=10 --out full > /dev/null 2>&1
+before=$(cat full/pos_data full/vel_data full/simulation.csv | md5sum)
+(ulimit -f 100; "$br" simulate --quiet --no-plot --out full > out.txt 2>&1)
+rc=$?
+after=$(cat full/pos_data full/vel_data full/simulation.csv | md5sum)
+check "[ $rc -eq 1 ] && grep -q 'cannot write' out.txt" "file-size limit: status 1 and a message"
+check "[ '$before' = '$after' ] && [ -z \"\$(ls full | grep tmp)\" ]" "the old set is whole, no temporaries"
+
+# Ctrl-C in a sweep keeps the finished points
+"$br" sweep --case p-star --param span --from 0.20 --to 0.36 --step 0.0001 --param height \
+  --from 0.04 --to 0.08 --step 0.001 --threads 1 --quiet --no-plot --out sw > /dev/null 2> sw.err &
+pid=$!
+sleep 1.5
+kill -INT $pid
+wait $pid
+rc=$?
+done_rows=$(grep -c ',ok,' sw/sweep.csv 2> /dev/null || echo 0)
+left_rows=$(grep -c ',interrupted,' sw/sweep.csv 2> /dev/null || echo 0)
+check "[ $rc -eq 130 ] && [ $done_rows -gt 0 ] && [ $left_rows -gt 0 ]" \
+  "interrupted sweep: status 130, finished points kept ($done_rows), the rest marked ($left_rows)"
+check "grep -q 'interrupted after' sw.err" "and it says how far it got"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]
