@@ -308,33 +308,48 @@ static double epoch_now(void)
 void cli_run_init(struct cli_run *r, const char *command, int argc, char **argv,
                   const struct cli_case *c, const char *out)
 {
+    memset(r, 0, sizeof *r);
     r->command = command;
     r->argc = argc;
     r->argv = argv;
     r->start = epoch_now();
-    if (out) snprintf(r->out, sizeof r->out, "%s", out);
-    else if (c->dir) snprintf(r->out, sizeof r->out, "%s", c->dir);
+    if (out) snprintf(r->dir, sizeof r->dir, "%s", out);
+    else if (c->dir) snprintf(r->dir, sizeof r->dir, "%s", c->dir);
     else
-        snprintf(r->out, sizeof r->out, "beamrider-out/%s-%s", command,
+        snprintf(r->dir, sizeof r->dir, "beamrider-out/%s-%s", command,
                  c->builtin ? c->builtin : "fig18");
+    r->out = r->dir;
 }
 
 int cli_run_start(struct cli_run *r)
 {
-    if (cli_mkdirs(r->out)) return -1;
-    br_output_dir_clean(r->out);
+    if (cli_mkdirs(r->dir)) return -1;
+    br_output_dir_clean(r->dir);
+    struct br_error err = {0};
+    if (br_stage_open(r->dir, &r->stage, &err)) {
+        cli_report(&err);
+        return -1;
+    }
+    r->out = br_stage_path(r->stage);
     return 0;
 }
 
-void cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
-                    const char *status, int exit_code)
+int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
+                   const char *status, int exit_code)
 {
+    if (!r->stage) return exit_code;
     struct br_run_info info = {r->command, r->argc, r->argv,
                                c->dir ? c->dir : (c->builtin ? c->builtin : "fig18"),
                                used ? used : &c->p, status, exit_code, r->start, epoch_now()};
     struct br_error err = {0};
-    if (br_run_record_write(r->out, &info, &err))
-        fprintf(stderr, "beamrider: warning: no run record: %s\n", err.message);
+    if (status && exit_code != EXIT_FAILURE_IO && br_stage_publish(r->stage, &info, &err)) {
+        cli_report(&err);
+        exit_code = EXIT_FAILURE_IO;
+    }
+    br_stage_free(r->stage);
+    r->stage = NULL;
+    r->out = r->dir;
+    return exit_code;
 }
 
 double cli_now(void)

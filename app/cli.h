@@ -57,23 +57,30 @@ void cli_help_params(FILE *fp);
 /* make a directory and its parents; returns 0 or prints an error and returns -1 */
 int cli_mkdirs(const char *dir);
 
-/* one command's run into an output directory */
+/* one command's run into an output directory: its files are written into a stage inside the
+ * directory and moved in together at the end (whole or not at all), with run.json */
 struct cli_run {
     const char *command;
     int argc;
     char **argv;
-    double start; /* seconds since the epoch */
-    char out[1024];
+    double start;      /* seconds since the epoch */
+    char dir[1024];    /* the output directory */
+    const char *out;   /* where the files are written while the run goes: the stage */
+    struct br_output_stage *stage;
 };
 /* the output directory: `out` if given, else the case directory (where the memo's program
  * wrote), else beamrider-out/COMMAND-CASE for a built-in case */
 void cli_run_init(struct cli_run *r, const char *command, int argc, char **argv,
                   const struct cli_case *c, const char *out);
-/* make the directory and remove what killed runs left there; prints the error, returns -1 */
+/* make the directory, remove what killed runs left there, open the stage; prints the error,
+ * returns -1 */
 int cli_run_start(struct cli_run *r);
-/* run.json: the run as done, with `used` the parameters as used (NULL: the case's) */
-void cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
-                    const char *status, int exit_code);
+/* the run is done: with exit code EXIT_FAILURE_IO or no status its files are dropped (the
+ * directory keeps what it had), otherwise they are moved in and run.json records the run, `used` the
+ * parameters as used (NULL: the case's). Returns the exit code, EXIT_FAILURE_IO when the move
+ * or the record failed. Safe to call when the run never started. */
+int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,
+                   const char *status, int exit_code);
 
 double cli_now(void);
 

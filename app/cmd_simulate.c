@@ -121,6 +121,7 @@ int cmd_simulate(int argc, char **argv)
         {"no-plot", no_argument, 0, 'P'},     {"stop-on-bounce", no_argument, 0, 'B'},
         {"help", no_argument, 0, 'h'},        {0, 0, 0, 0}};
     struct cli_case c = {0};
+    struct cli_run run = {0};
     const char *out = NULL;
     int quiet = 0, plot = 1, stop_bounce = 0, opt;
     optind = 1;
@@ -159,7 +160,6 @@ int cmd_simulate(int argc, char **argv)
         rc = EXIT_BAD_INPUT;
         goto free_model;
     }
-    struct cli_run run;
     cli_run_init(&run, "simulate", argc, argv, &c, out);
 
     if (!quiet) {
@@ -176,14 +176,11 @@ int cmd_simulate(int argc, char **argv)
         fflush(stdout);
     }
     warn_aliasing(m);
-    if (cli_run_start(&run)) {
-        rc = EXIT_FAILURE_IO;
-        goto free_model;
-    }
+    rc = EXIT_FAILURE_IO;
     struct sink sink = {0};
+    if (cli_run_start(&run)) goto free_model;
     if (br_sim_writer_open(run.out, &sink.writer, &err)) {
         cli_report(&err);
-        rc = EXIT_FAILURE_IO;
         goto free_model;
     }
     cli_progress_start(&sink.progress, quiet);
@@ -197,15 +194,12 @@ int cmd_simulate(int argc, char **argv)
     cli_progress_end(&sink.progress);
     if (st || br_sim_writer_commit(sink.writer, &err)) {
         cli_report(&err);
-        br_sim_writer_free(sink.writer);
         rc = st ? cli_exit_code(st) : EXIT_FAILURE_IO;
         goto restore;
     }
-    br_sim_writer_free(sink.writer);
     double wall = cli_now() - sink.progress.start;
     if (plot && !interrupted && br_plot_simulation(run.out, m, report.t_end, &err))
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
-    if (!quiet || report.status) summary(m, &report, wall, run.out);
     rc = cli_exit_code(report.status);
     char status[160];
     if (report.criterion)
@@ -213,11 +207,14 @@ int cmd_simulate(int argc, char **argv)
                  report.t_end, report.criterion);
     else
         snprintf(status, sizeof status, "bounded to t = %.6g s", report.t_end);
-    cli_run_finish(&run, &c, br_model_params(m), status, rc);
+    rc = cli_run_finish(&run, &c, br_model_params(m), status, rc);
+    if (rc != EXIT_FAILURE_IO && (!quiet || report.status)) summary(m, &report, wall, run.dir);
 restore:
     sigaction(SIGINT, &old_int, NULL);
     sigaction(SIGTERM, &old_term, NULL);
 free_model:
+    br_sim_writer_free(sink.writer);
+    rc = cli_run_finish(&run, &c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_model_free(m);
 done:
     cli_case_free(&c);

@@ -218,11 +218,12 @@ int cmd_linearize(int argc, char **argv)
         rc = EXIT_FAILURE_IO;
         goto free_model;
     }
-    if (!o.quiet)
-        printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.run.out, o.run.out);
-    cli_run_finish(&o.run, &o.c, br_model_params(m),
-                   br_verdict_name(spin ? flo.verdict : tan.verdict), rc);
+    rc = cli_run_finish(&o.run, &o.c, br_model_params(m),
+                        br_verdict_name(spin ? flo.verdict : tan.verdict), rc);
+    if (!o.quiet && !rc)
+        printf("\nwrote %s/eig_data.m and %s/eigenvalues.csv\n", o.run.dir, o.run.dir);
 free_model:
+    rc = cli_run_finish(&o.run, &o.c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_model_free(m);
     cli_case_free(&o.c);
     return rc;
@@ -284,10 +285,11 @@ int cmd_floquet(int argc, char **argv)
         if (err.message[0]) cli_report(&err);
         rc = EXIT_FAILURE_IO;
     } else {
-        if (!o.quiet) printf("wrote %s/eigenvalues.csv\n", o.run.out);
-        cli_run_finish(&o.run, &o.c, br_model_params(m), br_verdict_name(flo.verdict), rc);
+        rc = cli_run_finish(&o.run, &o.c, br_model_params(m), br_verdict_name(flo.verdict), rc);
+        if (!o.quiet && !rc) printf("wrote %s/eigenvalues.csv\n", o.run.dir);
     }
 free_model:
+    rc = cli_run_finish(&o.run, &o.c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_model_free(m);
     cli_case_free(&o.c);
     return rc;
@@ -434,7 +436,7 @@ int cmd_sweep(int argc, char **argv)
         fprintf(stderr,
                 "beamrider sweep: interrupted after %d of %d points; the finished ones are in "
                 "%s/sweep.csv (the others' status says interrupted)\n",
-                finished, total, o.run.out);
+                finished, total, o.run.dir);
         if (!rc) rc = EXIT_INTERRUPTED;
     }
     const struct br_param_info *info = br_param_find(axes[0].name);
@@ -449,13 +451,14 @@ int cmd_sweep(int argc, char **argv)
     int failed = 0;
     for (int i = 0; i < total; i++) failed += pts[i].status != BR_OK;
     if (failed) printf("%d points have no result (see the status column of sweep.csv)\n", failed);
-    if (!o.quiet)
-        printf("wrote %s/sweep.csv%s\n", o.run.out, plot ? ", sweep.gp and sweep.png" : "");
     char status[64];
     snprintf(status, sizeof status, "%d of %d points%s", finished, total,
              st == BR_INTERRUPTED ? " (interrupted)" : "");
-    if (rc != EXIT_FAILURE_IO) cli_run_finish(&o.run, &o.c, &o.c.p, status, rc);
+    rc = cli_run_finish(&o.run, &o.c, &o.c.p, status, rc);
+    if (!o.quiet && rc != EXIT_FAILURE_IO)
+        printf("wrote %s/sweep.csv%s\n", o.run.dir, plot ? ", sweep.gp and sweep.png" : "");
 free_points:
+    rc = cli_run_finish(&o.run, &o.c, NULL, NULL, rc);
     free(pts);
 done:
     cli_case_free(&o.c);

@@ -635,15 +635,24 @@ struct br_run_info {
     double start, end;             /* seconds since the epoch */
 };
 
-/* Write run.json in `dir`: the run's entry (command line, version, case, parameters, times,
- * status, and the files of `dir` written since its start) beside the entries of other commands
- * run there. The previous entry of the same command is replaced, and the files it listed that
- * this run did not write are removed. */
-enum br_status br_run_record_write(const char *dir, const struct br_run_info *run,
-                                   struct br_error *err);
+/* A run's outputs are written into a stage (a directory inside the output directory) and
+ * moved into the output directory together when the run is done, so that a set of outputs is
+ * whole or absent. */
+struct br_output_stage;
+enum br_status br_stage_open(const char *dir, struct br_output_stage **out, struct br_error *err);
+/* where to write the outputs */
+const char *br_stage_path(const struct br_output_stage *st);
+/* Move every finished file of the stage into the output directory and write run.json there:
+ * the run's entry (command line, version, case, parameters, times, status, the files moved in)
+ * beside the entries of other commands run there. The previous entry of the same command is
+ * replaced, and the files it listed that this run did not write are removed. */
+enum br_status br_stage_publish(struct br_output_stage *st, const struct br_run_info *run,
+                                struct br_error *err);
+/* Remove the stage and whatever is still in it (after a publish: the empty directory). */
+void br_stage_free(struct br_output_stage *st);
 
-/* Remove the temporaries that an interrupted or killed run left in `dir` (name.tmpXXXXXX,
- * name.png.tmp). */
+/* Remove what interrupted or killed runs left in `dir`: stages, and temporaries
+ * (name.tmpXXXXXX, name.png.tmp). */
 void br_output_dir_clean(const char *dir);
 
 #ifdef __cplusplus

@@ -1,9 +1,14 @@
-/* run.json: what each command run into a directory did - enough to run it again - and which
- * files it wrote. A directory keeps one entry per command; a new run of a command replaces its
- * entry and removes the files the old one wrote that the new one did not (a stale rays.csv
- * must not pass for part of a later map). One entry per line, so that the file is read back
- * line by line. */
+/* A run's outputs and its record. The files are written in a staging directory inside the
+ * output directory and moved in together at the end, so that an output set is whole or not
+ * there (a full disk fails the writing, never the moves). run.json then says what each command
+ * run into the directory did - enough to run it again - and which files it wrote. A directory
+ * keeps one entry per command; a new run of a command replaces its entry and removes the files
+ * the old one wrote that the new one did not (a stale rays.csv must not pass for part of a
+ * later map). One entry per line, so that the file is read back line by line. */
+#define _XOPEN_SOURCE 700 /* nftw */
 #include <dirent.h>
+#include <ftw.h>
+#include <signal.h>
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +22,12 @@
 enum { MAX_FILES = 256, MAX_ENTRIES = 32 };
 
 static const char record_name[] = "run.json";
+static const char stage_prefix[] = ".beamrider-stage-";
+
+struct br_output_stage {
+    char dir[1024];
+    char path[1100];
+};
 
 /* temporaries of br_atomic_open (name.tmpXXXXXX) and of figures (name.png.tmp) */
 static int is_temporary(const char *name)
@@ -27,18 +38,73 @@ static int is_temporary(const char *name)
     return t && strlen(t) == 10 && !strchr(t + 1, '.');
 }
 
+static int remove_entry(const char *path, const struct stat *st, int flag, struct FTW *ftw)
+{
+    (void)st, (void)flag, (void)ftw;
+    return remove(path);
+}
+
+static void remove_tree(const char *path) { nftw(path, remove_entry, 16, FTW_DEPTH | FTW_PHYS); }
+
 void br_output_dir_clean(const char *dir)
 {
     DIR *d = opendir(dir);
     if (!d) return;
     struct dirent *e;
     char path[2048];
-    while ((e = readdir(d)))
-        if (e->d_name[0] != '.' && is_temporary(e->d_name)) {
-            snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-            unlink(path);
+    while ((e = readdir(d))) {
+        int stage = !strncmp(e->d_name, stage_prefix, sizeof stage_prefix - 1);
+        /* a stage is named after its process: one still running keeps it */
+        if (stage) {
+            long pid = strtol(e->d_name + sizeof stage_prefix - 1, NULL, 10);
+            if (pid > 0 && (kill((pid_t)pid, 0) == 0 || errno == EPERM)) continue;
         }
+        if (!stage && (e->d_name[0] == '.' || !is_temporary(e->d_name))) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        if (stage) remove_tree(path);
+        else unlink(path);
+    }
     closedir(d);
+}
+
+enum br_status br_stage_open(const char *dir, struct br_output_stage **out, struct br_error *err)
+{
+    struct br_output_stage *st = calloc(1, sizeof *st);
+    if (!st) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the output stage");
+    snprintf(st->dir, sizeof st->dir, "%s", dir);
+    snprintf(st->path, sizeof st->path, "%s/%s%ld-XXXXXX", dir, stage_prefix, (long)getpid());
+    if (!mkdtemp(st->path)) {
+        int e = errno;
+        free(st);
+        return br_fail(err, BR_ERR_IO, NULL, "cannot create a directory in %s: %s", dir,
+                       strerror(e));
+    }
+    *out = st;
+    return BR_OK;
+}
+
+const char *br_stage_path(const struct br_output_stage *st) { return st->path; }
+
+void br_stage_free(struct br_output_stage *st)
+{
+    if (!st) return;
+    if (st->path[0]) remove_tree(st->path);
+    free(st);
+}
+
+/* the finished files of the stage (no temporaries), sorted by name */
+static int stage_files(const char *path, char names[][256], int max)
+{
+    DIR *d = opendir(path);
+    if (!d) return 0;
+    int n = 0;
+    struct dirent *e;
+    while ((e = readdir(d)) && n < max)
+        if (e->d_name[0] != '.' && !is_temporary(e->d_name) && strlen(e->d_name) < 256)
+            snprintf(names[n++], 256, "%s", e->d_name);
+    closedir(d);
+    qsort(names, (size_t)n, 256, (int (*)(const void *, const void *))strcmp);
+    return n;
 }
 
 static void put_string(FILE *fp, const char *s)
@@ -61,30 +127,6 @@ static void put_time(FILE *fp, double t)
     gmtime_r(&s, &tm);
     strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
     fprintf(fp, "\"%s.%03dZ\"", buf, (int)((t - (double)s) * 1000));
-}
-
-/* the files of dir written since `start` (seconds since the epoch), sorted by name */
-static int written_since(const char *dir, double start, char names[][256], int max)
-{
-    DIR *d = opendir(dir);
-    if (!d) return 0;
-    int n = 0;
-    struct dirent *e;
-    char path[2048];
-    while ((e = readdir(d)) && n < max) {
-        struct stat st;
-        if (e->d_name[0] == '.' || !strcmp(e->d_name, record_name) || is_temporary(e->d_name) ||
-            strlen(e->d_name) >= 256)
-            continue;
-        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        if (stat(path, &st) || !S_ISREG(st.st_mode)) continue;
-        double mtime = (double)st.st_mtim.tv_sec + 1e-9 * (double)st.st_mtim.tv_nsec;
-        if (mtime + 1e-3 < start) continue;
-        snprintf(names[n++], 256, "%s", e->d_name);
-    }
-    closedir(d);
-    qsort(names, (size_t)n, 256, (int (*)(const void *, const void *))strcmp);
-    return n;
 }
 
 /* the earlier entries of the record, one line each ("    {"command": ...}") */
@@ -181,18 +223,28 @@ static void put_entry(FILE *fp, const struct br_run_info *run, char names[][256]
     fputs("]}", fp);
 }
 
-enum br_status br_run_record_write(const char *dir, const struct br_run_info *run,
-                                   struct br_error *err)
+enum br_status br_stage_publish(struct br_output_stage *st, const struct br_run_info *run,
+                                struct br_error *err)
 {
     char(*names)[256] = calloc(MAX_FILES, sizeof *names);
     if (!names) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the run record");
+    const char *dir = st->dir;
+    int n = stage_files(st->path, names, MAX_FILES);
+    enum br_status s = BR_OK;
+    char from[2400], to[2400];
+    for (int i = 0; i < n && !s; i++) {
+        snprintf(from, sizeof from, "%s/%s", st->path, names[i]);
+        snprintf(to, sizeof to, "%s/%s", dir, names[i]);
+        if (rename(from, to) != 0)
+            s = br_fail(err, BR_ERR_IO, NULL, "cannot move %s into %s: %s", names[i], dir,
+                        strerror(errno));
+    }
     char path[2048];
     snprintf(path, sizeof path, "%s/%s", dir, record_name);
     char *old[MAX_ENTRIES];
-    int nold = read_entries(path, old, MAX_ENTRIES);
-    int n = written_since(dir, run->start, names, MAX_FILES);
+    int nold = s ? 0 : read_entries(path, old, MAX_ENTRIES);
     struct br_atomic_file f;
-    enum br_status s = br_atomic_open(&f, dir, record_name, err);
+    if (!s) s = br_atomic_open(&f, dir, record_name, err);
     if (!s) {
         fputs("{\n  \"beamrider_run_record\": 1,\n  \"runs\": [\n", f.fp);
         for (int i = 0; i < nold; i++)

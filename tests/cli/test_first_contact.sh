@@ -69,6 +69,26 @@ after=$(cat full/pos_data full/vel_data full/simulation.csv | md5sum)
 check "[ $rc -eq 1 ] && grep -q 'cannot write' out.txt" "file-size limit: status 1 and a message"
 check "[ '$before' = '$after' ] && [ -z \"\$(ls full | grep tmp)\" ]" "the old set is whole, no temporaries"
 
+# the same for a command of two files: linearize's eig_data.m and eigenvalues.csv together
+"$br" linearize --case damped34 --quiet --out lin > /dev/null 2>&1
+before=$(cat lin/eig_data.m lin/eigenvalues.csv | md5sum)
+(ulimit -f 4; "$br" linearize --case damped34-released --quiet --out lin > out.txt 2>&1)
+rc=$?
+after=$(cat lin/eig_data.m lin/eigenvalues.csv | md5sum)
+check "[ $rc -eq 1 ] && [ '$before' = '$after' ]" "linearize on a full disk: status 1, old pair whole"
+
+# a killed run leaves its stage; the next run into the directory removes it
+"$br" simulate --quiet --no-plot --memo-numerics --set final_time=1000 --out killed > /dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -KILL $pid
+wait $pid 2> /dev/null
+check "[ -n \"\$(ls -A killed | grep beamrider-stage)\" ] && [ ! -e killed/pos_data ]" \
+  "SIGKILL: no output, the stage left behind"
+"$br" simulate --quiet --no-plot --set final_time=1 --out killed > /dev/null 2>&1
+check "[ -z \"\$(ls -A killed | grep beamrider-stage)\" ] && [ -s killed/pos_data ]" \
+  "the next run cleans it up"
+
 # Ctrl-C in a sweep keeps the finished points
 "$br" sweep --case p-star --param span --from 0.20 --to 0.36 --step 0.0001 --param height \
   --from 0.04 --to 0.08 --step 0.001 --threads 1 --quiet --no-plot --out sw > /dev/null 2> sw.err &
