@@ -3,6 +3,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -383,23 +384,29 @@ void cli_progress_start(struct cli_progress *pg, int quiet)
     pg->start = pg->last = cli_now();
     pg->quiet = quiet;
     pg->shown = 0;
+    pg->tty = isatty(STDERR_FILENO);
 }
 
 void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
                        const char *unit)
 {
-    double now = cli_now(), elapsed = now - pg->start;
-    if (pg->quiet || elapsed < 1.0 || (now - pg->last < 0.5 && done < total)) return;
+    /* on a terminal one line redrawn twice a second; in a log a line every 10 s */
+    double now = cli_now(), elapsed = now - pg->start, every = pg->tty ? 0.5 : 10.0;
+    if (pg->quiet || elapsed < 1.0 || (now - pg->last < every && done < total)) return;
+    if (!pg->tty && done >= total && !pg->shown) return; /* (finished within the first line) */
     pg->last = now;
     pg->shown = 1;
-    fprintf(stderr, "\r%s: %.6g of %.6g %s (%3.0f%%), %.0f s, about %.0f s left   ", what, done,
-            total, unit, 100.0 * done / total, elapsed,
-            done > 0 ? elapsed * (total - done) / done : 0.0);
+    char left[32] = "";
+    if (done > 0 && done < total)
+        snprintf(left, sizeof left, ", about %.0f s left", elapsed * (total - done) / done);
+    fprintf(stderr, "%s%s: %.6g of %.6g %s (%3.0f%%), %.0f s%s%s", pg->tty ? "\r" : "", what,
+            done, total, unit, total > 0 ? 100.0 * done / total : 0.0, elapsed, left,
+            pg->tty ? "   " : "\n");
 }
 
 void cli_progress_end(struct cli_progress *pg)
 {
-    if (pg->shown) fputc('\n', stderr);
+    if (pg->shown && pg->tty) fputc('\n', stderr);
     pg->shown = 0;
 }
 

@@ -84,11 +84,12 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
 
 double cli_now(void);
 
-/* progress on stderr for long work: from the first second on, at most twice a second, with an
- * estimate of the time left; quiet: never */
+/* progress on stderr for long work: from the first second on, with an estimate of the time
+ * left - on a terminal one line redrawn twice a second, otherwise a line every 10 s; quiet:
+ * never */
 struct cli_progress {
     double start, last;
-    int quiet, shown;
+    int quiet, shown, tty;
 };
 void cli_progress_start(struct cli_progress *pg, int quiet);
 void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
