@@ -56,7 +56,8 @@ int main(void)
     for (int i = 0; i < 4000; i++) {
         br_integrator_step(it, rigid, &a, 0.005);
         br_integrator_step(it, tree, &b, 0.005);
-        for (int k = 0; k < a.n; k++) worst = fmax(worst, fabs(a.x[k] - b.x[k]));
+        for (int k = 0; k < a.n; k++)
+            worst = fmax(worst, fabs(a.x[k] - b.x[k]));
     }
     printf("locked tree vs rigid over 20 s: %.3e\n", worst);
     CHECK_NEAR(worst, 0, 1e-12, "hinge locked = rigid vehicle (20 s, state components)");
@@ -77,8 +78,12 @@ int main(void)
     br_model_free(m);
 
     /* empty space, hinge and slider free, no dashpots: energy and momenta are conserved.
-     * RK4 at 1 ms on motions of ~20 rad/s (the ball's spin mode on the hinge and the slider):
-     * local error ~ (h w)^5 / 120 ~ 3e-11, 20000 steps: ~1e-7 relative at worst */
+     * RK4 loses (h w)^6 / 72 of an oscillation's energy per step; the fastest motion here is
+     * the slider's two-mass oscillation, w = 2 pi 1 Hz sqrt(m / m_A) = 14.2 rad/s, so at
+     * h = 1 ms the drift is below 1.1e-13 per step of the energy in that mode, and that mode
+     * carries a small part of the total (the 20 deg/s spin the most). Measured: 5.6e-12 over
+     * 20000 steps; 1e-10 keeps a margin of 18. That the drift is RK4's own is checked below
+     * by its h^5 scaling */
     p = empty_space();
     p.hinge_rate_deg_s[0] = 3;
     p.hinge_rate_deg_s[1] = -2;
@@ -94,17 +99,32 @@ int main(void)
     double e0 = energy(m, &a);
     br_integrator_free(it);
     it = br_integrator_create(&br_rk4, a.n);
-    for (int i = 0; i < 20000; i++) br_integrator_step(it, m, &a, 0.001);
+    for (int i = 0; i < 20000; i++)
+        br_integrator_step(it, m, &a, 0.001);
     br_state_momentum(m, &a, p1, h1, &k1);
     double pn = sqrt(p0[0] * p0[0] + p0[1] * p0[1] + p0[2] * p0[2]);
     double hn = sqrt(h0[0] * h0[0] + h0[1] * h0[1] + h0[2] * h0[2]);
     printf("free hinge + slider, 20 s: energy drift %.3e, momentum %.3e, angular %.3e\n",
            energy(m, &a) / e0 - 1, fabs(p1[0] - p0[0]) / pn, fabs(h1[2] - h0[2]) / hn);
-    CHECK_REL(energy(m, &a), e0, 1e-7, "energy conserved with free springs (zeta = 0)");
+    double drift_1ms = energy(m, &a) / e0 - 1;
+    CHECK_NEAR(drift_1ms, 0, 1e-10, "energy conserved with free springs (zeta = 0)");
+    /* linear momentum is a linear invariant, which every Runge-Kutta method keeps exactly:
+     * only round-off remains (measured 5e-15); angular momentum is quadratic in the state,
+     * so RK4 keeps it only as well as the energy (measured 7e-15; bound as the energy's) */
     for (int i = 0; i < 3; i++) {
-        CHECK_NEAR(p1[i], p0[i], 1e-9 * pn, "linear momentum conserved");
-        CHECK_NEAR(h1[i], h0[i], 1e-7 * hn, "angular momentum about the CM conserved");
+        CHECK_NEAR(p1[i], p0[i], 1e-12 * pn, "linear momentum conserved");
+        CHECK_NEAR(h1[i], h0[i], 1e-10 * hn, "angular momentum about the CM conserved");
     }
+    /* the same 20 s at h = 2 ms: RK4's energy error per unit time goes as h^5 (per step
+     * (h w)^6 / 72, 1/h steps), so the drift grows 32-fold; 25 % for the higher-order terms
+     * and the round-off (~1e-14) in the 1 ms drift */
+    br_state_from_initial(m, &p.initial, &a);
+    for (int i = 0; i < 10000; i++)
+        br_integrator_step(it, m, &a, 0.002);
+    double drift_2ms = energy(m, &a) / e0 - 1;
+    printf("energy drift at 2 ms %.3e, 1 ms %.3e: ratio %.2f\n", drift_2ms, drift_1ms,
+           drift_2ms / drift_1ms);
+    CHECK_REL(drift_2ms / drift_1ms, 32.0, 0.25, "energy drift is RK4's: it scales as h^5");
     br_model_free(m);
 
     /* with dashpots: energy falls at the rate sum c u^2; Simpson's rule over the steps
@@ -176,13 +196,16 @@ int main(void)
         br_joint_state(m, m->hinge_joint[0], a.x, &q1, &u1);
         if (i > 0 && q0 > 0 && q1 <= 0) { /* downward crossing, interpolated */
             double t = a.t - hs * q1 / (q1 - q0);
-            if (first < 0) first = t;
-            else crossings++, last = t;
+            if (first < 0)
+                first = t;
+            else
+                crossings++, last = t;
         }
         prev = q1;
     }
     (void)prev;
-    CHECK_REL((last - first) / crossings, period, 1e-6, "simulated hinge period = two-body analysis");
+    CHECK_REL((last - first) / crossings, period, 1e-6,
+              "simulated hinge period = two-body analysis");
     br_model_free(m);
     br_integrator_free(it);
 
@@ -195,11 +218,15 @@ int main(void)
     p.quadrature = BR_QUAD_POLAR_GAUSS;
     m = test_model(&p);
     br_state_from_initial(m, &p.linearization, &rest);
-    br_stability_eigen(m, &rest, BR_JACOBIAN_TANGENT, NULL, &st, &err);
-    double slow = -INFINITY;
+    CHECK(br_stability_eigen(m, &rest, BR_JACOBIAN_TANGENT, NULL, &st, &err) == BR_OK,
+          "the slider vehicle linearises");
+    double slow = NAN;
+    int vertical = 0;
     for (int i = 0; i < st.n; i++)
         if (st.mode[i].kind == BR_MODE_SLIDER || st.mode[i].kind == BR_MODE_HOPPING)
-            slow = fmax(slow, st.mode[i].re);
+            slow = vertical++ ? fmax(slow, st.mode[i].re) : st.mode[i].re;
+    /* the hop and the slider's own oscillation: two complex pairs */
+    CHECK(vertical == 4, "four vertical eigenvalues (hop and slider pairs) found");
     br_state_from_initial(m, &p.initial, &a);
     it = br_integrator_create(&br_rk4, a.n);
     struct br_mass_props v;
@@ -226,8 +253,10 @@ int main(void)
     }
     double slope = (used * sxy - sx * sy) / (used * sxx - sx * sx);
     printf("slider: hop amplitude decays with time constant %.3f s (linearisation %.3f s), "
-           "%d peaks\n", -1 / slope, -1 / slow, used);
-    CHECK(slow < -0.05, "the slider makes the vertical modes decay");
+           "%d peaks\n",
+           -1 / slope, -1 / slow, used);
+    CHECK(isfinite(slow) && slow < -0.05, "the slider makes the vertical modes decay");
+    CHECK(used >= 8, "enough peaks after 2 s to fit the decay");
     CHECK_REL(slope, slow, 0.05, "simulated decay rate = linearised");
     br_integrator_free(it);
     br_model_free(m);
