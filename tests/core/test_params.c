@@ -1,14 +1,210 @@
-/* the parameter table: every name sets what it says and reads back */
+/* the parameter table against an independent expectation written here: every name with its
+ * unit and the fields of struct br_params it sets (and nothing else), and the round trip of
+ * br_params_format and br_params_set for every name */
+#include <stddef.h>
 #include <string.h>
 
 #include "beamrider.h"
 #include "check.h"
+
+/* one field of struct br_params and the value a --set must leave in it */
+struct field {
+    size_t offset;
+    char type; /* 'd' double, 'i' int (flags, counts and the two choices, enums of int size) */
+    double value;
+};
+#define FD(member) offsetof(struct br_params, member), 'd'
+#define FI(member) offsetof(struct br_params, member), 'i'
+
+struct expected {
+    const char *name, *unit, *text;
+    struct field field[3];
+};
+
+/* the names and units as the documentation gives them; text is set, and exactly the listed
+ * fields change */
+static const struct expected expected[] = {
+    {"span", "m", "0.375", {{FD(half_span[0]), 0.1875}, {FD(half_span[1]), 0.1875}}},
+    {"height", "m", "0.375", {{FD(shape[1]), -0.375}}},
+    {"elements", "", "7", {{FI(elements[0]), 7}, {FI(elements[1]), 7}}},
+    {"quadrature", "", "memo", {{FI(quadrature), BR_QUAD_MEMO_GRID}}},
+    {"integrator", "", "rk4", {{FI(integrator), BR_INTEGRATOR_RK4}}},
+    {"distance", "m", "0.375", {{FD(source[2]), -0.375}}},
+    {"mast_length", "m", "0.375", {{FD(r1[0]), 0}, {FD(r1[1]), 0}, {FD(r1[2]), -0.375}}},
+    {"power_index", "", "0.375", {{FD(power_index[0]), 0.375}, {FD(power_index[1]), 0.375}}},
+    {"spin",
+     "deg/s",
+     "0.375",
+     {{FD(initial.rate_deg_s[2]), 0.375}, {FD(linearization.rate_deg_s[2]), 0.375}}},
+    {"gravity",
+     "m/s^2",
+     "0.375",
+     {{FD(gravity[0]), 0}, {FD(gravity[1]), 0}, {FD(gravity[2]), -0.375}}},
+    {"power", "MW", "500", {{FI(power_trim), 0}, {FD(power_w), 5e8}}},
+    {"areal_density", "g/m^2", "0.375", {{FD(areal_density_g_m2), 0.375}}},
+    {"half_span_x", "m", "0.375", {{FD(half_span[0]), 0.375}}},
+    {"half_span_y", "m", "0.375", {{FD(half_span[1]), 0.375}}},
+    {"elements_x", "", "7", {{FI(elements[0]), 7}}},
+    {"elements_y", "", "7", {{FI(elements[1]), 7}}},
+    {"shape_c0", "m", "0.375", {{FD(shape[0]), 0.375}}},
+    {"shape_c1", "m", "0.375", {{FD(shape[1]), 0.375}}},
+    {"shape_c2", "m", "0.375", {{FD(shape[2]), 0.375}}},
+    {"shape_c3", "m", "0.375", {{FD(shape[3]), 0.375}}},
+    {"shape_c4", "m", "0.375", {{FD(shape[4]), 0.375}}},
+    {"tube_density", "kg/m^3", "0.375", {{FD(tube_density), 0.375}}},
+    {"tube_radius", "m", "0.375", {{FD(tube_radius), 0.375}}},
+    {"tube_thickness", "m", "0.375", {{FD(tube_thickness), 0.375}}},
+    {"ball_density", "kg/m^3", "0.375", {{FD(ball_density), 0.375}}},
+    {"ball_radius", "m", "0.375", {{FD(ball_radius), 0.375}}},
+    {"hinge_locked_1", "", "0", {{FI(hinge_locked[0]), 0}}},
+    {"hinge_locked_2", "", "0", {{FI(hinge_locked[1]), 0}}},
+    {"hinge_freq_1", "Hz", "0.375", {{FD(hinge_freq_hz[0]), 0.375}}},
+    {"hinge_freq_2", "Hz", "0.375", {{FD(hinge_freq_hz[1]), 0.375}}},
+    {"hinge_damping_1", "", "0.375", {{FD(hinge_damping_ratio[0]), 0.375}}},
+    {"hinge_damping_2", "", "0.375", {{FD(hinge_damping_ratio[1]), 0.375}}},
+    {"slider_locked", "", "0", {{FI(slider_locked), 0}}},
+    {"slider_freq", "Hz", "0.375", {{FD(slider_freq_hz), 0.375}}},
+    {"slider_damping", "", "0.375", {{FD(slider_damping_ratio), 0.375}}},
+    {"slider0", "m", "0.375", {{FD(slider_offset), 0.375}}},
+    {"slider_rate0", "m/s", "0.375", {{FD(slider_rate), 0.375}}},
+    {"hinge1_0", "deg", "0.375", {{FD(hinge_angle_deg[0]), 0.375}}},
+    {"hinge2_0", "deg", "0.375", {{FD(hinge_angle_deg[1]), 0.375}}},
+    {"hinge1_rate0", "deg/s", "0.375", {{FD(hinge_rate_deg_s[0]), 0.375}}},
+    {"hinge2_rate0", "deg/s", "0.375", {{FD(hinge_rate_deg_s[1]), 0.375}}},
+    {"source_x", "m", "0.375", {{FD(source[0]), 0.375}}},
+    {"source_y", "m", "0.375", {{FD(source[1]), 0.375}}},
+    {"power_index_x", "", "0.375", {{FD(power_index[0]), 0.375}}},
+    {"power_index_y", "", "0.375", {{FD(power_index[1]), 0.375}}},
+    {"reflectivity", "", "0.375", {{FD(reflectivity), 0.375}}},
+    {"gauss_radial", "", "7", {{FI(gauss_radial), 7}}},
+    {"gauss_angular", "", "7", {{FI(gauss_angular), 7}}},
+    {"step", "s", "0.375", {{FD(step), 0.375}}},
+    {"max_step", "s", "0.375", {{FD(max_step), 0.375}}},
+    {"tolerance", "", "0.375", {{FD(tolerance), 0.375}}},
+    {"bound_radius", "m", "0.375", {{FD(bound_radius), 0.375}}},
+    {"bound_height", "m", "0.375", {{FD(bound_height), 0.375}}},
+    {"bound_tilt", "deg", "0.375", {{FD(bound_tilt_deg), 0.375}}},
+    {"final_time", "s", "0.375", {{FD(final_time), 0.375}}},
+    {"output_dt", "s", "0.375", {{FD(output_dt), 0.375}}},
+    {"bounce_check_dt", "s", "0.375", {{FD(bounce_check_dt), 0.375}}},
+    {"stop_on_bounce", "", "1", {{FI(stop_on_multiple_reflection), 1}}},
+    {"x0", "m", "0.375", {{FD(initial.position[0]), 0.375}}},
+    {"y0", "m", "0.375", {{FD(initial.position[1]), 0.375}}},
+    {"z0", "m", "0.375", {{FD(initial.position[2]), 0.375}}},
+    {"vx0", "m/s", "0.375", {{FD(initial.velocity[0]), 0.375}}},
+    {"vy0", "m/s", "0.375", {{FD(initial.velocity[1]), 0.375}}},
+    {"vz0", "m/s", "0.375", {{FD(initial.velocity[2]), 0.375}}},
+    {"roll0", "deg", "0.375", {{FD(initial.attitude_deg[0]), 0.375}}},
+    {"pitch0", "deg", "0.375", {{FD(initial.attitude_deg[1]), 0.375}}},
+    {"yaw0", "deg", "0.375", {{FD(initial.attitude_deg[2]), 0.375}}},
+    {"wx0", "deg/s", "0.375", {{FD(initial.rate_deg_s[0]), 0.375}}},
+    {"wy0", "deg/s", "0.375", {{FD(initial.rate_deg_s[1]), 0.375}}},
+    {"boundary_x0", "m", "0.375", {{FD(boundary_start[0]), 0.375}}},
+    {"boundary_dx", "m", "0.375", {{FD(boundary_increment[0]), 0.375}}},
+    {"boundary_dy", "m", "0.375", {{FD(boundary_increment[1]), 0.375}}},
+};
+
+enum { NEXPECTED = sizeof expected / sizeof expected[0] };
+
+static void apply(struct br_params *p, const struct field *f)
+{
+    char *base = (char *)p;
+    for (int i = 0; i < 3 && f[i].type; i++) {
+        if (f[i].type == 'd')
+            memcpy(base + f[i].offset, &f[i].value, sizeof(double));
+        else {
+            int v = (int)f[i].value;
+            memcpy(base + f[i].offset, &v, sizeof v);
+        }
+    }
+}
+
+/* every name's formatted value sets it back to the same bytes: exact for values of up to 10
+ * significant digits (the format prints %.10g, a display format) */
+static void round_trip(const struct br_params *from, const char *what)
+{
+    for (int i = 0; i < br_param_count(); i++) {
+        const char *name = br_param_at(i)->name;
+        struct br_params q, r;
+        struct br_error err;
+        char text[64];
+        memcpy(&q, from, sizeof q);
+        memcpy(&r, from, sizeof r);
+        br_params_format(&q, name, text, sizeof text);
+        int ok = br_params_set(&r, name, text, &err) == BR_OK && !memcmp(&q, &r, sizeof q);
+        if (!ok) printf("  round trip of %s (%s) through '%s' failed\n", name, what, text);
+        CHECK(ok, "format then set gives back the same parameters");
+    }
+}
+
+/* values that need all 17 digits come back to the format's 10 significant digits: relative
+ * error at most half a unit of the 10th digit, 5e-10 */
+static void round_trip_rounded(const struct br_params *from)
+{
+    for (int i = 0; i < NEXPECTED; i++) {
+        const struct expected *e = &expected[i];
+        if (e->field[0].type != 'd' || e->field[1].type) continue;
+        struct br_params r;
+        struct br_error err;
+        char text[64];
+        memcpy(&r, from, sizeof r);
+        br_params_format(from, e->name, text, sizeof text);
+        CHECK(br_params_set(&r, e->name, text, &err) == BR_OK, e->name);
+        double a, b;
+        memcpy(&a, (const char *)from + e->field[0].offset, sizeof a);
+        memcpy(&b, (const char *)&r + e->field[0].offset, sizeof b);
+        CHECK_REL(b, a, 5e-10, e->name);
+    }
+}
 
 int main(void)
 {
     struct br_params p = br_params_default();
     struct br_error err;
     CHECK(br_params_check(&p, &err) == BR_OK, "defaults are valid");
+
+    /* the table holds exactly the expected names, each with its unit */
+    CHECK(br_param_count() == NEXPECTED, "as many names as expected");
+    CHECK(sizeof(enum br_quadrature) == sizeof(int) &&
+              sizeof(enum br_integrator_kind) == sizeof(int),
+          "the choices are stored as int-sized enums");
+    /* one base whose padding bytes every copy shares, so that memcmp compares fields only */
+    struct br_params base;
+    memset(&base, 0, sizeof base);
+    struct br_params d = br_params_default();
+    memcpy(&base, &d, sizeof base);
+    for (int i = 0; i < NEXPECTED; i++) {
+        const struct expected *e = &expected[i];
+        const struct br_param_info *info = br_param_find(e->name);
+        CHECK(info != NULL, e->name);
+        if (!info) continue;
+        CHECK(strcmp(info->unit, e->unit) == 0, e->name);
+        for (int j = 0; j < i; j++)
+            CHECK(strcmp(expected[j].name, e->name) != 0, "no duplicate");
+        /* --set changes exactly the listed fields to the listed values */
+        struct br_params q, want;
+        memcpy(&q, &base, sizeof q);
+        memcpy(&want, &base, sizeof want);
+        apply(&want, e->field);
+        CHECK(memcmp(&want, &base, sizeof want) != 0, "the expected change is a change");
+        int ok = br_params_set(&q, e->name, e->text, &err) == BR_OK;
+        ok = ok && memcmp(&q, &want, sizeof q) == 0;
+        if (!ok)
+            printf("  --set %s=%s did not change exactly the expected fields\n", e->name, e->text);
+        CHECK(ok, "set changes exactly the intended fields");
+    }
+
+    /* round trips at the defaults, at a built-in case with joints and at values that need
+     * every digit */
+    round_trip(&base, "defaults");
+    struct br_params odd;
+    memcpy(&odd, &base, sizeof odd);
+    CHECK(br_params_case("damped34-slider", &odd, &err) == BR_OK, "slider case");
+    round_trip(&odd, "damped34-slider");
+    for (int i = 0; i < NEXPECTED; i++)
+        if (expected[i].field[0].type == 'd' && strcmp(expected[i].name, "power"))
+            br_params_set(&odd, expected[i].name, "0.1234567890123456789", &err);
+    round_trip_rounded(&odd);
 
     /* every numeric parameter reads back what was set */
     for (int i = 0; i < br_param_count(); i++) {
