@@ -103,6 +103,7 @@ int main(void)
     for (int i = 0; i < st.n; i++)
         if (st.mode[i].kind == BR_MODE_SLIDER) wlin = st.mode[i].freq, sliders++;
     /* central differences on a linear system: exact but for round-off, ~1e-8 relative */
+    printf("linearised slider frequency %.9f rad/s (off by %.1e)\n", wlin, wlin / w - 1);
     CHECK(sliders == 2, "one slider pair");
     CHECK_REL(wlin, w, 1e-7, "slider eigenfrequency = sqrt(k_s / mu)");
     br_model_free(m);
