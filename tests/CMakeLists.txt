@@ -30,7 +30,6 @@ br_test(test_integrator analysis/test_integrator.c)
 br_test(test_rk8pd analysis/test_rk8pd.c)
 br_test(test_stability analysis/test_stability.c)
 br_test(test_floquet_spin analysis/test_floquet_spin.c)
-br_test(test_boundary analysis/test_boundary.c)
 br_test(test_accuracy analysis/test_accuracy.c)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_case_files io/test_case_files.c)
@@ -44,8 +43,10 @@ add_test(NAME cli_end_to_end
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
 
-# the slow end-to-end paths run once, not again under the sanitizers
+# the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
+# 100 s runs take a minute there; its code runs under them in domain_maps)
 if(NOT BR_SANITIZE)
+  br_test(test_boundary analysis/test_boundary.c)
   add_test(NAME reproduce_quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce.sh $<TARGET_FILE:beamrider-cli>)
   add_test(NAME newcomer_readme
