@@ -21,11 +21,17 @@ br_test(test_quadrature physics/test_quadrature.c)
 br_test(test_beam physics/test_beam.c $<TARGET_OBJECTS:radiation_scalar_test>)
 br_test(test_fastmath physics/test_fastmath.c)
 br_test(test_dynamics physics/test_dynamics.c)
+br_test(test_kernel_variants physics/test_kernel_variants.c)
 br_test(test_bounce physics/test_bounce.c)
+br_test(test_bounce_shapes physics/test_bounce_shapes.c)
 br_test(test_hinge physics/test_hinge.c)
+br_test(test_slider_independent physics/test_slider_independent.c)
+br_test(test_slider_mast physics/test_slider_mast.c)
 br_test(test_integrator analysis/test_integrator.c)
+br_test(test_rk8pd analysis/test_rk8pd.c)
 br_test(test_stability analysis/test_stability.c)
 br_test(test_run_bounds analysis/test_run_bounds.c)
+br_test(test_floquet_spin analysis/test_floquet_spin.c)
 br_test(test_accuracy analysis/test_accuracy.c)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_format io/test_format.c)
@@ -42,8 +48,10 @@ add_test(NAME cli_first_contact
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
 
-# the slow end-to-end paths run once, not again under the sanitizers
+# the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
+# 100 s runs take a minute there; its code runs under them in domain_maps)
 if(NOT BR_SANITIZE)
+  br_test(test_boundary analysis/test_boundary.c)
   add_test(NAME reproduce_quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce.sh $<TARGET_FILE:beamrider-cli>)
   add_test(NAME newcomer_readme
