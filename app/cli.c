@@ -426,11 +426,11 @@ void cli_bounce_report(FILE *fp, const struct br_sim_report *r)
             most, r->bounce_elements_max, mean, r->bounce_checks, r->bounce_checks_hit,
             r->first_violation_t, r->first_violation_element);
     if (most < 0.1)
-        fprintf(fp, "multiple reflections: negligible - the single-bounce model lets that power "
-                    "escape, an error below 0.1%% of the radiation force\n");
+        fprintf(fp, "multiple reflections: negligible - the single-bounce model treats that power "
+                    "as escaping, so the radiation force is off by less than 0.1%%\n");
     else if (most < 1.0)
-        fprintf(fp, "multiple reflections: small - the single-bounce model lets that power "
-                    "escape, so the radiation force is uncertain by about that share\n");
+        fprintf(fp, "multiple reflections: small - the single-bounce model treats that power as "
+                    "escaping, so the radiation force is off by up to about that share\n");
     else
         fprintf(fp, "multiple reflections: SIGNIFICANT - the single-bounce model misses %.3g%% "
                     "of the reflected power at times; treat these results with care "

@@ -198,7 +198,7 @@ int cmd_simulate(int argc, char **argv)
         goto restore;
     }
     double wall = cli_now() - sink.progress.start;
-    if (plot && !interrupted && br_plot_simulation(run.out, m, report.t_end, &err))
+    if (plot && br_plot_simulation(run.out, m, report.t_end, &err))
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
     rc = cli_exit_code(report.status);
     char status[160];
