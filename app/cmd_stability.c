@@ -408,15 +408,17 @@ int cmd_sweep(int argc, char **argv)
         goto done;
     }
     br_set_threads(threads);
-    struct sigaction sa = {0}, old;
+    struct sigaction sa = {0}, old, old_term;
     sa.sa_handler = on_signal;
     sigaction(SIGINT, &sa, &old);
+    sigaction(SIGTERM, &sa, &old_term);
     struct cli_progress pg;
     cli_progress_start(&pg, o.quiet);
     struct br_error err = {0};
     enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, sweep_progress, &pg,
                                      &interrupted, &err);
     sigaction(SIGINT, &old, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
     cli_progress_end(&pg);
     if (st && st != BR_INTERRUPTED) {
         cli_report(&err);

@@ -54,6 +54,8 @@ if(NOT BR_SANITIZE)
   br_test(test_boundary analysis/test_boundary.c)
   add_test(NAME reproduce_quick
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce.sh $<TARGET_FILE:beamrider-cli>)
+  add_test(NAME signals
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_signals.sh $<TARGET_FILE:beamrider-cli>)
   add_test(NAME newcomer_readme
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_newcomer.sh ${PROJECT_SOURCE_DIR})
 endif()
