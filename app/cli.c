@@ -372,8 +372,10 @@ void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char
                    BR_UNSTABLE)
             j++;
         if (j == i) continue;
-        used += (size_t)snprintf(out + used, used < size ? size - used : 0, "%s%.6g to %.6g",
-                                 used ? ", " : "", pt[i].value[0], pt[j - 1].value[0]);
+        /* (past the end of `out` no pointer is formed: the text is only counted) */
+        used += (size_t)snprintf(used < size ? out + used : NULL, used < size ? size - used : 0,
+                                 "%s%.6g to %.6g", used ? ", " : "", pt[i].value[0],
+                                 pt[j - 1].value[0]);
         i = j - 1;
     }
     if (!used) snprintf(out, size, "none");

@@ -196,7 +196,7 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
         /* outputs inside the step, from the dense output */
         while (!stop && k <= nout && t0 + k * dt <= s->t + 1e-12) {
             if (cancelled(obs, r)) return BR_INTERRUPTED;
-            br_integrator_interpolate(it, t0 + k * dt, &at);
+            if ((status = br_integrator_interpolate(it, t0 + k * dt, &at))) return status;
             status = output(m, &at, x0, on_grid(at.t, t0, check_dt), obs, r, &stop);
             k++;
         }
