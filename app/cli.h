@@ -17,6 +17,20 @@ enum {
 
 enum { CLI_MAX_SETS = 128 };
 
+/* the options every command that runs a case takes, for the help texts */
+#define CLI_CASE_OPTIONS                                                                        \
+    "  CASE_DIR            a case directory (the memo's param_inputs, param_sim, param_ic);\n" \
+    "                      without it, the built-in case of --case\n"                            \
+    "  --case NAME         built-in case: fig18 (default), p-star, damped34,\n"                 \
+    "                      damped34-released, damped34-slider\n"                                \
+    "  --set NAME=VALUE    change one parameter; repeatable ('beamrider help params')\n"        \
+    "  --memo-numerics     the memo's element grid and fixed-step RK4 (what case\n"             \
+    "                      directories use anyway) instead of polar Gauss and rk8pd\n"          \
+    "  --out DIR           output directory (default: CASE_DIR, or beamrider-out/COMMAND-CASE\n" \
+    "                      for a built-in case); results whole or not at all, with run.json\n"  \
+    "  --quiet, -q         less output: no progress line\n"                                   \
+    "  --help, -h          this text\n"
+
 /* a case: from a directory, a built-in name, and --set overrides */
 struct cli_case {
     const char *dir;       /* NULL: built-in */

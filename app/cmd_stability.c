@@ -21,12 +21,18 @@ static const char linearize_help[] =
     "both hinge angles and rates even when locked (17 states, 19 with a free slider: one\n"
     "spurious zero from the quaternion and one per locked hinge coordinate), and tangent, with\n"
     "the attitude as a rotation vector and free joints only (12, 16 or 18 states). Writes\n"
-    "eig_data.m (MATLAB/Octave: A is the raw form,\n"
-    "A_tangent the other) and eigenvalues.csv into DIR (default: CASE_DIR or ./beamrider-out).\n"
+    "eig_data.m (MATLAB/Octave: A is the raw form, A_tangent the other) and eigenvalues.csv.\n"
     "\n"
     "With spin the null state is not an equilibrium and the Jacobian's eigenvalues depend on\n"
     "the coordinates; they are shown, labelled as instantaneous, and the verdict comes from\n"
-    "the Floquet multipliers over two spin periods (see 'beamrider floquet').\n";
+    "the Floquet multipliers over two spin periods (see 'beamrider floquet').\n"
+    "\n"
+    "options:\n"
+    "  --form FORM         raw, tangent or both (default): which eigenvalues to print\n"
+    CLI_CASE_OPTIONS
+    "\n"
+    "Exit status: 0 done (whatever the verdict), 1 a file could not be written, 2 bad input,\n"
+    "3 the equations became non-finite.\n";
 
 static const char floquet_help[] =
     "usage: beamrider floquet [CASE_DIR] [--period T] [--out DIR] [--set NAME=VALUE]...\n"
@@ -37,7 +43,12 @@ static const char floquet_help[] =
     "central differences of the nonlinear flow in tangent coordinates (12, 16 or 18 states).\n"
     "|mu| > 1 is\n"
     "unstable. Without spin the period is --period (default 2 s), and mu = exp(lambda T)\n"
-    "relates the multipliers to the Jacobian's eigenvalues. Writes eigenvalues.csv.\n";
+    "relates the multipliers to the Jacobian's eigenvalues. Writes eigenvalues.csv.\n"
+    "\n"
+    "options:\n"
+    "  --period T          the time the monodromy spans, s (default: two spin periods, or\n"
+    "                      2 s without spin)\n"
+    CLI_CASE_OPTIONS;
 
 static const char sweep_help[] =
     "usage: beamrider sweep [CASE_DIR] --param NAME --from A --to B --step S\n"
@@ -51,7 +62,19 @@ static const char sweep_help[] =
     "sweep.png (the memo's two panels: real parts, and |imaginary parts|, against the\n"
     "parameter; a map of the growth rate for two parameters). Prints the neutrally stable\n"
     "ranges. Points run in parallel (OpenMP, --threads or OMP_NUM_THREADS); the results do\n"
-    "not depend on the number of threads.\n";
+    "not depend on the number of threads. Ctrl-C keeps the finished points.\n"
+    "\n"
+    "options:\n"
+    "  --param NAME        a parameter to sweep; a second --param makes a 2-D grid\n"
+    "  --from A --to B --step S\n"
+    "                      the values of the --param before them: A, A + S, ... up to B\n"
+    "  --threads N         threads (default: OMP_NUM_THREADS, or every core)\n"
+    "  --form FORM         tangent (default) or raw: the Jacobian's coordinates\n"
+    "  --no-plot           no sweep.gp and sweep.png\n"
+    CLI_CASE_OPTIONS
+    "\n"
+    "Exit status: 0 done (a point without a result is a result), 1 a file could not be\n"
+    "written, 2 bad input, 130 interrupted (finished points written).\n";
 
 static volatile sig_atomic_t interrupted;
 static void on_signal(int sig)
