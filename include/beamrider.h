@@ -370,7 +370,9 @@ enum br_status br_state_check(const struct br_model *m, const struct br_state *s
                               struct br_error *err);
 
 /* Integrate from `s` (updated in place) to the final time with the model's integrator (fixed
- * step, or adaptive with dense output at the output interval). */
+ * step, or adaptive with dense output at the output interval). The single-bounce measurement
+ * of the report runs when the observer takes rows or stop_on_multiple_reflection is set; a run
+ * without either (a point of a map) skips it and reports no checks. */
 enum br_status br_simulate(const struct br_model *m, struct br_state *s,
                            const struct br_sim_observer *obs, struct br_sim_report *report,
                            struct br_error *err);

@@ -45,6 +45,13 @@ static enum br_status emit(const struct br_model *m, const struct br_state *s,
     return BR_OK;
 }
 
+/* the single-bounce measurement serves the rows' report and --stop-on-bounce; a run that
+ * records no rows (a point of a map) and need not stop for it skips it */
+static int measuring(const struct br_model *m, const struct br_sim_observer *obs)
+{
+    return (obs && obs->sample) || m->p.stop_on_multiple_reflection;
+}
+
 /* measure multiple reflections; true when the run must stop for them */
 static int bounce(const struct br_model *m, const struct br_state *s, struct br_sim_report *r)
 {
@@ -130,12 +137,13 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
     const long nsteps = (long)floor(p->final_time / h + 1e-9);
     const long out_every = lround(p->output_dt / h);
     const long check_every = p->bounce_check_dt > 0 ? lround(p->bounce_check_dt / h) : out_every;
+    const int measure = measuring(m, obs);
     const long progress_every = nsteps / 100 > 0 && nsteps / 100 < 2000 ? nsteps / 100 : 2000;
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
     int stop = 0;
     r->last_step = h;
-    enum br_status status = output(m, s, x0, 1, obs, r, &stop);
+    enum br_status status = output(m, s, x0, measure, obs, r, &stop);
     for (long i = 1; i <= nsteps && !stop; i++) {
         if (cancelled(obs, r)) return BR_INTERRUPTED;
         status = br_integrator_step(it, m, s, h);
@@ -146,7 +154,7 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
             break;
         }
         if ((status = bounds(m, s, x0, r))) stop = 1;
-        if (i % check_every == 0 && bounce(m, s, r)) {
+        if (measure && i % check_every == 0 && bounce(m, s, r)) {
             status = status ? status : BR_MULTIPLE_REFLECTION;
             stop = 1;
         }
@@ -169,10 +177,11 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     const double check_dt = p->bounce_check_dt > 0 ? p->bounce_check_dt : dt;
     const double min_step = BR_MIN_STEP_FRACTION * p->final_time;
     const long nout = (long)floor(p->final_time / dt + 1e-9); /* at most BR_MAX_ROWS */
+    const int measure = measuring(m, obs);
     double x0[BR_STATE_MAX];
     memcpy(x0, s->x, sizeof x0);
     int stop = 0;
-    enum br_status status = output(m, s, x0, 1, obs, r, &stop);
+    enum br_status status = output(m, s, x0, measure, obs, r, &stop);
     long k = 1; /* next output */
     double last_progress = t0;
     struct br_state at;
@@ -197,7 +206,7 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
         while (!stop && k <= nout && t0 + k * dt <= s->t + 1e-12) {
             if (cancelled(obs, r)) return BR_INTERRUPTED;
             if ((status = br_integrator_interpolate(it, t0 + k * dt, &at))) return status;
-            status = output(m, &at, x0, on_grid(at.t, t0, check_dt), obs, r, &stop);
+            status = output(m, &at, x0, measure && on_grid(at.t, t0, check_dt), obs, r, &stop);
             k++;
         }
         if (!stop && (status = bounds(m, s, x0, r))) {

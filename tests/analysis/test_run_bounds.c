@@ -8,6 +8,13 @@
 #include "check.h"
 #include "physics/model.h"
 
+static int take_row(void *ctx, const struct br_model *m, const struct br_sample *s)
+{
+    (void)ctx, (void)m, (void)s;
+    return 0;
+}
+
+/* a run with its rows taken (so that the single-bounce measurement runs) */
 static struct br_sim_report run(const struct br_params *p, enum br_status *st)
 {
     struct br_model *m = test_model(p);
@@ -15,7 +22,8 @@ static struct br_sim_report run(const struct br_params *p, enum br_status *st)
     br_state_from_initial(m, &p->initial, &s);
     struct br_sim_report r;
     struct br_error err = {0};
-    *st = br_simulate(m, &s, NULL, &r, &err);
+    struct br_sim_observer obs = {NULL, take_row, NULL, NULL};
+    *st = br_simulate(m, &s, &obs, &r, &err);
     br_model_free(m);
     return r;
 }
@@ -165,5 +173,13 @@ int main(void)
     CHECK(r.bounce_fraction_max > 0 && r.bounce_fraction_max < 1e-3,
           "polar Gauss: a share under 0.1 %");
     CHECK(r.bounce_fraction_mean <= r.bounce_fraction_max, "the mean below the largest");
+
+    /* a run whose rows nobody takes (a point of a map) skips the measurement */
+    m = test_model(&q);
+    struct br_state s;
+    br_state_from_initial(m, &q.initial, &s);
+    br_simulate(m, &s, NULL, &r, NULL);
+    CHECK(r.bounce_checks == 0 && r.status == BR_OK, "no observer: no bounce checks");
+    br_model_free(m);
     return check_summary();
 }
