@@ -346,6 +346,11 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
 enum br_status br_run_figure(const char *dir, const char *script, const char *png,
                              struct br_error *err);
 
+/* `text` as a single-quoted gnuplot string, quotes included, into `out`: a ' doubled, newlines
+ * and other control characters as spaces, so that no label, title or path can end the string
+ * and run gnuplot commands. Cut short (never mid-escape) to fit `size`; returns `out`. */
+const char *br_gnuplot_quote(const char *text, char *out, size_t size);
+
 /* ---- linear stability ----------------------------------------------------------------------- */
 
 /* The Jacobian's coordinates: the memo's raw state vector (17 components: position, the
@@ -587,6 +592,11 @@ void br_sim_writer_free(struct br_sim_writer *w);
  * that reached t_end >= 300 s also gets simulation_ends.png, its first and last 100 s. */
 enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
                                   struct br_error *err);
+/* The same with the figure's title, e.g. the case and the outcome ("fig18: bounded for 100 s",
+ * "... fell over at t = 6.51 s"); NULL: the directory's name and whether the run reached its
+ * final time. */
+enum br_status br_plot_simulation_titled(const char *dir, const struct br_model *m, double t_end,
+                                         const char *title, struct br_error *err);
 
 #ifdef __cplusplus
 }

@@ -246,6 +246,11 @@ enum br_status br_write_domain(const char *dir, const struct br_sweep_axis *axes
     if (!plot || naxes != 2) return BR_OK;
     if ((s = br_atomic_open(&f, dir, "domain.gp", err))) return s;
     const struct br_param_info *i0 = br_param_find(axes[0].name), *i1 = br_param_find(axes[1].name);
+    char xl[200], yl[200], qx[410], qy[410];
+    snprintf(xl, sizeof xl, "%s%s%s%s", axes[0].name, i0 && i0->unit[0] ? " (" : "",
+             i0 && i0->unit[0] ? i0->unit : "", i0 && i0->unit[0] ? ")" : "");
+    snprintf(yl, sizeof yl, "%s%s%s%s", axes[1].name, i1 && i1->unit[0] ? " (" : "",
+             i1 && i1->unit[0] ? i1->unit : "", i1 && i1->unit[0] ? ")" : "");
     fprintf(f.fp,
             "# beamrider basin map; run again with: gnuplot domain.gp (in this directory)\n"
             "set terminal pngcairo noenhanced size 900,800 font ',10'\n"
@@ -253,13 +258,14 @@ enum br_status br_write_domain(const char *dir, const struct br_sweep_axis *axes
             "set output outfile\n"
             "set datafile separator ','\n"
             "set title 'basin: time each run stayed bounded (s); %g s = bounded throughout'\n"
-            "set xlabel '%s (%s)'; set ylabel '%s (%s)'\n"
+            "set xlabel %s; set ylabel %s\n"
             "set size ratio -1\n"
             "set cbrange [0:%g]\n"
+            "set cblabel 'time the run stayed bounded (s)'\n"
             "set palette defined (0 '#7f0000', 0.5 '#ff7f00', 0.95 '#ffff99', 1 '#2b83ba')\n"
             "plot 'domain.csv' using 1:2:5 with image notitle%s\n",
-            final_time, axes[0].name, i0 && i0->unit[0] ? i0->unit : "", axes[1].name,
-            i1 && i1->unit[0] ? i1->unit : "", final_time,
+            final_time, br_gnuplot_quote(xl, qx, sizeof qx), br_gnuplot_quote(yl, qy, sizeof qy),
+            final_time,
             rays && nrays > 0 ? ", 'rays.csv' using 3:4 with lines lw 2 lc 'black' title "
                                 "'boundary (bisected along rays)'"
                               : "");
@@ -282,9 +288,13 @@ enum br_status br_write_overlay(const char *out_dir, const char *const *dirs,
                   "set title 'domains of stability'\n"
                   "set xlabel 'x (m)'; set ylabel 'y (m)'\n"
                   "plot ");
-    for (int i = 0; i < n; i++)
-        fprintf(f.fp, "%s'%s/boundary.csv' using 1:2 with linespoints pt 7 ps 0.4 title '%s'",
-                i ? ", " : "", dirs[i], labels[i]);
+    for (int i = 0; i < n; i++) {
+        char csv[1100], qcsv[2210], qlabel[1030];
+        snprintf(csv, sizeof csv, "%s/boundary.csv", dirs[i]);
+        fprintf(f.fp, "%s%s using 1:2 with linespoints pt 7 ps 0.4 title %s", i ? ", " : "",
+                br_gnuplot_quote(csv, qcsv, sizeof qcsv),
+                br_gnuplot_quote(labels[i], qlabel, sizeof qlabel));
+    }
     fprintf(f.fp, "\n");
     if ((s = br_atomic_commit(&f, err))) return s;
     return br_run_gnuplot(out_dir, "overlay.gp", "overlay.png", err);

@@ -14,6 +14,25 @@
 
 extern char **environ;
 
+const char *br_gnuplot_quote(const char *text, char *out, size_t size)
+{
+    if (size < 3) {
+        if (size) out[0] = '\0';
+        return out;
+    }
+    size_t k = 0;
+    out[k++] = '\'';
+    for (const unsigned char *c = (const unsigned char *)(text ? text : ""); *c; c++) {
+        int quote = *c == '\'';
+        if (k + (quote ? 2 : 1) + 1 >= size) break; /* room for the closing quote */
+        if (quote) out[k++] = '\'';
+        out[k++] = *c < 0x20 || *c == 0x7f ? ' ' : (char)*c;
+    }
+    out[k++] = '\'';
+    out[k] = '\0';
+    return out;
+}
+
 enum br_status br_run_gnuplot(const char *dir, const char *script, const char *png,
                                   struct br_error *err)
 {
@@ -29,8 +48,9 @@ enum br_status br_run_gnuplot(const char *dir, const char *script, const char *p
     char logname[300];
     snprintf(logname, sizeof logname, ".%s.log", script);
     posix_spawn_file_actions_addopen(&fa, 2, logname, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    char setout[1200];
-    snprintf(setout, sizeof setout, "outfile='%s.tmp'", png);
+    char name[300], quoted[620], setout[640];
+    snprintf(name, sizeof name, "%s.tmp", png);
+    snprintf(setout, sizeof setout, "outfile=%s", br_gnuplot_quote(name, quoted, sizeof quoted));
     char *argv[] = {"gnuplot", "-e", setout, (char *)script, NULL};
     pid_t pid;
     int rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, argv, environ);
@@ -80,9 +100,53 @@ static void profile_block(FILE *fp, const char *name, const struct br_model *m, 
             b[0], b[1]);
 }
 
+/* the default title: the directory and what the run did, as far as t_end tells */
+static void default_title(const char *dir, const struct br_model *m, double t_end, char *out,
+                          size_t size)
+{
+    const struct br_params *p = br_model_params(m);
+    const char *base = strrchr(dir, '/');
+    base = base && base[1] ? base + 1 : dir;
+    if (t_end >= p->final_time * (1 - 1e-9))
+        snprintf(out, size, "%s: ran to the final time, %g s", base, p->final_time);
+    else
+        snprintf(out, size, "%s: stopped at t = %.4g s of %g s", base, t_end, p->final_time);
+}
+
+/* gnuplot: the data ranges of simulation.csv, and axes at least +-1 mm (0.01 deg) wide, so that
+ * a centred run shows round-off as the flat line it is, not as a 1e-15 m wave */
+static void range_helpers(FILE *fp)
+{
+    fprintf(fp,
+            "set datafile separator ','\n"
+            "stats 'simulation.csv' using 2 nooutput name 'RX'\n"
+            "stats 'simulation.csv' using 3 nooutput name 'RY'\n"
+            "stats 'simulation.csv' using 4 nooutput name 'RZ'\n"
+            "stats 'simulation.csv' using 5 nooutput name 'VX'\n"
+            "stats 'simulation.csv' using 6 nooutput name 'VY'\n"
+            "stats 'simulation.csv' using ($7-cz0) nooutput name 'VZ'\n"
+            "stats 'simulation.csv' using 12 nooutput name 'TL'\n"
+            "stats 'simulation.csv' using 18 nooutput name 'SP'\n"
+            "stats 'simulation.csv' using ($24*1e-6) nooutput name 'FL'\n"
+            "min(a, b) = a < b ? a : b\n"
+            "max(a, b) = a > b ? a : b\n"
+            "wide(lo, hi, w) = hi - lo >= w\n"
+            "mid(lo, hi) = 0.5 * (lo + hi)\n");
+}
+
+/* set axis `ax` to [lo:hi], or to w around their middle when narrower */
+static void axis_range(FILE *fp, const char *ax, const char *lo, const char *hi, const char *w)
+{
+    fprintf(fp,
+            "if (wide(%s, %s, %s)) { set autoscale %s } else "
+            "{ set %srange [mid(%s, %s) - 0.5 * %s : mid(%s, %s) + 0.5 * %s] }\n",
+            lo, hi, w, ax, ax, lo, hi, w, lo, hi, w);
+}
+
 /* a long run's first and last 100 s side by side, like the memo's Figures 20a and 21:
  * position, attitude, and the hinge deflections */
-static enum br_status plot_ends(const char *dir, double tf, struct br_error *err)
+static enum br_status plot_ends(const char *dir, double tf, const char *qtitle,
+                                struct br_error *err)
 {
     struct br_atomic_file f;
     enum br_status s = br_atomic_open(&f, dir, "simulation_ends.gp", err);
@@ -90,25 +154,27 @@ static enum br_status plot_ends(const char *dir, double tf, struct br_error *err
     fprintf(f.fp,
             "# beamrider: the first and the last 100 s of a long run (memo Figures 20a, 21).\n"
             "# Run again with: gnuplot simulation_ends.gp (in this directory)\n"
-            "set terminal pngcairo noenhanced size 1400,1200 font ',10'\n"
+            "set terminal pngcairo noenhanced size 1400,1250 font ',10'\n"
             "if (!exists('outfile')) outfile = 'simulation_ends.png'\n"
             "set output outfile\n"
             "set datafile separator ','\n"
             "set grid\n"
-            "set key top right font ',8'\n"
+            "set key outside right top vertical font ',9'\n"
             "deg = 180 / pi\n"
             "tf = %.9g\n"
-            "set multiplot layout 3,2 title 'beamrider: first and last 100 s' font ',13'\n",
-            tf);
+            "set multiplot layout 3,2 title %s font ',13'\n",
+            tf, qtitle);
     const char *ranges[2] = {"[0:100]", "[tf-100:tf]"};
     const char *names[2] = {"first 100 s", "last 100 s"};
     const char *rows[3][2] = {
-        {"reflector CM position", "using 1:2 with lines title 'x (m)', '' using 1:3 with lines "
-                                  "title 'y (m)', '' using 1:4 with lines title 'z (m)'"},
-        {"attitude", "using 1:12 with lines title 'tilt (deg)', '' using 1:(2*asin($10)*deg) "
-                     "with lines title 'yaw ~ 2 asin q3 (deg)'"},
-        {"hinge deflections", "using 1:($13*deg) with lines title 'hinge 1 (deg)', '' using "
-                              "1:($14*deg) with lines title 'hinge 2 (deg)'"}};
+        {"reflector CM position",
+         "using 1:2 with lines lc rgb '#0072b2' title 'x (m)', '' using 1:3 with lines "
+         "lc rgb '#d55e00' title 'y (m)', '' using 1:4 with lines lc rgb '#009e73' title 'z (m)'"},
+        {"attitude", "using 1:12 with lines lc rgb '#0072b2' title 'tilt (deg)', '' using "
+                     "1:(2*asin($10)*deg) with lines lc rgb '#d55e00' title 'yaw ~ 2 asin q3 (deg)'"},
+        {"hinge deflections", "using 1:($13*deg) with lines lc rgb '#0072b2' title 'hinge 1 "
+                              "(deg)', '' using 1:($14*deg) with lines lc rgb '#d55e00' title "
+                              "'hinge 2 (deg)'"}};
     for (int r = 0; r < 3; r++)
         for (int c = 0; c < 2; c++)
             fprintf(f.fp, "set title '%s, %s'; set xlabel 't (s)'\nplot %s 'simulation.csv' %s\n",
@@ -119,9 +185,15 @@ static enum br_status plot_ends(const char *dir, double tf, struct br_error *err
     return br_run_gnuplot(dir, "simulation_ends.gp", "simulation_ends.png", err);
 }
 
-enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
-                                  struct br_error *err)
+enum br_status br_plot_simulation_titled(const char *dir, const struct br_model *m, double t_end,
+                                         const char *title, struct br_error *err)
 {
+    char fallback[400], qtitle[900];
+    if (!title || !title[0]) {
+        default_title(dir, m, t_end, fallback, sizeof fallback);
+        title = fallback;
+    }
+    br_gnuplot_quote(title, qtitle, sizeof qtitle);
     struct br_atomic_file f;
     enum br_status s = br_atomic_open(&f, dir, "simulation.gp", err);
     if (s) return s;
@@ -133,47 +205,73 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
     profile_block(fp, "along_y", m, 0); /* x-z cut: the reflector seen along y */
     profile_block(fp, "along_x", m, 1); /* y-z cut: seen along x */
     fprintf(fp,
-            "set terminal pngcairo noenhanced size 1500,1350 font ',10'\n"
+            "set terminal pngcairo noenhanced size 1500,1400 font ',10'\n"
             "if (!exists('outfile')) outfile = 'simulation.png'\n"
             "set output outfile\n"
-            "set datafile separator ','\n"
-            "set key top right font ',8'\n"
             "set grid\n"
-            "cz0 = %.9g  # vehicle CM z at the null state (m)\n"
-            "set multiplot layout 3,3 title 'beamrider: time simulation' font ',13'\n"
-            "set title 'reflector CM, YZ plane'; set xlabel 'y (m)'; set ylabel 'z (m)'\n"
-            "plot 'simulation.csv' using 3:4 with lines lw 1 notitle\n"
-            "set title 'reflector CM, XZ plane'; set xlabel 'x (m)'; set ylabel 'z (m)'\n"
-            "plot 'simulation.csv' using 2:4 with lines lw 1 notitle\n"
-            "set title 'reflector CM, XY plane'; set xlabel 'x (m)'; set ylabel 'y (m)'\n"
-            "set size ratio -1\n"
-            "plot 'simulation.csv' using 2:3 with lines lw 1 notitle\n"
-            "set size noratio\n"
-            "set title 'tilt of the reflector axis'; set xlabel 't (s)'; set ylabel 'tilt (deg)'\n"
-            "plot 'simulation.csv' using 1:12 with lines notitle\n"
-            "set title 'vehicle CM displacement'; set xlabel 't (s)'; set ylabel 'm'\n"
-            "plot 'simulation.csv' using 1:5 with lines title 'x', '' using 1:6 with lines "
-            "title 'y', '' using 1:($7-cz0) with lines title 'z - z_0'\n"
-            "set title 'reflector CM speed'; set xlabel 't (s)'; set ylabel 'speed (m/s)'\n"
-            "plot 'simulation.csv' using 1:18 with lines notitle\n"
+            "set key outside right top vertical font ',9'\n"
+            "cz0 = %.9g  # vehicle CM z at the null state (m)\n",
+            v.cm[2]);
+    range_helpers(fp);
+    fprintf(fp, "set multiplot layout 3,3 title %s font ',13'\n", qtitle);
+    fprintf(fp, "set title 'reflector CM, YZ plane'; set xlabel 'y (m)'; set ylabel 'z (m)'\n");
+    axis_range(fp, "x", "RY_min", "RY_max", "2e-3");
+    axis_range(fp, "y", "RZ_min", "RZ_max", "2e-3");
+    fprintf(fp, "plot 'simulation.csv' using 3:4 with lines lw 1 lc rgb '#0072b2' notitle\n"
+                "set title 'reflector CM, XZ plane'; set xlabel 'x (m)'; set ylabel 'z (m)'\n");
+    axis_range(fp, "x", "RX_min", "RX_max", "2e-3");
+    fprintf(fp, "plot 'simulation.csv' using 2:4 with lines lw 1 lc rgb '#0072b2' notitle\n"
+                "set title 'reflector CM, XY plane'; set xlabel 'x (m)'; set ylabel 'y (m)'\n"
+                "set size ratio -1\n");
+    axis_range(fp, "y", "RY_min", "RY_max", "2e-3");
+    fprintf(fp, "plot 'simulation.csv' using 2:3 with lines lw 1 lc rgb '#0072b2' notitle\n"
+                "set size noratio\n"
+                "set autoscale x\n"
+                "set title 'tilt of the reflector axis'; set xlabel 't (s)'; "
+                "set ylabel 'tilt (deg)'\n");
+    axis_range(fp, "y", "TL_min", "TL_max", "0.02");
+    fprintf(fp, "plot 'simulation.csv' using 1:12 with lines lc rgb '#0072b2' notitle\n"
+                "set title 'vehicle CM displacement'; set xlabel 't (s)'; set ylabel 'm'\n");
+    axis_range(fp, "y", "min(VX_min, min(VY_min, VZ_min))", "max(VX_max, max(VY_max, VZ_max))",
+               "2e-3");
+    fprintf(fp,
+            "plot 'simulation.csv' using 1:5 with lines lw 1.5 lc rgb '#0072b2' title 'x', "
+            "'' using 1:6 with lines lw 1.5 lc rgb '#d55e00' title 'y', "
+            "'' using 1:($7-cz0) with lines lw 1.5 lc rgb '#009e73' title 'z - z_0'\n"
+            "set title 'reflector CM speed'; set xlabel 't (s)'; set ylabel 'speed (m/s)'\n");
+    axis_range(fp, "y", "SP_min", "SP_max", "2e-4");
+    fprintf(fp,
+            "plot 'simulation.csv' using 1:18 with lines lc rgb '#0072b2' notitle\n"
+            "set autoscale y\n"
             "set datafile separator whitespace\n"
             "set size ratio -1\n"
+            "set key inside bottom right vertical\n"
             "set title 'vehicle seen along x'; set xlabel 'y_A (m)'; set ylabel 'z_A (m)'\n"
-            "plot $along_x index 0 with lines lw 2 title 'reflector', '' index 1 with lines "
-            "title 'mast', '' index 2 with points pt 7 ps 2 title 'ball'\n"
+            "plot $along_x index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' "
+            "index 1 with lines lc rgb '#555555' title 'mast', '' index 2 with points pt 7 ps 2 "
+            "lc rgb '#d55e00' title 'ball'\n"
             "set title 'vehicle seen along y'; set xlabel 'x_A (m)'; set ylabel 'z_A (m)'\n"
-            "plot $along_y index 0 with lines lw 2 title 'reflector', '' index 1 with lines "
-            "title 'mast', '' index 2 with points pt 7 ps 2 title 'ball'\n"
+            "plot $along_y index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' "
+            "index 1 with lines lc rgb '#555555' title 'mast', '' index 2 with points pt 7 ps 2 "
+            "lc rgb '#d55e00' title 'ball'\n"
             "set size noratio\n"
             "set datafile separator ','\n"
-            "set title 'beam flux at the reflector CM'; set xlabel 't (s)'; set ylabel 'W/m^2'\n"
-            "plot 'simulation.csv' using 1:24 with lines notitle\n"
-            "unset multiplot\n",
-            v.cm[2]);
+            "set title 'beam flux at the reflector CM'; set xlabel 't (s)'; "
+            "set ylabel 'flux (MW/m^2)'\n");
+    axis_range(fp, "y", "FL_min", "FL_max", "0.02");
+    fprintf(fp,
+            "plot 'simulation.csv' using 1:($24*1e-6) with lines lc rgb '#0072b2' notitle\n"
+            "unset multiplot\n");
     s = br_atomic_commit(&f, err);
     if (!s) s = br_run_gnuplot(dir, "simulation.gp", "simulation.png", err);
     if (s || t_end < 300.0) return s;
-    return plot_ends(dir, t_end, err);
+    return plot_ends(dir, t_end, qtitle, err);
+}
+
+enum br_status br_plot_simulation(const char *dir, const struct br_model *m, double t_end,
+                                  struct br_error *err)
+{
+    return br_plot_simulation_titled(dir, m, t_end, NULL, err);
 }
 
 enum br_status br_run_figure(const char *dir, const char *script, const char *png,

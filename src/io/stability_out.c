@@ -51,6 +51,137 @@ enum br_status br_write_modes_csv(const char *dir, const struct br_stability *co
     return br_atomic_commit(&f, err);
 }
 
+/* one colour per mode kind, the same in every sweep figure */
+static const struct {
+    enum br_mode_kind kind;
+    const char *colour;
+} kind_style[] = {{BR_MODE_HOPPING, "#d7191c"},        {BR_MODE_PENDULUM, "#2b83ba"},
+                  {BR_MODE_HINGE, "#1a9641"},          {BR_MODE_SLIDER, "#e66101"},
+                  {BR_MODE_OTHER, "#7b3294"},          {BR_MODE_FREE_ROTATION, "#999999"},
+                  {BR_MODE_QUATERNION_NORM, "#bbbbbb"}, {BR_MODE_LOCKED_JOINT, "#dddddd"}};
+enum { KIND_COUNT = sizeof kind_style / sizeof kind_style[0] };
+
+/* by signed frequency, and by real part among frequencies equal to the Jacobian's noise (the
+ * repeated pairs of a circular vehicle, and the real pairs beyond a divergence) */
+static int before(const struct br_mode *x, const struct br_mode *y)
+{
+    double tol = 1e-4 * (1 + fabs(x->im));
+    if (fabs(x->im - y->im) > tol) return x->im < y->im;
+    return x->re < y->re;
+}
+
+static void sort_modes(struct br_mode *md, int n)
+{
+    for (int i = 1; i < n; i++) /* a handful of modes: insertion sort keeps equal ones in order */
+        for (int j = i; j > 0 && before(&md[j], &md[j - 1]); j--) {
+            struct br_mode t = md[j];
+            md[j] = md[j - 1];
+            md[j - 1] = t;
+        }
+}
+
+/* the modes of one kind at one point, sorted by signed frequency: the j-th of a kind at one
+ * point continues the j-th at the next, so each branch keeps its line */
+static int modes_of_kind(const struct br_sweep_point *pt, enum br_mode_kind kind,
+                         struct br_mode *out)
+{
+    int n = 0;
+    if (pt->status != BR_OK) return 0;
+    for (int k = 0; k < pt->eig.n; k++)
+        if (pt->eig.mode[k].kind == kind) out[n++] = pt->eig.mode[k];
+    sort_modes(out, n);
+    return n;
+}
+
+static int stable_at(const struct br_sweep_point *pt, int floquet)
+{
+    if (pt->status != BR_OK) return 0;
+    if (floquet) return pt->has_floquet && pt->floquet.verdict != BR_UNSTABLE;
+    return pt->eig.verdict != BR_UNSTABLE;
+}
+
+/* the memo's two panels (real parts, frequencies) with each mode kind's branches in one colour,
+ * the stable windows shaded; with spin a third panel of the two tests' growth rates */
+static void sweep_figure_1d(FILE *fp, const struct br_sweep_axis *ax,
+                            const struct br_sweep_point *points, int count, int floquet,
+                            const char *qlabel)
+{
+    int branches[KIND_COUNT] = {0};
+    struct br_mode md[BR_STATE_MAX];
+    for (int k = 0; k < KIND_COUNT; k++) {
+        for (int i = 0; i < count; i++) {
+            int n = modes_of_kind(&points[i], kind_style[k].kind, md);
+            if (n > branches[k]) branches[k] = n;
+        }
+        if (!branches[k]) continue;
+        fprintf(fp, "$kind%d << EOD\n", k);
+        for (int i = 0; i < count; i++) {
+            int n = modes_of_kind(&points[i], kind_style[k].kind, md);
+            fprintf(fp, "%.10g", points[i].value[0]);
+            for (int j = 0; j < branches[k]; j++)
+                if (j < n) fprintf(fp, " %.10e %.10e", md[j].re, md[j].im);
+                else fprintf(fp, " NaN NaN");
+            fputc('\n', fp);
+        }
+        fprintf(fp, "EOD\n");
+    }
+    /* stable windows: each stable point covers half a step either side */
+    double lo = ax->from, hi = count > 0 ? points[count - 1].value[0] : ax->to;
+    double half = 0.5 * ax->step;
+    int windows = 0;
+    for (int i = 0; i < count; i++) {
+        if (!stable_at(&points[i], floquet)) continue;
+        int j = i;
+        while (j + 1 < count && stable_at(&points[j + 1], floquet)) j++;
+        fprintf(fp,
+                "set object %d rect from %.10g, graph 0 to %.10g, graph 1 behind "
+                "fc rgb '#d9f0d3' fs solid 1.0 noborder\n",
+                ++windows, fmax(lo, points[i].value[0] - half), fmin(hi, points[j].value[0] + half));
+        i = j;
+    }
+    fprintf(fp,
+            "set xrange [%.10g:%.10g]\n"
+            "set lmargin at screen 0.08; set rmargin at screen 0.74\n"
+            "set key outside right top vertical font ',9' title 'mode kind' left\n"
+            "set multiplot layout %d,1 title %s font ',12'\n"
+            "set xlabel %s\n",
+            lo, hi > lo ? hi : lo + ax->step, floquet ? 3 : 2,
+            floquet ? "'beamrider: eigenvalues of the instantaneous Jacobian (not a stability test "
+                      "with spin) and Floquet growth rates; shaded: Floquet-stable'"
+                    : "'beamrider: eigenvalues against the parameter; shaded: no mode grows'",
+            qlabel);
+    for (int panel = 0; panel < 2; panel++) {
+        fprintf(fp, "set ylabel %s\n%splot ",
+                panel ? "'|imaginary part| (rad/s)'" : "'real part (1/s)'",
+                panel ? "unset key\n" : "");
+        const char *sep = "";
+        for (int k = 0; k < KIND_COUNT; k++) {
+            if (!branches[k]) continue;
+            char name[80], qname[170];
+            snprintf(name, sizeof name, "%s", br_mode_kind_name(kind_style[k].kind));
+            br_gnuplot_quote(name, qname, sizeof qname);
+            fprintf(fp,
+                    "%sfor [j=0:%d] $kind%d using 1:(%s(column(%s2*j))) with linespoints lw 1.5 "
+                    "pt 7 ps 0.5 lc rgb '%s' title (j == 0 ? %s : '')",
+                    sep, branches[k] - 1, k, panel ? "abs" : "", panel ? "3+" : "2+",
+                    kind_style[k].colour, qname);
+            sep = ", \\\n  ";
+        }
+        fprintf(fp, "%sNaN with boxes fs solid 1.0 fc rgb '#d9f0d3' title %s\n", sep,
+                floquet ? "'Floquet-stable'" : "'stable (no mode grows)'");
+    }
+    if (floquet) /* with spin the instantaneous eigenvalues are no test: show both */
+        fprintf(fp,
+                "set datafile separator ','\n"
+                "set ylabel 'largest growth rate (1/s)'\n"
+                "set key outside right top vertical font ',9' title 'test' left\n"
+                "plot 'sweep.csv' using 1:5 with linespoints pt 7 ps 0.6 lc rgb '#7b3294' title "
+                "'instantaneous (no test with spin)', "
+                "'' using 1:7 with linespoints pt 5 ps 0.6 lc rgb '#000000' "
+                "title 'Floquet log|mu| / T'\n");
+    fprintf(fp, "unset multiplot\n");
+}
+
 enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes, int naxes,
                               const struct br_sweep_point *points, int count, int plot,
                               struct br_error *err)
@@ -104,43 +235,33 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
     s = br_atomic_open(&f, dir, "sweep.gp", err);
     if (s) return s;
     const char *unit = i0 && i0->unit[0] ? i0->unit : "";
+    char label[200], qlabel[410];
+    snprintf(label, sizeof label, "%s%s%s%s", axes[0].name, unit[0] ? " (" : "", unit,
+             unit[0] ? ")" : "");
+    br_gnuplot_quote(label, qlabel, sizeof qlabel);
     fprintf(f.fp, "# beamrider sweep; run again with: gnuplot sweep.gp (in this directory)\n"
-                  "set terminal pngcairo noenhanced size 1200,900 font ',10'\n"
+                  "set terminal pngcairo noenhanced size 1300,%d font ',10'\n"
                   "if (!exists('outfile')) outfile = 'sweep.png'\n"
                   "set output outfile\n"
-                  "set datafile separator ','\n"
-                  "set grid\n");
-    int c0 = naxes > 1 ? 7 : 6; /* first re column */
-    if (floquet) c0 += 2;
+                  "set grid\n",
+            naxes == 1 && floquet ? 1150 : 900);
     if (naxes == 1) {
-        fprintf(f.fp,
-                "set multiplot layout %d,1 title 'beamrider: eigenvalues against %s'\n"
-                "set xlabel '%s (%s)'\n"
-                "set ylabel 'real part (1/s)'\n"
-                "plot for [k=0:%d] 'sweep.csv' using 1:(column(%d+2*k)) with points pt 7 ps 0.6 "
-                "notitle\n"
-                "set ylabel '|imaginary part| (rad/s)'\n"
-                "plot for [k=0:%d] 'sweep.csv' using 1:(abs(column(%d+2*k))) with points pt 7 "
-                "ps 0.6 notitle\n",
-                floquet ? 3 : 2, axes[0].name, axes[0].name, unit, nmodes - 1, c0, nmodes - 1,
-                c0 + 1);
-        if (floquet) /* with spin the instantaneous eigenvalues are no test: show both */
-            fprintf(f.fp,
-                    "set ylabel 'largest growth rate (1/s)'\n"
-                    "set key top left\n"
-                    "plot 'sweep.csv' using 1:5 with linespoints pt 7 ps 0.6 title "
-                    "'instantaneous Jacobian (not a valid test with spin)', "
-                    "'' using 1:7 with linespoints pt 5 ps 0.6 title 'Floquet: log|mu| / T'\n");
-        fprintf(f.fp, "unset multiplot\n");
+        sweep_figure_1d(f.fp, &axes[0], points, count, floquet, qlabel);
     } else {
         const struct br_param_info *i1 = br_param_find(axes[1].name);
+        const char *unit1 = i1 && i1->unit[0] ? i1->unit : "";
+        char label1[200], qlabel1[410];
+        snprintf(label1, sizeof label1, "%s%s%s%s", axes[1].name, unit1[0] ? " (" : "", unit1,
+                 unit1[0] ? ")" : "");
         fprintf(f.fp,
+                "set datafile separator ','\n"
                 "set title 'beamrider: largest growth rate (1/s); 0 = neutrally stable'\n"
-                "set xlabel '%s (%s)'; set ylabel '%s (%s)'\n"
+                "set xlabel %s; set ylabel %s\n"
+                "set cblabel 'largest growth rate (1/s)'\n"
                 "set view map\n"
                 "plot 'sweep.csv' using 1:2:(column(%d) > 0 ? column(%d) : 0) with image notitle\n",
-                axes[0].name, unit, axes[1].name, i1 && i1->unit[0] ? i1->unit : "",
-                floquet ? 8 : 6, floquet ? 8 : 6); /* with spin: the Floquet growth rate */
+                qlabel, br_gnuplot_quote(label1, qlabel1, sizeof qlabel1), floquet ? 8 : 6,
+                floquet ? 8 : 6); /* with spin: the Floquet growth rate */
     }
     s = br_atomic_commit(&f, err);
     if (s) return s;
