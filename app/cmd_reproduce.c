@@ -1,9 +1,13 @@
 /* beamrider reproduce: the memo's studies, in its order, as figures and one Markdown report */
+#include <dirent.h>
+#include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -14,15 +18,42 @@ static const char help[] =
     "Regenerates the memo's studies in its order - reflector shapes, the stability sweeps, the\n"
     "domain-of-stability boundaries, the time simulations (Figure 18, the damped 34 cm case,\n"
     "the sliding joint) and a convergence study of the two quadratures - as PNG figures and one\n"
-    "report, DIR/report.md (default DIR: ./reproduce). Each study states its parameters, what\n"
-    "it found and, where the memo gives a number, that number beside it; each figure names the\n"
-    "command that makes it alone. --quick makes a coarser version in about a minute.\n";
+    "report, DIR/report.md (default DIR: ./reproduce), which ends with a table of every number\n"
+    "the memo prints beside beamrider's. Each study states its parameters and what it found;\n"
+    "each figure names the command that makes it alone, with the same numbers. The full run\n"
+    "takes a few minutes on two cores; --quick makes a coarser version (coarser sweep and\n"
+    "boundary steps, 30 s boundary runs, a 600 s released run) in about half a minute.\n"
+    "Ctrl-C (or SIGTERM) stops after the study under way, keeps the finished figures, removes\n"
+    "the temporary files and exits with status 130.\n";
+
+static volatile sig_atomic_t stop_requested;
+static void on_signal(int sig)
+{
+    (void)sig;
+    stop_requested = 1;
+}
+
+enum { MAX_DIRS = 48, MAX_ARGS = 40 };
+
+/* what the memo table needs, gathered as the studies go (NAN: not computed) */
+struct findings {
+    double span_a[2], span_b[2]; /* first and second neutrally stable span window, m */
+    int span_a_n, span_b_n;       /* windows found */
+    double span_step_a, span_step_b;
+    char spin_instant[1100], spin_floquet[1100];
+    double envelope_x, envelope_y, envelope_z[2], envelope_tilt; /* Figure 18, m and deg */
+    double slider_tau;                                            /* s, from the simulation */
+};
 
 struct study {
     const char *out;
-    int quick;
+    int quick, threads;
     FILE *md;
     int failures;
+    int interrupted;
+    char dirs[MAX_DIRS][64]; /* the study directories made, for the clean-up */
+    int ndirs;
+    struct findings f;
 };
 
 static void md(struct study *s, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
@@ -34,27 +65,180 @@ static void md(struct study *s, const char *fmt, ...)
     va_end(ap);
 }
 
-static const char *subdir(struct study *s, const char *id)
+static int stopping(struct study *s)
 {
-    static char path[1200];
-    snprintf(path, sizeof path, "%s/%s", s->out, id);
-    if (cli_mkdirs(path)) s->failures++;
-    return path;
+    if (stop_requested) s->interrupted = 1;
+    return s->interrupted;
 }
 
-static struct br_params memo_case(const char *name)
+static void subdir(struct study *s, const char *id, char *path, size_t size)
 {
-    struct br_params p;
-    br_params_case(name, &p, NULL);
-    br_params_use_memo_numerics(&p);
-    return p;
+    snprintf(path, size, "%s/%s", s->out, id);
+    int known = 0;
+    for (int i = 0; i < s->ndirs; i++) known |= !strcmp(s->dirs[i], id);
+    if (!known && s->ndirs < MAX_DIRS) snprintf(s->dirs[s->ndirs++], sizeof s->dirs[0], "%s", id);
+    if (cli_mkdirs(path)) s->failures++;
+}
+
+/* a command line as a shell takes it: arguments with spaces or quotes in single quotes */
+static void shell_line(const char *const *args, int n, const char *out_id, char *buf, size_t size)
+{
+    size_t k = (size_t)snprintf(buf, size, "beamrider");
+    for (int i = 0; i <= n && k < size; i++) {
+        const char *a = i < n ? args[i] : NULL;
+        char tmp[600];
+        if (!a) {
+            if (!out_id) break;
+            snprintf(tmp, sizeof tmp, "--out %s", out_id);
+            a = tmp;
+            k += (size_t)snprintf(buf + k, size - k, " %s", a);
+            continue;
+        }
+        if (a[strcspn(a, " '\"$\\`*?=;&|<>()")] == '\0' || !strncmp(a, "--", 2) ||
+            (strchr(a, '=') && !strpbrk(a, " '\"$\\`*?;&|<>()"))) {
+            k += (size_t)snprintf(buf + k, size - k, " %s", a);
+            continue;
+        }
+        k += (size_t)snprintf(buf + k, size - k, " '");
+        for (const char *c = a; *c && k + 5 < size; c++) {
+            if (*c == '\'') k += (size_t)snprintf(buf + k, size - k, "'\\''");
+            else buf[k++] = *c, buf[k] = '\0';
+        }
+        if (k < size) k += (size_t)snprintf(buf + k, size - k, "'");
+    }
+}
+
+static void alone_as(struct study *s, const char *what, const char *const *args, int n,
+                     const char *out_id)
+{
+    char line[2048];
+    shell_line(args, n, out_id, line, sizeof line);
+    md(s, "Alone%s: `%s`\n\n", what, line);
+}
+
+static void alone(struct study *s, const char *const *args, int n, const char *out_id)
+{
+    alone_as(s, "", args, n, out_id);
+}
+
+/* run a subcommand in-process exactly as `args` (the printed command) says, into the study
+ * directory; its standard output is dropped, its messages are passed on, and the last one
+ * becomes `reason` when it fails. Returns its exit status. */
+static int run(struct study *s, const char *id, const char *const *args, int n, char *reason,
+               size_t rsize)
+{
+    if (reason && rsize) reason[0] = '\0';
+    if (stopping(s)) return EXIT_INTERRUPTED;
+    char dir[1200];
+    subdir(s, id, dir, sizeof dir);
+    char store[MAX_ARGS + 6][1400];
+    char *argv[MAX_ARGS + 7];
+    int k = 0;
+    for (int i = 0; i < n && i < MAX_ARGS; i++) snprintf(store[k], sizeof store[k], "%s", args[i]), k++;
+    snprintf(store[k++], sizeof store[0], "--out");
+    snprintf(store[k++], sizeof store[0], "%s", dir);
+    int is_overlay = !strcmp(args[0], "overlay"), is_simulate = !strcmp(args[0], "simulate");
+    if (!is_overlay) snprintf(store[k++], sizeof store[0], "--quiet");
+    if (s->threads > 0 && !is_overlay && !is_simulate) {
+        snprintf(store[k++], sizeof store[0], "--threads");
+        snprintf(store[k++], sizeof store[0], "%d", s->threads);
+    }
+    for (int i = 0; i < k; i++) argv[i] = store[i];
+    argv[k] = NULL;
+
+    char log[1300];
+    snprintf(log, sizeof log, "%s/.reproduce.log", dir);
+    fflush(stdout);
+    fflush(stderr);
+    int out_fd = dup(1), err_fd = dup(2);
+    int null_fd = open("/dev/null", O_WRONLY), log_fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (null_fd >= 0) dup2(null_fd, 1);
+    if (log_fd >= 0) dup2(log_fd, 2);
+    int rc;
+    if (is_overlay) rc = cmd_overlay(k, argv);
+    else if (is_simulate) rc = cmd_simulate(k, argv);
+    else if (!strcmp(args[0], "sweep")) rc = cmd_sweep(k, argv);
+    else if (!strcmp(args[0], "boundary")) rc = cmd_boundary(k, argv);
+    else rc = EXIT_BAD_INPUT;
+    fflush(stdout);
+    fflush(stderr);
+    if (out_fd >= 0) dup2(out_fd, 1), close(out_fd);
+    if (err_fd >= 0) dup2(err_fd, 2), close(err_fd);
+    if (null_fd >= 0) close(null_fd);
+    if (log_fd >= 0) close(log_fd);
+    FILE *fp = fopen(log, "r");
+    if (fp) {
+        char line[600];
+        while (fgets(line, sizeof line, fp)) {
+            fprintf(stderr, "reproduce: %s: %s", id, line);
+            line[strcspn(line, "\n")] = '\0';
+            if (line[0] && reason && rsize) snprintf(reason, rsize, "%s", line);
+        }
+        fclose(fp);
+    }
+    unlink(log);
+    /* a physical outcome is a result of a simulation, not a failure */
+    if (rc == EXIT_INTERRUPTED) s->interrupted = 1;
+    else if (rc != EXIT_OK && !(is_simulate && rc == EXIT_PHYSICAL)) {
+        s->failures++;
+        if (reason && rsize && !reason[0]) snprintf(reason, rsize, "exit status %d", rc);
+    }
+    return rc;
+}
+
+/* the parameters a printed command line selects: --case NAME, --memo-numerics, --set ... */
+static int load_case(const char *const *args, int n, struct cli_case *c)
+{
+    memset(c, 0, sizeof *c);
+    for (int i = 0; i < n; i++) {
+        if (!strcmp(args[i], "--case") && i + 1 < n) c->builtin = args[++i];
+        else if (!strcmp(args[i], "--memo-numerics")) c->memo_numerics = 1;
+        else if (!strcmp(args[i], "--set") && i + 1 < n && c->nsets < CLI_MAX_SETS)
+            c->sets[c->nsets++] = args[++i];
+    }
+    return cli_load(c);
+}
+
+/* one CSV file's numeric columns, row by row: `cols` (0-based) into `row` */
+struct csv {
+    FILE *fp;
+    char line[4096];
+};
+
+static int csv_open(struct csv *c, const char *path)
+{
+    c->fp = fopen(path, "r");
+    if (!c->fp) return -1;
+    if (!fgets(c->line, sizeof c->line, c->fp)) { /* the header */
+        fclose(c->fp);
+        return -1;
+    }
+    return 0;
+}
+
+/* the next row split at commas into at most `max` fields; returns the count, 0 at the end */
+static int csv_next(struct csv *c, char **field, int max)
+{
+    if (!fgets(c->line, sizeof c->line, c->fp)) return 0;
+    c->line[strcspn(c->line, "\r\n")] = '\0';
+    int n = 0;
+    char *p = c->line;
+    while (n < max) {
+        field[n++] = p;
+        char *comma = strchr(p, ',');
+        if (!comma) break;
+        *comma = '\0';
+        p = comma + 1;
+    }
+    return n;
 }
 
 /* ---- shapes -------------------------------------------------------------------------------- */
 
 static void shapes(struct study *s)
 {
-    const char *dir = subdir(s, "shapes");
+    char dir[1200];
+    subdir(s, "shapes", dir, sizeof dir);
     struct {
         const char *title;
         double a, b, c[4];
@@ -62,11 +246,13 @@ static void shapes(struct study *s)
                   {"paraboloid z = -0.06 u^2", 0.11, 0.11, {0, 0, -0.06, 0}},
                   {"polynomial z = -0.08 u + 0.03 u^2 - 0.01 u^3", 0.11, 0.11, {0, -0.08, 0.03, -0.01}},
                   {"elliptical base a = 0.5 m, b = 0.8 m, cone h = 0.2 m", 0.5, 0.8, {0, -0.2, 0, 0}}};
-    char path[1300];
+    char path[1300], tmp[1320];
     snprintf(path, sizeof path, "%s/shapes.gp", dir);
-    FILE *gp = fopen(path, "w");
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *gp = fopen(tmp, "w");
     if (!gp) {
         s->failures++;
+        md(s, "## 1. Reflector shapes\n\nFAILED: cannot write %s.\n\n", tmp);
         return;
     }
     fprintf(gp, "set terminal pngcairo noenhanced size 1400,1100 font ',10'\n"
@@ -74,6 +260,7 @@ static void shapes(struct study *s)
                 "set multiplot layout 2,2 title 'reflector shapes (frame A, m)'\n"
                 "set hidden3d\nset view 62, 30\nunset key\nset xlabel 'x'\nset ylabel 'y'\n"
                 "set zlabel 'z'\nset view equal xy\n");
+    int bad = 0;
     for (int k = 0; k < 4; k++) {
         struct br_params p = br_params_default();
         p.half_span[0] = shape[k].a;
@@ -84,7 +271,7 @@ static void shapes(struct study *s)
         struct br_error err;
         if (br_model_create(&p, &m, &err)) {
             fprintf(stderr, "reproduce: shape %d: %s\n", k, err.message);
-            s->failures++;
+            bad++;
             continue;
         }
         /* polar grid lines: u = const rings and t = const spokes */
@@ -97,64 +284,156 @@ static void shapes(struct study *s)
             }
             fprintf(gp, "\n");
         }
-        fprintf(gp, "EOD\nset title '%s'\nsplot $s%d with lines lc rgb '#2b83ba'\n",
-                shape[k].title, k);
+        char qt[200];
+        fprintf(gp, "EOD\nset title %s\nsplot $s%d with lines lc rgb '#2b83ba'\n",
+                br_gnuplot_quote(shape[k].title, qt, sizeof qt), k);
         br_model_free(m);
     }
     fprintf(gp, "unset multiplot\n");
-    fclose(gp);
-    struct br_error err;
-    if (br_run_figure(dir, "shapes.gp", "shapes.png", &err)) {
-        fprintf(stderr, "reproduce: %s\n", err.message);
-        s->failures++;
+    int closed = fclose(gp) == 0;
+    struct br_error err = {0};
+    if (!closed || rename(tmp, path) != 0 || br_run_figure(dir, "shapes.gp", "shapes.png", &err)) {
+        fprintf(stderr, "reproduce: shapes: %s\n", err.message[0] ? err.message : "cannot write");
+        bad++;
     }
+    s->failures += bad;
     md(s, "## 1. Reflector shapes\n\nSurfaces of revolution over an elliptical base, z = sum c_k "
           "u^k with u the normalised radius: the memo's circular cone, polynomial profiles, and an "
           "elliptical base.\n\n![shapes](shapes/shapes.png)\n\n");
+    if (bad) md(s, "FAILED: %d of the shapes could not be drawn (see standard error).\n\n", bad);
 }
 
 /* ---- stability sweeps ---------------------------------------------------------------------- */
 
-static void sweep(struct study *s, const char *id, const char *title, struct br_params p,
-                  const char *param, double from, double to, double step, const char *memo,
-                  const char *extra_cmd)
+struct sweep_spec {
+    const char *id, *title;
+    const char *sets[2]; /* --set values beyond the P* memo case */
+    const char *param, *from, *to, *step_full, *step_quick;
+    const char *memo; /* the memo's ranges, as it gives them */
+};
+
+/* the stable windows of a sweep.csv: the ranges printed and, for the memo table, the first
+ * two windows; failed points are counted with their status */
+static void read_sweep(const char *dir, char *ranges, size_t rsize, char *franges, size_t fsize,
+                       double win[2][2], int *nwin, int *failed, char *why, size_t wsize)
 {
-    if (s->quick) step *= 5;
-    const char *dir = subdir(s, id);
-    struct br_sweep_axis ax = {param, from, to, step};
-    int n = br_sweep_axis_count(&ax);
-    struct br_sweep_point *pts = calloc((size_t)n, sizeof *pts);
-    struct br_error err = {0};
-    if (!pts || br_sweep_run(&p, &ax, 1, BR_JACOBIAN_TANGENT, pts, NULL, NULL, NULL, &err) ||
-        br_write_sweep(dir, &ax, 1, pts, n, 1, &err)) {
-        fprintf(stderr, "reproduce: %s: %s\n", id, err.message);
-        s->failures++;
-        free(pts);
+    char path[1300];
+    snprintf(path, sizeof path, "%s/sweep.csv", dir);
+    struct csv c;
+    snprintf(ranges, rsize, "none");
+    snprintf(franges, fsize, "none");
+    *nwin = 0;
+    *failed = 0;
+    why[0] = '\0';
+    if (csv_open(&c, path)) return;
+    int floquet = strstr(c.line, "floquet_verdict") != NULL;
+    size_t used[2] = {0, 0};
+    double start[2] = {NAN, NAN}, last[2] = {NAN, NAN};
+    char *field[8] = {0};
+    for (;;) {
+        int n = csv_next(&c, field, 8);
+        double x = n ? strtod(field[0], NULL) : NAN;
+        int ok = n > 3 && !strcmp(field[1], "ok");
+        if (n && !ok) {
+            (*failed)++;
+            if (!why[0]) snprintf(why, wsize, "%s at %g", n > 1 ? field[1] : "no result", x);
+        }
+        for (int t = 0; t < (floquet ? 2 : 1); t++) {
+            const char *verdict = ok ? (t && n > 5 && field[5][0] ? field[5] : field[3]) : "";
+            int stable = ok && strcmp(verdict, "unstable") != 0;
+            if (stable) {
+                if (isnan(start[t])) start[t] = x;
+                last[t] = x;
+            }
+            if ((!stable || !n) && !isnan(start[t])) {
+                char *buf = t ? franges : ranges;
+                size_t size = t ? fsize : rsize;
+                used[t] += (size_t)snprintf(buf + used[t], used[t] < size ? size - used[t] : 0,
+                                            "%s%.6g to %.6g", used[t] ? ", " : "", start[t],
+                                            last[t]);
+                if (t == 0 && *nwin < 2) win[*nwin][0] = start[t], win[*nwin][1] = last[t], (*nwin)++;
+                start[t] = NAN;
+            }
+        }
+        if (!n) break;
+    }
+    fclose(c.fp);
+}
+
+static void sweep(struct study *s, const struct sweep_spec *w)
+{
+    if (stopping(s)) return;
+    const char *step = s->quick ? w->step_quick : w->step_full;
+    const char *args[MAX_ARGS];
+    int n = 0;
+    args[n++] = "sweep";
+    args[n++] = "--case";
+    args[n++] = "p-star";
+    args[n++] = "--memo-numerics";
+    for (int i = 0; i < 2 && w->sets[i]; i++) args[n++] = "--set", args[n++] = w->sets[i];
+    args[n++] = "--param";
+    args[n++] = w->param;
+    args[n++] = "--from";
+    args[n++] = w->from;
+    args[n++] = "--to";
+    args[n++] = w->to;
+    args[n++] = "--step";
+    args[n++] = step;
+    char reason[600];
+    int rc = run(s, w->id, args, n, reason, sizeof reason);
+    md(s, "### %s\n\n", w->title);
+    if (rc == EXIT_INTERRUPTED) {
+        md(s, "Not run: interrupted.\n\n");
         return;
     }
-    char ranges[1024], franges[1024] = "";
-    int floquet = 0;
-    for (int i = 0; i < n; i++) floquet |= pts[i].has_floquet;
-    cli_stable_ranges(pts, n, 0, ranges, sizeof ranges);
-    if (floquet) cli_stable_ranges(pts, n, 1, franges, sizeof franges);
-    const struct br_param_info *info = br_param_find(param);
+    if (rc != EXIT_OK) {
+        md(s, "FAILED: %s\n\n", reason);
+        alone(s, args, n, w->id);
+        return;
+    }
+    char dir[1200], ranges[1024], franges[1024], why[200];
+    snprintf(dir, sizeof dir, "%s/%s", s->out, w->id);
+    double win[2][2];
+    int nwin, failed;
+    read_sweep(dir, ranges, sizeof ranges, franges, sizeof franges, win, &nwin, &failed, why,
+               sizeof why);
+    const struct br_param_info *info = br_param_find(w->param);
     char unit[32] = "";
-    if (info->unit[0]) snprintf(unit, sizeof unit, " %s", info->unit);
-    md(s, "### %s\n\n![%s](%s/sweep.png)\n\n", title, id, id);
-    md(s, "%s from %g to %g%s in steps of %g (%d points; memo grid N = %d, power re-trimmed at "
+    if (info && info->unit[0]) snprintf(unit, sizeof unit, " %s", info->unit);
+    struct br_sweep_axis ax = {w->param, strtod(w->from, NULL), strtod(w->to, NULL),
+                               strtod(step, NULL)};
+    md(s, "![%s](%s/sweep.png)\n\n", w->id, w->id);
+    md(s, "%s from %s to %s%s in steps of %s (%d points; memo grid N = 25, power re-trimmed at "
           "each point).\n\n",
-       param, from, to, unit, step, n, p.elements[0]);
-    if (floquet)
+       w->param, w->from, w->to, unit, step, br_sweep_axis_count(&ax));
+    int spin = !strcmp(w->param, "spin");
+    if (spin)
         md(s, "- instantaneous-Jacobian stable ranges: %s%s (not a valid test with spin)\n"
               "- Floquet stable ranges (two spin periods): %s%s\n",
            ranges, strcmp(ranges, "none") ? unit : "", franges, strcmp(franges, "none") ? unit : "");
     else
         md(s, "- neutrally stable ranges: %s%s\n", ranges, strcmp(ranges, "none") ? unit : "");
-    if (memo) md(s, "- the memo reports: %s\n", memo);
-    md(s, "\nAlone: `beamrider sweep --case p-star --memo-numerics%s --param %s --from %g --to %g "
-          "--step %g`\n\n",
-       extra_cmd, param, from, to, step);
-    free(pts);
+    if (failed) md(s, "- %d points FAILED to give a result (first: %s)\n", failed, why);
+    if (w->memo) md(s, "- the memo reports: %s\n", w->memo);
+    md(s, "\n");
+    alone(s, args, n, w->id);
+    if (!strcmp(w->id, "span-a") || !strcmp(w->id, "span-b")) {
+        int a = !strcmp(w->id, "span-a");
+        double(*dst)[2] = a ? &s->f.span_a : &s->f.span_b;
+        int *count = a ? &s->f.span_a_n : &s->f.span_b_n;
+        /* span-a: its one window; span-b: the second window, the narrow one */
+        int pick = a ? 0 : 1;
+        *count = nwin;
+        if (nwin > pick) (*dst)[0] = win[pick][0], (*dst)[1] = win[pick][1];
+        if (a) s->f.span_step_a = ax.step;
+        else s->f.span_step_b = ax.step;
+    }
+    if (spin) {
+        snprintf(s->f.spin_instant, sizeof s->f.spin_instant, "%s%s", ranges,
+                 strcmp(ranges, "none") ? unit : "");
+        snprintf(s->f.spin_floquet, sizeof s->f.spin_floquet, "%s%s", franges,
+                 strcmp(franges, "none") ? unit : "");
+    }
 }
 
 static void sweeps(struct study *s)
@@ -162,216 +441,352 @@ static void sweeps(struct study *s)
     md(s, "## 2. Linear stability against the design parameters\n\nEach point trims the vehicle "
           "(levitation power at the null state), forms the Jacobian by central differences and "
           "takes its eigenvalues. The upper panel shows the real parts (a mode grows where one is "
-          "positive), the lower the frequencies. The memo read its ranges off plots, so one "
-          "sweep step either way agrees.\n\n");
-    struct br_params p = memo_case("p-star");
-    sweep(s, "span-a", "Span w, 0.20 to 0.26 m (n = 2.5)", p, "span", 0.20, 0.26, 0.001,
-          "neutrally stable for w = 0.211 to 0.227 m", "");
-    sweep(s, "span-b", "Span w, 0.20 to 0.36 m (n = 2.5)", p, "span", 0.20, 0.36, 0.001,
-          "0.211 to 0.227 m and 0.283 to 0.285 m", "");
-    struct br_params q = p;
-    q.power_index[1] = 2.2;
-    sweep(s, "span-ellipse", "Span with an elliptical beam, n_x = 2.5, n_y = 2.2", q, "span", 0.20,
-          0.36, 0.001, NULL, " --set power_index_y=2.2");
-    q = p;
-    q.shape[1] = -0.05;
-    sweep(s, "span-h05", "Span with h = 0.05 m", q, "span", 0.20, 0.36, 0.001, NULL,
-          " --set height=0.05");
-    q.shape[1] = -0.07;
-    sweep(s, "span-h07", "Span with h = 0.07 m", q, "span", 0.20, 0.36, 0.001, NULL,
-          " --set height=0.07");
-    sweep(s, "distance", "Source distance D, 0.30 to 0.50 m", p, "distance", 0.30, 0.50, 0.002,
-          NULL, "");
-    sweep(s, "mast", "Mast length L, 0.20 to 0.50 m", p, "mast_length", 0.20, 0.50, 0.002, NULL,
-          "");
-    sweep(s, "power-index", "Power index n, 1.5 to 4", p, "power_index", 1.5, 4.0, 0.01, NULL, "");
-    sweep(s, "height", "Reflector height h, 4 to 8 cm", p, "height", 0.04, 0.08, 0.0005, NULL, "");
-    sweep(s, "height-low", "Reflector height below 4 cm", p, "height", 0.005, 0.04, 0.0005, NULL,
-          "");
-    sweep(s, "spin", "Spin, 0 to 1000 deg/s: instantaneous eigenvalues and Floquet multipliers", p,
-          "spin", 0, 1000, s->quick ? 20 : 10, NULL, "");
+          "positive), the lower the frequencies; each mode kind has its colour, and the shaded "
+          "windows are where no mode grows. The memo read its ranges off plots, so one sweep "
+          "step either way agrees.\n\n");
+    static const struct sweep_spec w[] = {
+        {"span-a", "Span w, 0.20 to 0.26 m (n = 2.5)", {NULL, NULL}, "span", "0.20", "0.26",
+         "0.001", "0.005", "neutrally stable for w = 0.211 to 0.227 m"},
+        {"span-b", "Span w, 0.20 to 0.36 m (n = 2.5)", {NULL, NULL}, "span", "0.20", "0.36",
+         "0.001", "0.005", "0.211 to 0.227 m and 0.283 to 0.285 m"},
+        {"span-ellipse", "Span with an elliptical beam, n_x = 2.5, n_y = 2.2",
+         {"power_index_y=2.2", NULL}, "span", "0.20", "0.36", "0.001", "0.005", NULL},
+        {"span-h05", "Span with h = 0.05 m", {"height=0.05", NULL}, "span", "0.20", "0.36",
+         "0.001", "0.005", NULL},
+        {"span-h07", "Span with h = 0.07 m", {"height=0.07", NULL}, "span", "0.20", "0.36",
+         "0.001", "0.005", NULL},
+        {"distance", "Source distance D, 0.30 to 0.50 m", {NULL, NULL}, "distance", "0.30",
+         "0.50", "0.002", "0.01", NULL},
+        {"mast", "Mast length L, 0.20 to 0.50 m", {NULL, NULL}, "mast_length", "0.20", "0.50",
+         "0.002", "0.01", NULL},
+        {"power-index", "Power index n, 1.5 to 4", {NULL, NULL}, "power_index", "1.5", "4",
+         "0.01", "0.05", NULL},
+        {"height", "Reflector height h, 4 to 8 cm", {NULL, NULL}, "height", "0.04", "0.08",
+         "0.0005", "0.0025", NULL},
+        {"height-low", "Reflector height below 4 cm", {NULL, NULL}, "height", "0.005", "0.04",
+         "0.0005", "0.0025", NULL},
+        {"spin", "Spin, 0 to 1000 deg/s: instantaneous eigenvalues and Floquet multipliers",
+         {NULL, NULL}, "spin", "0", "1000", "10", "100", NULL}};
+    for (size_t k = 0; k < sizeof w / sizeof w[0]; k++) sweep(s, &w[k]);
 }
 
 /* ---- domain boundaries --------------------------------------------------------------------- */
 
-static int boundary(struct study *s, const char *id, struct br_params p, double *x, double *y,
-                    int *n)
-{
-    if (s->quick) {
-        p.final_time = 30;
-        p.boundary_increment[0] = p.boundary_increment[1] = 0.004;
-    }
-    p.boundary_start[0] = 0.03;
-    br_params_domain_bounds(&p);
-    struct br_model *m;
-    struct br_error err = {0};
-    const char *dir = subdir(s, id);
-    if (br_model_create(&p, &m, &err) || br_boundary_search(m, NULL, NULL, x, y, 512, n, &err) ||
-        br_write_boundary(dir, x, y, *n, 0, 1, &err)) {
-        fprintf(stderr, "reproduce: %s: %s\n", id, err.message);
-        s->failures++;
-        br_model_free(m);
-        return -1;
-    }
-    br_model_free(m);
-    return 0;
-}
-
 static void boundaries(struct study *s)
 {
+    if (stopping(s)) return;
     md(s, "## 3. Domain of stability\n\nThe memo's boundary search from x = 3 cm on the X axis, "
           "in steps of %s mm, each point a run of %s s from that offset with the memo's numerics "
-          "(%s); a run is bounded while the reflector CM stays within max(a, b) of the axis and "
-          "D/2 of its height, and its axis within 45 deg of vertical.\n\n",
-       s->quick ? "4" : "2", s->quick ? "30" : "100", s->quick ? "quick: 30 s" : "memo grid, RK4 5 ms");
-    struct {
-        const char *id, *label;
-        double n, h, spin;
-    } c[] = {{"bnd-n23", "n = 2.3", 2.3, 0.06, 0},   {"bnd-n25", "n = 2.5", 2.5, 0.06, 0},
-             {"bnd-n27", "n = 2.7", 2.7, 0.06, 0},   {"bnd-n29", "n = 2.9", 2.9, 0.06, 0},
-             {"bnd-n23-spin", "n = 2.3, 1000 deg/s", 2.3, 0.06, 1000},
-             {"bnd-h62", "h = 6.2 cm, n = 2.3", 2.3, 0.062, 0},
-             {"bnd-h58", "h = 5.8 cm, n = 2.3", 2.3, 0.058, 0}};
+          "(memo grid, RK4 at 5 ms); a run is bounded while the reflector CM stays within max(a, "
+          "b) of the axis and D/2 of its height, and its axis within 45 deg of vertical. Each "
+          "case is symmetric, so its boundary is drawn in all four quadrants.\n\n",
+       s->quick ? "4" : "2", s->quick ? "30" : "100");
+    static const struct {
+        const char *id, *label, *n, *h, *spin;
+    } c[] = {{"bnd-n23", "n = 2.3", "2.3", "0.06", "0"},
+             {"bnd-n25", "n = 2.5", "2.5", "0.06", "0"},
+             {"bnd-n27", "n = 2.7", "2.7", "0.06", "0"},
+             {"bnd-n29", "n = 2.9", "2.9", "0.06", "0"},
+             {"bnd-n23-spin", "n = 2.3, 1000 deg/s", "2.3", "0.06", "1000"},
+             {"bnd-h62", "h = 6.2 cm, n = 2.3", "2.3", "0.062", "0"},
+             {"bnd-h58", "h = 5.8 cm, n = 2.3", "2.3", "0.058", "0"}};
     enum { NC = sizeof c / sizeof c[0] };
-    double x[512], y[512];
-    md(s, "| case | x* on the X axis (m) | y* on the Y axis (m) | boundary points |\n|---|---|---|---|\n");
+    md(s, "| case | x* on the X axis (m) | y* on the Y axis (m) | boundary points |\n"
+          "|---|---|---|---|\n");
+    char sets[NC][5][64];
+    const char *args[NC][MAX_ARGS];
+    int nargs[NC], ok[NC];
     for (int k = 0; k < NC; k++) {
-        struct br_params p = memo_case("p-star");
-        p.power_index[0] = p.power_index[1] = c[k].n;
-        p.shape[1] = -c[k].h;
-        p.initial.rate_deg_s[2] = p.linearization.rate_deg_s[2] = c[k].spin;
         int n = 0;
-        if (boundary(s, c[k].id, p, x, y, &n) == 0 && n > 0)
-            md(s, "| %s | %.3f | %.3f | %d |\n", c[k].label, x[0], y[n - 1], n);
-    }
-    char dirs[NC][1200];
-    const char *dp[NC], *lab[NC];
-    for (int k = 0; k < NC; k++) {
-        snprintf(dirs[k], sizeof dirs[k], "%s", subdir(s, c[k].id));
-        char *abs = realpath(dirs[k], NULL);
-        if (abs) {
-            snprintf(dirs[k], sizeof dirs[k], "%s", abs);
-            free(abs);
+        const char **a = args[k];
+        a[n++] = "boundary";
+        a[n++] = "--case";
+        a[n++] = "p-star";
+        a[n++] = "--memo-numerics";
+        snprintf(sets[k][0], sizeof sets[k][0], "power_index=%s", c[k].n);
+        snprintf(sets[k][1], sizeof sets[k][1], "height=%s", c[k].h);
+        snprintf(sets[k][2], sizeof sets[k][2], "spin=%s", c[k].spin);
+        snprintf(sets[k][3], sizeof sets[k][3], "boundary_x0=0.03");
+        for (int i = 0; i < 4; i++) a[n++] = "--set", a[n++] = sets[k][i];
+        if (s->quick) {
+            a[n++] = "--set";
+            a[n++] = "final_time=30";
+            a[n++] = "--set";
+            a[n++] = "boundary_dx=0.004";
+            a[n++] = "--set";
+            a[n++] = "boundary_dy=0.004";
         }
-        dp[k] = dirs[k];
-        lab[k] = c[k].label;
+        nargs[k] = n;
+        char dir[1200], reason[600];
+        snprintf(dir, sizeof dir, "%s/%s", s->out, c[k].id);
+        if (!stopping(s)) {
+            cli_mkdirs(dir);
+            br_checkpoint_remove_all(dir, "boundary.ckpt"); /* a stale one would refuse */
+        }
+        int rc = run(s, c[k].id, a, n, reason, sizeof reason);
+        ok[k] = rc == EXIT_OK;
+        if (rc == EXIT_INTERRUPTED) {
+            md(s, "| %s | not run: interrupted | | |\n", c[k].label);
+            continue;
+        }
+        if (rc != EXIT_OK) {
+            md(s, "| %s | FAILED: %s | | |\n", c[k].label, reason);
+            continue;
+        }
+        /* the first quadrant's rows: (x*, 0) first, (0, y*) last */
+        char path[1300];
+        snprintf(path, sizeof path, "%s/boundary.csv", dir);
+        struct csv f;
+        double x0 = NAN, ylast = NAN;
+        int count = 0;
+        if (!csv_open(&f, path)) {
+            char *field[3];
+            while (csv_next(&f, field, 3) == 3)
+                if (atoi(field[2]) == 1) {
+                    if (!count) x0 = strtod(field[0], NULL);
+                    ylast = strtod(field[1], NULL);
+                    count++;
+                }
+            fclose(f.fp);
+        }
+        if (count) md(s, "| %s | %.3f | %.3f | %d |\n", c[k].label, x0, ylast, count);
+        else {
+            md(s, "| %s | FAILED: no boundary points in %s | | |\n", c[k].label, path);
+            s->failures++;
+            ok[k] = 0;
+        }
     }
-    struct br_error err;
-    if (br_write_overlay(subdir(s, "fig15"), dp, lab, 5, &err) ||
-        br_write_overlay(subdir(s, "fig16"), dp + 4, lab + 4, 3, &err)) {
-        fprintf(stderr, "reproduce: overlay: %s\n", err.message);
-        s->failures++;
+    md(s, "\n");
+    for (int k = 0; k < NC; k++) {
+        char what[80];
+        snprintf(what, sizeof what, " (%s)", c[k].label);
+        alone_as(s, what, args[k], nargs[k], c[k].id);
     }
-    md(s, "\nFigure 15 of the memo: the power index and spin.\n\n![fig15](fig15/overlay.png)\n\n"
-          "Figure 16 of the memo: the reflector height (with n = 2.3 for reference).\n\n"
-          "![fig16](fig16/overlay.png)\n\n"
-          "Alone: `beamrider boundary --case p-star --memo-numerics --set power_index=2.3 "
-          "--set boundary_x0=0.03 --out bnd-n23`, then `beamrider overlay --out fig15 "
-          "\"n = 2.3=bnd-n23\" ...`\n\n");
+    /* Figure 15: the power index and spin; Figure 16: the height, with n = 2.3 for reference */
+    static const int fig15[] = {0, 1, 2, 3, 4}, fig16[] = {0, 5, 6};
+    const struct {
+        const char *id, *caption;
+        const int *pick;
+        int n;
+    } figs[2] = {{"fig15", "Figure 15 of the memo: the power index and spin.", fig15, 5},
+                 {"fig16", "Figure 16 of the memo: the reflector height, with n = 2.3 (h = 6 cm) "
+                           "for reference.",
+                  fig16, 3}};
+    for (int g = 0; g < 2; g++) {
+        if (stopping(s)) return;
+        /* run with the result directories' full paths; printed as they sit beside each other */
+        char pairs[8][1400], shown[8][200];
+        const char *a[12], *b[12];
+        int n = 0, all = 1;
+        a[n] = b[n] = "overlay";
+        n++;
+        for (int i = 0; i < figs[g].n; i++) {
+            int k = figs[g].pick[i];
+            all &= ok[k];
+            snprintf(pairs[i], sizeof pairs[i], "%s=%s/%s", c[k].label, s->out, c[k].id);
+            snprintf(shown[i], sizeof shown[i], "%s=%s", c[k].label, c[k].id);
+            a[n] = pairs[i];
+            b[n++] = shown[i];
+        }
+        md(s, "%s\n\n", figs[g].caption);
+        char reason[600];
+        if (!all) {
+            md(s, "FAILED: a boundary it needs failed (above).\n\n");
+            s->failures++;
+        } else if (run(s, figs[g].id, a, n, reason, sizeof reason) == EXIT_OK) {
+            md(s, "![%s](%s/overlay.png)\n\n", figs[g].id, figs[g].id);
+        } else {
+            md(s, "FAILED: %s\n\n", reason);
+        }
+        alone_as(s, " (where the boundary results are)", b, n, figs[g].id);
+    }
 }
 
 /* ---- time simulations ---------------------------------------------------------------------- */
 
-static int run(struct study *s, const char *id, const char *const *args, int nargs)
+/* the envelope of the Figure-18 run: largest |x|, |y| of the reflector CM, z range, tilt */
+static void envelope(struct study *s, const char *dir)
 {
-    char *argv[32];
-    char cmd[] = "simulate", out[] = "--out", quiet[] = "--quiet";
-    int k = 0;
-    argv[k++] = cmd;
-    for (int i = 0; i < nargs && k < 28; i++) argv[k++] = (char *)args[i];
-    argv[k++] = out;
-    argv[k++] = (char *)subdir(s, id);
-    argv[k++] = quiet;
-    argv[k] = NULL;
-    int rc = cmd_simulate(k, argv);
-    if (rc != EXIT_OK) s->failures++;
-    return rc;
+    char path[1300];
+    snprintf(path, sizeof path, "%s/simulation.csv", dir);
+    struct csv c;
+    struct findings *f = &s->f;
+    f->envelope_x = f->envelope_y = f->envelope_tilt = NAN;
+    if (csv_open(&c, path)) return;
+    double x = 0, y = 0, zlo = INFINITY, zhi = -INFINITY, tilt = 0;
+    char *field[16];
+    int rows = 0;
+    while (csv_next(&c, field, 16) >= 12) {
+        x = fmax(x, fabs(strtod(field[1], NULL)));
+        y = fmax(y, fabs(strtod(field[2], NULL)));
+        double z = strtod(field[3], NULL);
+        zlo = fmin(zlo, z), zhi = fmax(zhi, z);
+        tilt = fmax(tilt, strtod(field[11], NULL));
+        rows++;
+    }
+    fclose(c.fp);
+    if (!rows) return;
+    f->envelope_x = x, f->envelope_y = y, f->envelope_z[0] = zlo, f->envelope_z[1] = zhi;
+    f->envelope_tilt = tilt;
+}
+
+/* the slider run's vertical decay: least squares on log(peak of z - z0) after the first 2 s */
+static double decay_time(const char *dir, double cz0)
+{
+    char path[1300];
+    snprintf(path, sizeof path, "%s/simulation.csv", dir);
+    struct csv c;
+    if (csv_open(&c, path)) return NAN;
+    double z1 = 0, z2 = 0, t1 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int rows = 0, used = 0;
+    char *field[8];
+    while (csv_next(&c, field, 8) >= 7) {
+        double t = strtod(field[0], NULL), z = strtod(field[6], NULL) - cz0;
+        if (rows > 2 && z1 > z && z1 > z2 && z1 > 0 && t1 >= 2.0) {
+            double ly = log(z1);
+            sx += t1, sy += ly, sxx += t1 * t1, sxy += t1 * ly;
+            used++;
+        }
+        z2 = z1, z1 = z, t1 = t;
+        rows++;
+    }
+    fclose(c.fp);
+    if (used < 3) return NAN;
+    double slope = (used * sxy - sx * sy) / (used * sxx - sx * sx);
+    return -1 / slope;
+}
+
+static void simulation_result(struct study *s, int rc, const char *reason)
+{
+    if (rc == EXIT_INTERRUPTED) md(s, "Not run: interrupted.\n\n");
+    else if (rc == EXIT_PHYSICAL) md(s, "The run ended early: %s\n\n", reason);
+    else if (rc != EXIT_OK) md(s, "FAILED: %s\n\n", reason);
 }
 
 static void simulations(struct study *s)
 {
+    if (stopping(s)) return;
+    char reason[600];
+    const char *f18[] = {"simulate", "--case", "fig18", "--memo-numerics"};
     md(s, "## 4. Time simulations\n\n### Figure 18: P* at n = 2.3 from (4 cm, 2 cm)\n\n"
-          "RK4 at 5 ms for 100 s on the memo grid, the memo's numerics.\n\n"
-          "![fig18](fig18/simulation.png)\n\nAlone: `beamrider simulate --memo-numerics --out "
-          "fig18`\n\n");
-    const char *f18[] = {"--case", "fig18", "--memo-numerics"};
-    run(s, "fig18", f18, 3);
+          "RK4 at 5 ms for 100 s on the memo grid, the memo's numerics.\n\n");
+    int rc = run(s, "fig18", f18, 4, reason, sizeof reason);
+    simulation_result(s, rc, reason);
+    if (rc == EXIT_OK) {
+        char dir[1200];
+        snprintf(dir, sizeof dir, "%s/fig18", s->out);
+        envelope(s, dir);
+        md(s, "![fig18](fig18/simulation.png)\n\nThe reflector CM stays within |x| <= %.4f m, "
+              "|y| <= %.4f m and %.4f <= z <= %.4f m; the tilt reaches %.2f deg.\n\n",
+           s->f.envelope_x, s->f.envelope_y, s->f.envelope_z[0], s->f.envelope_z[1],
+           s->f.envelope_tilt);
+    }
+    alone(s, f18, 4, "fig18");
 
-    md(s, "### The damped 34 cm case (Figures 20, 20a, 21)\n\nHinge locked for 100 s, then "
-          "released (springs 0.008 Hz, damping ratio 0.006 on both axes: k = 2.368e-7 N m/rad, "
-          "c = 5.654e-8 N m s/rad, as the memo reports) for %s s with 1-s output.\n\n"
-          "![locked](damped34-locked/simulation.png)\n\n"
-          "![released](damped34-released/simulation_ends.png)\n\n"
-          "Alone: `beamrider simulate --case damped34-released --memo-numerics --out "
-          "damped34-released`\n\n",
-       s->quick ? "600" : "4560");
-    const char *lk[] = {"--case", "damped34", "--memo-numerics", "--set", "final_time=100"};
-    run(s, "damped34-locked", lk, 5);
-    const char *rl_quick[] = {"--case", "damped34-released", "--set", "final_time=600"};
-    const char *rl[] = {"--case", "damped34-released", "--memo-numerics"};
-    if (s->quick) run(s, "damped34-released", rl_quick, 4);
-    else run(s, "damped34-released", rl, 3);
+    if (stopping(s)) return;
+    const char *tf = s->quick ? "final_time=600" : "final_time=4560";
+    md(s, "### The damped 34 cm case (Figures 20, 20a, 21)\n\nTwo runs, each from t = 0 at the "
+          "case's offset with the memo's numerics: the hinge locked for 100 s (Figure 20), and "
+          "the hinge released from the start (springs 0.008 Hz, damping ratio 0.006 on both "
+          "axes) for %s s with 1-s output (Figures 20a and 21: its first and last 100 s).\n\n",
+       s->quick ? "600 (the memo: 4560)" : "4560");
+    const char *lk[] = {"simulate", "--case", "damped34", "--memo-numerics", "--set",
+                        "final_time=100"};
+    rc = run(s, "damped34-locked", lk, 6, reason, sizeof reason);
+    simulation_result(s, rc, reason);
+    if (rc == EXIT_OK) md(s, "![locked](damped34-locked/simulation.png)\n\n");
+    alone(s, lk, 6, "damped34-locked");
+    if (stopping(s)) return;
+    const char *rl[] = {"simulate", "--case", "damped34-released", "--memo-numerics", "--set", tf};
+    rc = run(s, "damped34-released", rl, 6, reason, sizeof reason);
+    simulation_result(s, rc, reason);
+    if (rc == EXIT_OK) md(s, "![released](damped34-released/simulation_ends.png)\n\n");
+    alone(s, rl, 6, "damped34-released");
 
+    if (stopping(s)) return;
     md(s, "### The sliding joint damps the hopping mode\n\nThe released 34 cm case with a 1 Hz, "
-          "damping ratio 0.2 slider along the mast, started 3 mm above its trim: the vertical "
-          "motion (vehicle CM panel) dies out.\n\n![slider](slider/simulation.png)\n\n");
-    const char *sl[] = {"--case", "damped34-slider", "--set", "x0=0", "--set", "y0=0", "--set",
-                        "z0=0.003", "--set", "final_time=20", "--set", "output_dt=0.05"};
-    run(s, "slider", sl, 12);
-    /* its decay rate from the linearisation */
-    struct br_params p;
-    br_params_case("damped34-slider", &p, NULL);
-    struct br_model *m;
-    struct br_error err;
-    if (!br_model_create(&p, &m, &err)) {
+          "damping ratio 0.2 slider along the mast, started 3 mm above its trim (beamrider's "
+          "default numerics): the vertical motion (vehicle CM panel) dies out.\n\n");
+    const char *sl[] = {"simulate", "--case", "damped34-slider", "--set", "x0=0", "--set", "y0=0",
+                        "--set", "z0=0.003", "--set", "final_time=20", "--set", "output_dt=0.05"};
+    rc = run(s, "slider", sl, 13, reason, sizeof reason);
+    simulation_result(s, rc, reason);
+    if (rc == EXIT_OK) md(s, "![slider](slider/simulation.png)\n\n");
+    /* its decay rate from the linearisation, and from the simulation's envelope */
+    struct cli_case cc;
+    struct br_model *m = NULL;
+    struct br_error err = {0};
+    if (load_case(sl + 1, 12, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
         struct br_state at;
-        br_state_from_initial(m, &p.linearization, &at);
+        br_state_from_initial(m, &cc.p.linearization, &at);
         struct br_stability st;
+        struct br_mass_props v;
+        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+        char dir[1200];
+        snprintf(dir, sizeof dir, "%s/slider", s->out);
+        s->f.slider_tau = rc == EXIT_OK ? decay_time(dir, v.cm[2]) : NAN;
         if (!br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) {
             double slow = -INFINITY;
             for (int i = 0; i < st.n; i++)
                 if (st.mode[i].kind == BR_MODE_SLIDER || st.mode[i].kind == BR_MODE_HOPPING)
                     slow = fmax(slow, st.mode[i].re);
-            md(s, "The slowest vertical mode decays at %.3f 1/s: time constant %.2f s (the "
-                  "simulation's envelope gives 2.851 s; tests/physics/test_hinge.c checks the "
-                  "agreement to 5 %%).\n\n",
-               -slow, -1 / slow);
+            md(s, "The slowest vertical mode of the linearisation decays at %.3f 1/s: time "
+                  "constant %.3f s. The simulation's envelope (least squares on the logarithm of "
+                  "the vehicle CM's upward peaks after the first 2 s) gives %.3f s, %+.2f %% from "
+                  "the linearisation.\n\n",
+               -slow, -1 / slow, s->f.slider_tau, 100 * (s->f.slider_tau * -slow - 1));
         }
-        br_model_free(m);
     }
-    md(s, "Alone: `beamrider simulate --case damped34-slider --set x0=0 --set y0=0 --set "
-          "z0=0.003 --set final_time=20 --out slider`\n\n");
+    br_model_free(m);
+    cli_case_free(&cc);
+    alone(s, sl, 13, "slider");
 }
 
 /* ---- convergence --------------------------------------------------------------------------- */
 
 static void convergence(struct study *s)
 {
+    if (stopping(s)) return;
     md(s, "## 5. Convergence: the memo grid against polar Gauss\n\nThe 34 cm case, hinge locked: "
-          "levitation power and the three distinct non-zero eigenvalues (rad/s). The memo grid is "
-          "first order at the rim and converges slowly and unevenly; polar Gauss has converged "
-          "to 4 digits at 8 x 32 nodes.\n\n| elements | power (MW) | pendulum 1 | pendulum 2 | "
-          "hop |\n|---|---|---|---|---|\n");
-    struct {
-        enum br_quadrature q;
-        int a, b;
-    } rows[] = {{BR_QUAD_MEMO_GRID, 10, 0},  {BR_QUAD_MEMO_GRID, 25, 0},
-                {BR_QUAD_MEMO_GRID, 50, 0},  {BR_QUAD_MEMO_GRID, 100, 0},
-                {BR_QUAD_POLAR_GAUSS, 4, 16}, {BR_QUAD_POLAR_GAUSS, 8, 32},
-                {BR_QUAD_POLAR_GAUSS, 16, 64}};
+          "levitation power and the three distinct non-zero eigenvalues (rad/s, tangent form). "
+          "The memo grid is first order at the rim and converges slowly and unevenly; polar "
+          "Gauss has converged to 4 digits at 8 x 32 nodes.\n\n| elements | power (MW) | "
+          "pendulum 1 | pendulum 2 | hop |\n|---|---|---|---|---|\n");
+    static const struct {
+        const char *sets[3];
+        const char *label;
+    } rows[] = {{{"elements=10"}, "memo grid N = 10"},
+                {{"elements=25"}, "memo grid N = 25"},
+                {{"elements=50"}, "memo grid N = 50"},
+                {{"elements=100"}, "memo grid N = 100"},
+                {{"quadrature=gauss", "gauss_radial=4", "gauss_angular=16"}, "polar Gauss 4 x 16"},
+                {{"quadrature=gauss", "gauss_radial=8", "gauss_angular=32"}, "polar Gauss 8 x 32"},
+                {{"quadrature=gauss", "gauss_radial=16", "gauss_angular=64"},
+                 "polar Gauss 16 x 64"}};
     int nrows = s->quick ? 6 : 7;
     for (int r = 0; r < nrows; r++) {
-        struct br_params p = memo_case("damped34");
-        p.quadrature = rows[r].q;
-        if (rows[r].q == BR_QUAD_MEMO_GRID) p.elements[0] = p.elements[1] = rows[r].a;
-        else p.gauss_radial = rows[r].a, p.gauss_angular = rows[r].b;
-        struct br_model *m;
-        struct br_error err;
-        if (br_model_create(&p, &m, &err)) continue;
-        struct br_state at;
-        br_state_from_initial(m, &p.linearization, &at);
+        const char *args[10] = {"linearize", "--case", "damped34", "--memo-numerics"};
+        int n = 4;
+        for (int i = 0; i < 3 && rows[r].sets[i]; i++) args[n++] = "--set", args[n++] = rows[r].sets[i];
+        struct cli_case cc;
+        struct br_model *m = NULL;
+        struct br_error err = {0};
         struct br_stability st;
-        br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err);
+        int bad = load_case(args + 1, n - 1, &cc) != EXIT_OK;
+        if (!bad && br_model_create(&cc.p, &m, &err)) bad = 1;
+        if (!bad) {
+            struct br_state at;
+            br_state_from_initial(m, &cc.p.linearization, &at);
+            if (br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) bad = 1;
+        }
+        if (bad) {
+            md(s, "| %s | FAILED: %s | | | |\n", rows[r].label,
+               err.message[0] ? err.message : "the case did not load (see standard error)");
+            s->failures++;
+            br_model_free(m);
+            cli_case_free(&cc);
+            continue;
+        }
         double w[3] = {0, 0, 0}; /* low pendulum, high pendulum, hop */
         for (int i = 0; i < st.n; i++) {
             double f = st.mode[i].im;
@@ -382,18 +797,213 @@ static void convergence(struct study *s)
                 if (f > w[1]) w[1] = f;
             }
         }
-        char label[64];
-        if (rows[r].q == BR_QUAD_MEMO_GRID)
-            snprintf(label, sizeof label, "memo grid N = %d (%d)", rows[r].a,
-                     br_model_element_count(m));
-        else
-            snprintf(label, sizeof label, "polar Gauss %d x %d (%d)", rows[r].a, rows[r].b,
-                     br_model_element_count(m));
-        md(s, "| %s | %.2f | %.4f | %.4f | %.4f |\n", label, br_model_power(m) * 1e-6, w[0], w[1],
-           w[2]);
+        md(s, "| %s (%d) | %.2f | %.4f | %.4f | %.4f |\n", rows[r].label,
+           br_model_element_count(m), br_model_power(m) * 1e-6, w[0], w[1], w[2]);
         br_model_free(m);
+        cli_case_free(&cc);
     }
-    md(s, "| the memo (memo grid, N = 25) | (not given) | 1.1646 | 3.1848 | 6.4547 |\n\n");
+    md(s, "| the memo (memo grid, N = 25) | (not given) | 1.1646 | 3.1848 | 6.4547 |\n\n"
+          "Alone: `beamrider linearize --case damped34 --memo-numerics --set elements=25` (or "
+          "`--set quadrature=gauss --set gauss_radial=8 --set gauss_angular=32`)\n\n");
+}
+
+/* ---- the memo's numbers beside beamrider's --------------------------------------------------- */
+
+/* the memo's printed numbers: the reference this report compares against */
+static const struct memo_number {
+    const char *quantity;
+    double value;
+    const char *text; /* as the memo prints it */
+    double half_digit; /* half a unit of the memo's last printed digit */
+} memo_numbers[] = {
+    {"Figure-18 case: levitation power (MW)", 663, "663", 0.5},
+    {"Figure-18 case: vehicle mass (g)", 7.07, "7.07", 0.005},
+    {"Figure-18 case: reflector mass (g)", 0.22, "0.22", 0.005},
+    {"Figure-18 case: reflector area (cm^2)", 434, "~434", 0.5},
+    {"Figure-18 case: vehicle CM z at the null state (m)", -0.3, "~-0.3", 0.05},
+    {"34 cm released: hinge stiffness k (N m/rad)", 2.368e-7, "2.368e-7", 0.0005e-7},
+    {"34 cm released: hinge damping c (N m s/rad)", 5.654e-8, "5.654e-8", 0.0005e-8},
+    {"34 cm locked: zero eigenvalues (raw 17-state form)", 7, "7", 0.5},
+    {"34 cm locked: eigenvalue pair 1, +-i (rad/s), x2", 1.1646, "1.1646", 0.00005},
+    {"34 cm locked: eigenvalue pair 2, +-i (rad/s), x2", 3.1848, "3.1848", 0.00005},
+    {"34 cm locked: hop eigenvalue, +-i (rad/s)", 6.4547, "6.4547", 0.00005},
+    {"P* hopping estimate (rad/s)", 6.6, "6.6", 0.05},
+    {"P* NS span range 1, lower end (m)", 0.211, "0.211", 0.0005},
+    {"P* NS span range 1, upper end (m)", 0.227, "0.227", 0.0005},
+    {"P* NS span range 2, lower end (m)", 0.283, "0.283", 0.0005},
+    {"P* NS span range 2, upper end (m)", 0.285, "0.285", 0.0005},
+};
+
+enum {
+    MN_POWER, MN_MASS, MN_REFL_MASS, MN_AREA, MN_CMZ, MN_K, MN_C, MN_ZEROS, MN_P1, MN_P2, MN_HOP,
+    MN_HOP_EST, MN_NS1_LO, MN_NS1_HI, MN_NS2_LO, MN_NS2_HI, MN_COUNT
+};
+
+static void memo_row(struct study *s, int i, double ours, const char *ours_text, double tol,
+                     const char *why)
+{
+    const struct memo_number *q = &memo_numbers[i];
+    char val[64], diff[64];
+    if (ours_text) snprintf(val, sizeof val, "%s", ours_text);
+    else if (isnan(ours)) snprintf(val, sizeof val, "not computed");
+    else snprintf(val, sizeof val, "%.6g", ours);
+    if (isnan(ours)) snprintf(diff, sizeof diff, "-");
+    else if (q->value != 0)
+        snprintf(diff, sizeof diff, "%+.3g (%+.2f %%)", ours - q->value,
+                 100 * (ours - q->value) / fabs(q->value));
+    else snprintf(diff, sizeof diff, "%+.3g", ours - q->value);
+    /* agreement: within the memo's printed digits, or within `tol` (a sweep step) */
+    double allow = fmax(q->half_digit, tol);
+    const char *word = isnan(ours) ? "FAILED: not computed"
+                       : fabs(ours - q->value) <= allow ? "agrees"
+                                                        : why;
+    md(s, "| %s | %s | %s | %s | %s |\n", q->quantity, q->text, val, diff, word);
+}
+
+static void memo_table(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 6. The memo's numbers beside beamrider's\n\nEvery number the memo prints, beside "
+          "the value beamrider computes now with the memo's numerics (memo grid N = 25, RK4 at "
+          "5 ms). \"agrees\" means within half a unit of the memo's last printed digit (for the "
+          "stable ranges, which the memo read off plots: within one sweep step of this run).\n\n"
+          "| quantity | the memo | beamrider | difference | |\n|---|---|---|---|---|\n");
+    double v[MN_COUNT];
+    for (int i = 0; i < MN_COUNT; i++) v[i] = NAN;
+    struct cli_case cc;
+    struct br_model *m = NULL;
+    struct br_error err = {0};
+    double exact_area = NAN;
+    const char *f18[] = {"--case", "fig18", "--memo-numerics"};
+    if (load_case(f18, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
+        struct br_mass_props b;
+        v[MN_POWER] = br_model_power(m) * 1e-6;
+        br_model_mass_props(m, BR_BODY_VEHICLE, &b);
+        v[MN_MASS] = b.mass * 1e3;
+        v[MN_CMZ] = b.cm[2];
+        br_model_mass_props(m, BR_BODY_REFLECTOR, &b);
+        v[MN_REFL_MASS] = b.mass * 1e3;
+        v[MN_AREA] = br_model_area(m) * 1e4;
+        struct br_params g = cc.p; /* the exact cone: polar Gauss is exact to the digits here */
+        g.quadrature = BR_QUAD_POLAR_GAUSS;
+        struct br_model *mg;
+        if (!br_model_create(&g, &mg, &err)) {
+            exact_area = br_model_area(mg) * 1e4;
+            br_model_free(mg);
+        }
+    }
+    br_model_free(m), m = NULL;
+    cli_case_free(&cc);
+    const char *rel[] = {"--case", "damped34-released", "--memo-numerics"};
+    if (load_case(rel, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err))
+        br_model_joint_constants(m, 0, &v[MN_K], &v[MN_C]);
+    br_model_free(m), m = NULL;
+    cli_case_free(&cc);
+    const char *lk[] = {"--case", "damped34", "--memo-numerics"};
+    if (load_case(lk, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
+        struct br_state at;
+        br_state_from_initial(m, &cc.p.linearization, &at);
+        struct br_stability st;
+        if (!br_stability_eigen(m, &at, BR_JACOBIAN_RAW, NULL, &st, &err)) {
+            int zeros = 0, pend = 0;
+            double w[2] = {INFINITY, 0};
+            for (int k = 0; k < st.n; k++) {
+                /* 1e-4 rad/s: the finite-difference noise on structural zeros is ~1e-5 */
+                if (hypot(st.mode[k].re, st.mode[k].im) < 1e-4) zeros++;
+                else if (st.mode[k].im > 0 && st.mode[k].kind == BR_MODE_HOPPING)
+                    v[MN_HOP] = st.mode[k].im;
+                else if (st.mode[k].im > 0 && st.mode[k].kind == BR_MODE_PENDULUM)
+                    w[0] = fmin(w[0], st.mode[k].im), w[1] = fmax(w[1], st.mode[k].im), pend++;
+            }
+            v[MN_ZEROS] = zeros;
+            if (pend) v[MN_P1] = w[0], v[MN_P2] = w[1];
+        }
+    }
+    br_model_free(m), m = NULL;
+    cli_case_free(&cc);
+    const char *ps[] = {"--case", "p-star", "--memo-numerics"};
+    double hop_numerical = NAN;
+    if (load_case(ps, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
+        const struct br_params *p = br_model_params(m);
+        v[MN_HOP_EST] = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0],
+                                        -p->gravity[2]);
+        struct br_state at;
+        br_state_from_initial(m, &p->linearization, &at);
+        struct br_stability st;
+        if (!br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err))
+            for (int k = 0; k < st.n; k++)
+                if (st.mode[k].kind == BR_MODE_HOPPING && st.mode[k].im > 0)
+                    hop_numerical = st.mode[k].im;
+    }
+    br_model_free(m), m = NULL;
+    cli_case_free(&cc);
+    if (s->f.span_a_n >= 1) v[MN_NS1_LO] = s->f.span_a[0], v[MN_NS1_HI] = s->f.span_a[1];
+    if (s->f.span_b_n >= 2) v[MN_NS2_LO] = s->f.span_b[0], v[MN_NS2_HI] = s->f.span_b[1];
+
+    char why_area[200];
+    snprintf(why_area, sizeof why_area,
+             "differs: the memo grid's rim elements (first order) lose area; the exact cone "
+             "has %.2f cm^2 (polar Gauss)", exact_area);
+    memo_row(s, MN_POWER, v[MN_POWER], NULL, 0, "differs");
+    memo_row(s, MN_MASS, v[MN_MASS], NULL, 0, "differs");
+    memo_row(s, MN_REFL_MASS, v[MN_REFL_MASS], NULL, 0, "differs");
+    memo_row(s, MN_AREA, v[MN_AREA], NULL, 0, why_area);
+    memo_row(s, MN_CMZ, v[MN_CMZ], NULL, 0, "differs");
+    memo_row(s, MN_K, v[MN_K], NULL, 0, "differs");
+    memo_row(s, MN_C, v[MN_C], NULL, 0, "differs");
+    memo_row(s, MN_ZEROS, v[MN_ZEROS], NULL, 0, "differs");
+    memo_row(s, MN_P1, v[MN_P1], NULL, 0, "differs");
+    memo_row(s, MN_P2, v[MN_P2], NULL, 0, "differs");
+    char why_last[200];
+    snprintf(why_last, sizeof why_last, "differs in the memo's last digit: beamrider's %.6f "
+             "rounds to %.4f",
+             v[MN_HOP], v[MN_HOP]);
+    memo_row(s, MN_HOP, v[MN_HOP], NULL, 0, why_last);
+    char why_hop[200];
+    snprintf(why_hop, sizeof why_hop, "differs; the estimate is for a flat reflector: the "
+             "hopping mode of the linearisation is at %.3f rad/s", hop_numerical);
+    memo_row(s, MN_HOP_EST, v[MN_HOP_EST], NULL, 0, why_hop);
+    const char *plot_why = "differs by more than a sweep step";
+    memo_row(s, MN_NS1_LO, v[MN_NS1_LO], NULL, s->f.span_step_a, plot_why);
+    memo_row(s, MN_NS1_HI, v[MN_NS1_HI], NULL, s->f.span_step_a, plot_why);
+    memo_row(s, MN_NS2_LO, v[MN_NS2_LO], NULL, s->f.span_step_b, plot_why);
+    memo_row(s, MN_NS2_HI, v[MN_NS2_HI], NULL, s->f.span_step_b, plot_why);
+    char env[200];
+    snprintf(env, sizeof env, "|x| <= %.4f m, |y| <= %.4f m, tilt <= %.2f deg",
+             s->f.envelope_x, s->f.envelope_y, s->f.envelope_tilt);
+    md(s, "| Figure-18 run: lateral and tilt envelope | within about +-4 cm laterally (a "
+          "figure only, no number) | %s | - | the memo gives it only as a figure; the start "
+          "(4 cm, 2 cm) is the largest offset |\n",
+       isnan(s->f.envelope_x) ? "not computed" : env);
+    md(s, "| P* spin, 0 to 1000 deg/s: stable band | the memo's test is the instantaneous "
+          "Jacobian (no band among the numbers this report holds) | instantaneous: %s; "
+          "Floquet: %s | - | only the Floquet test is valid with spin: it is the verdict |\n\n",
+       s->f.spin_instant[0] ? s->f.spin_instant : "not computed",
+       s->f.spin_floquet[0] ? s->f.spin_floquet : "not computed");
+    md(s, "Alone: `beamrider info --case fig18 --memo-numerics` (power, masses, area, CM), "
+          "`beamrider info --case damped34-released --memo-numerics` (k and c), `beamrider "
+          "linearize --case damped34 --memo-numerics` (the eigenvalues), `beamrider info --case "
+          "p-star --memo-numerics` (the hopping estimate); the ranges, envelope and spin band "
+          "come from the studies above.\n\n");
+}
+
+/* ---- the run ------------------------------------------------------------------------------- */
+
+/* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
+static void remove_temporaries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    if (!d) return;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        const char *t = strstr(e->d_name, ".tmp");
+        while (t && strstr(t + 1, ".tmp")) t = strstr(t + 1, ".tmp");
+        if (!t || (t[4] != '\0' && strlen(t + 4) != 6)) continue;
+        char path[1400];
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path);
+    }
+    closedir(d);
 }
 
 int cmd_reproduce(int argc, char **argv)
@@ -403,13 +1013,15 @@ int cmd_reproduce(int argc, char **argv)
                                          {"threads", required_argument, 0, 'j'},
                                          {"help", no_argument, 0, 'h'},
                                          {0, 0, 0, 0}};
-    struct study s = {"reproduce", 0, NULL, 0};
-    int opt, threads = 0;
+    struct study s;
+    memset(&s, 0, sizeof s);
+    s.out = "reproduce";
+    int opt;
     optind = 1;
     while ((opt = getopt_long(argc, argv, "o:j:h", opts, NULL)) != -1) {
         if (opt == 'o') s.out = optarg;
         else if (opt == 'Q') s.quick = 1;
-        else if (opt == 'j') threads = atoi(optarg);
+        else if (opt == 'j') s.threads = atoi(optarg);
         else if (opt == 'h') {
             fputs(help, stdout);
             return EXIT_OK;
@@ -423,7 +1035,13 @@ int cmd_reproduce(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
     if (cli_mkdirs(s.out)) return EXIT_FAILURE_IO;
-    br_set_threads(threads);
+    char *abs = realpath(s.out, NULL); /* the overlays run from their own directory */
+    char out_abs[1024];
+    snprintf(out_abs, sizeof out_abs, "%s", abs ? abs : s.out);
+    free(abs);
+    s.out = out_abs;
+    br_set_threads(s.threads);
+    s.f.envelope_x = s.f.envelope_y = s.f.envelope_tilt = s.f.slider_tau = NAN;
     char path[1200], tmp[1300];
     snprintf(path, sizeof path, "%s/report.md", s.out);
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
@@ -432,22 +1050,47 @@ int cmd_reproduce(int argc, char **argv)
         fprintf(stderr, "beamrider reproduce: cannot write %s\n", tmp);
         return EXIT_FAILURE_IO;
     }
+    stop_requested = 0;
+    struct sigaction sa = {0}, old_int, old_term;
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
     double t0 = cli_now();
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
-           "beside this report; every study names the command that makes its figure alone.\n\n",
+           "beside this report; every study names the command that makes its figure alone, with "
+           "the same numbers. Section 6 sets every number the memo prints beside beamrider's.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
     static const char *const names[] = {"shapes", "sweeps", "boundaries", "simulations",
-                                        "convergence"};
-    void (*studies[])(struct study *) = {shapes, sweeps, boundaries, simulations, convergence};
-    for (int k = 0; k < 5; k++) {
+                                        "convergence", "memo numbers"};
+    void (*studies[])(struct study *) = {shapes, sweeps, boundaries, simulations, convergence,
+                                         memo_table};
+    for (int k = 0; k < 6 && !stopping(&s); k++) {
         double t = cli_now();
-        fprintf(stderr, "reproduce: %s ...", names[k]);
+        fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);
-        fprintf(stderr, " %.1f s\n", cli_now() - t);
+        fprintf(stderr, "reproduce: %s done in %.1f s\n", names[k], cli_now() - t);
     }
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
     double wall = cli_now() - t0;
+    if (stopping(&s)) {
+        fclose(s.md);
+        unlink(tmp);
+        for (int i = 0; i < s.ndirs; i++) {
+            char dir[1200];
+            snprintf(dir, sizeof dir, "%s/%s", s.out, s.dirs[i]);
+            remove_temporaries(dir);
+            br_checkpoint_remove_all(dir, "boundary.ckpt");
+        }
+        remove_temporaries(s.out);
+        fprintf(stderr, "beamrider reproduce: interrupted after %.1f s; the finished figures are "
+                        "kept in %s, no report written\n",
+                wall, s.out);
+        return EXIT_INTERRUPTED;
+    }
     md(&s, "---\n\nThe whole %s run took %.1f s%s.\n", s.quick ? "quick" : "full", wall,
-       s.failures ? " and some studies FAILED (see the messages on standard error)" : "");
+       s.failures ? " and some studies FAILED (marked above; the messages are on standard error)"
+                  : "");
     fclose(s.md);
     if (rename(tmp, path) != 0) return EXIT_FAILURE_IO;
     printf("beamrider reproduce: %s in %.1f s%s\n", path, wall,

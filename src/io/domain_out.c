@@ -203,6 +203,7 @@ enum br_status br_write_boundary(const char *dir, const double *x, const double 
                   "set output outfile\n"
                   "set datafile separator ','\n"
                   "set grid\nset size ratio -1\n"
+                  "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
                   "set title 'domain of stability: initial reflector CM offsets that stay bounded'\n"
                   "set xlabel 'x (m)'; set ylabel 'y (m)'\n"
                   "plot 'boundary.csv' using 1:2 with linespoints pt 7 ps 0.5 title 'boundary'\n");
@@ -284,7 +285,8 @@ enum br_status br_write_overlay(const char *out_dir, const char *const *dirs,
                   "if (!exists('outfile')) outfile = 'overlay.png'\n"
                   "set output outfile\n"
                   "set datafile separator ','\n"
-                  "set grid\nset size ratio -1\nset key top right\n"
+                  "set grid\nset size ratio -1\nset key below vertical maxrows 4\n"
+                  "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\n"
                   "set title 'domains of stability'\n"
                   "set xlabel 'x (m)'; set ylabel 'y (m)'\n"
                   "plot ");

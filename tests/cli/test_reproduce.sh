@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# beamrider reproduce --quick: every study's figure and the report, with the memo's numbers
+# beamrider reproduce --quick: every study's figure and the report, with the memo's numbers;
+# the report's "Alone" commands give the same numbers; an interrupt cleans up
 set -u
-br=$1
+br=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 pass=0 fail=0
 check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
-"$br" reproduce --quick --out "$work/r" > "$work/out.txt" 2>&1
+"$br" reproduce --quick --out "$work/r" > "$work/out.txt" 2> "$work/err.txt"
 check '[ $? -eq 0 ]' "reproduce --quick exits 0"
 r="$work/r/report.md"
 check "[ -s '$r' ]" "report.md written"
@@ -15,12 +16,60 @@ missing=0
 for png in $(grep -o '([^)]*\.png)' "$r" | tr -d '()'); do [ -s "$work/r/$png" ] || { echo "missing $png"; missing=1; }; done
 check '[ $missing -eq 0 ]' "every figure of the report exists"
 check "[ \$(grep -c '\.png)' '$r') -ge 18 ]" "18 figures: shapes, 11 sweeps, 2 boundary overlays, 4 simulations"
-for section in "Reflector shapes" "Linear stability" "Domain of stability" "Time simulations" "Convergence"; do
-  check "grep -q '$section' '$r'" "section: $section"
+for section in "Reflector shapes" "Linear stability" "Domain of stability" "Time simulations" "Convergence" "The memo's numbers beside beamrider's"; do
+  check "grep -q \"$section\" '$r'" "section: $section"
 done
+check "! grep -q FAILED '$r'" "no study failed"
 check "grep -q 'the memo reports: 0.211 to 0.227 m and 0.283 to 0.285 m' '$r'" "the memo's span ranges beside ours"
 check "grep -q '| memo grid N = 25 (1961) | 309.64 | 1.1646 | 3.1848 | 6.4548 |' '$r' || grep -q '| memo grid N = 25 (1961) | 309.64 | 1.1646 | 3.1848 | 6.4547 |' '$r'" "convergence table: the memo grid's 34 cm eigenvalues"
-check "grep -q 'Alone: .beamrider ' '$r'" "figures name the command that makes them"
 check "grep -q 'took' '$r'" "the run reports its time"
+
+# the memo table: each printed number with beamrider's beside it. The values are the memo
+# grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit
+row() { grep -F "| $1 | $2 |" "$r"; }
+check "row 'Figure-18 case: levitation power (MW)' 663 | grep -q '| 662.6[45]' " "memo table: 663 MW beside 662.65 MW"
+check "row 'Figure-18 case: vehicle mass (g)' 7.07 | grep -q agrees" "memo table: vehicle mass agrees"
+check "row 'Figure-18 case: reflector mass (g)' 0.22 | grep -q agrees" "memo table: reflector mass agrees"
+check "row 'Figure-18 case: reflector area (cm^2)' '~434' | grep -q 'exact cone has 433.0[0-9] cm^2'" "memo table: area differs, and says why"
+check "row '34 cm released: hinge stiffness k (N m/rad)' 2.368e-7 | grep -q agrees" "memo table: k"
+check "row '34 cm released: hinge damping c (N m s/rad)' 5.654e-8 | grep -q agrees" "memo table: c"
+check "row '34 cm locked: zero eigenvalues (raw 17-state form)' 7 | grep -q '| 7 |'" "memo table: seven zeros"
+check "row '34 cm locked: eigenvalue pair 1, +-i (rad/s), x2' 1.1646 | grep -q agrees" "memo table: 1.1646"
+check "row 'P* NS span range 2, upper end (m)' 0.285 | grep -q agrees" "memo table: the second span window"
+check "grep -q '| Figure-18 run: lateral and tilt envelope | .*|x| <= 0.04' '$r'" "memo table: Figure-18 envelope, |x| up to the 4 cm start"
+check "grep -q '| P\* spin, 0 to 1000 deg/s: stable band | .*Floquet: 0 to 1000 deg/s' '$r'" "memo table: the spin band's Floquet verdict"
+# the slider's time constant is computed from its run, not quoted: it moves with the run
+check "grep -Eq 'envelope .* gives 2\.[0-9]{3} s' '$r'" "slider: the envelope's time constant is printed"
+
+# each kind of figure: its Alone command, run on its own, gives the same numbers
+mkdir -p "$work/alone"
+alone() { grep -o "Alone[^:]*: \`beamrider [^\`]*--out $1\`" "$r" | head -1 | sed 's/^[^`]*`beamrider //; s/`$//'; }
+same=0
+for spec in "span-a sweep.csv" "bnd-n29 boundary.csv" "slider simulation.csv" "damped34-released simulation.csv"; do
+  set -- $spec
+  cmd=$(alone "$1")
+  if [ -z "$cmd" ]; then echo "no Alone command for $1"; same=1; continue; fi
+  (cd "$work/alone" && eval "\"$br\" $cmd" > /dev/null 2>&1)
+  if ! cmp -s "$work/alone/$1/$2" "$work/r/$1/$2"; then echo "Alone for $1 gives another $2: $cmd"; same=1; fi
+done
+check '[ $same -eq 0 ]' "Alone commands reproduce the figures' numbers exactly (sweep, boundary, two simulations)"
+(cd "$work/r" && eval "\"$br\" $(alone fig16)" > /dev/null 2>&1)
+check "grep -q \"title 'n = 2.3'\" '$work/r/fig16/overlay.gp' && grep -q bnd-n23/boundary.csv '$work/r/fig16/overlay.gp'" "Figure 16 has the n = 2.3 reference curve (not the 1000 deg/s one)"
+
+# an interrupt stops, keeps finished figures, leaves no temporaries and no report
+for sig in INT TERM; do
+  out="$work/int-$sig"
+  "$br" reproduce --quick --out "$out" > "$work/int.out" 2> "$work/int.err" &
+  pid=$!
+  for i in $(seq 1 200); do [ -s "$out/span-a/sweep.png" ] && break; sleep 0.1; done
+  kill -$sig $pid
+  wait $pid
+  rc=$?
+  check "[ $rc -eq 130 ]" "SIG$sig: exit status 130 (got $rc)"
+  check "grep -q interrupted '$work/int.err'" "SIG$sig: says interrupted"
+  check "[ ! -e '$out/report.md' ] && [ ! -e '$out/report.md.tmp' ]" "SIG$sig: no report, no report.md.tmp"
+  check "[ -z \"\$(find '$out' -name '*.tmp*')\" ]" "SIG$sig: no temporary files left"
+  check "[ -s '$out/shapes/shapes.png' ] && [ -s '$out/span-a/sweep.png' ]" "SIG$sig: finished figures kept"
+done
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
