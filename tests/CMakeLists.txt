@@ -28,12 +28,15 @@ br_test(test_accuracy analysis/test_accuracy.c)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
+br_test(test_gnuplot_quote io/test_gnuplot_quote.c)
 
 add_test(NAME malformed_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/run_malformed.sh $<TARGET_FILE:beamrider-cli>
           ${CMAKE_CURRENT_SOURCE_DIR}/io/malformed)
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_end_to_end.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME figures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/test_figures.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
 
