@@ -96,7 +96,8 @@ static int modes_of_kind(const struct br_sweep_point *pt, enum br_mode_kind kind
 static int stable_at(const struct br_sweep_point *pt, int floquet)
 {
     if (pt->status != BR_OK) return 0;
-    if (floquet) return pt->has_floquet && pt->floquet.verdict != BR_UNSTABLE;
+    /* without spin the two tests agree: a point with no Floquet result uses its eigenvalues */
+    if (floquet && pt->has_floquet) return pt->floquet.verdict != BR_UNSTABLE;
     return pt->eig.verdict != BR_UNSTABLE;
 }
 

@@ -44,6 +44,11 @@ check "[ \$(grep -o \"lc rgb '#[0-9a-f]*' title (j == 0 ? 'hopping'\" $gp | sort
 jump=$(awk '/^\$kind1 << EOD/{on=1; next} /^EOD/{on=0} on { rows++; n=(NF-1)/2; if (have) for (j=0;j<n;j++) { d=$(2+2*j)-prev[j]; if (d<0) d=-d; if (d>m && $(2+2*j)!="NaN") m=d }; for (j=0;j<n;j++) prev[j]=$(2+2*j); have=1 } END {print (rows == 81 ? m+0 : "no-branches")}' $gp)
 check "awk -v j=$jump 'BEGIN{exit !(j != \"no-branches\" && j < 1.0)}'" "pendulum branches, 81 points, are continuous (largest jump $jump 1/s)"
 
+# with spin the windows are the Floquet test's; the point without spin has only eigenvalues,
+# which agree with it there (P* is Floquet-stable at 0, 500 and 1000 deg/s: one window from 0)
+"$br" sweep --case p-star --param spin --from 0 --to 1000 --step 500 --out spin --quiet > /dev/null 2>&1
+check "grep -q '^set object 1 rect from 0, graph 0 to 1000, graph 1' spin/sweep.gp && ! grep -q '^set object 2 ' spin/sweep.gp" "spin sweep: one Floquet-stable window, from the spinless point on"
+
 # simulation.png: a title with the case and the outcome, keys off the data, round-off not magnified
 "$br" simulate --case p-star --set x0=0 --set y0=0 --set final_time=5 --out centred --quiet > /dev/null 2>&1
 gp=centred/simulation.gp
