@@ -21,9 +21,10 @@ static const char help[] =
     "report, DIR/report.md (default DIR: ./reproduce), which ends with a table of every number\n"
     "the memo prints beside beamrider's. Each study states its parameters and what it found;\n"
     "each figure names the command that makes it alone, with the same numbers. The full run\n"
-    "takes a few minutes on two cores; --quick makes a coarser version (coarser sweep and\n"
-    "boundary steps, 30 s boundary runs, a 600 s released run) in about half a minute.\n"
-    "Ctrl-C (or SIGTERM) stops after the study under way, keeps the finished figures, removes\n"
+    "takes about 4 minutes of CPU time (longer on a busy machine); --quick makes a coarser\n"
+    "version (coarser sweep and boundary steps, 30 s boundary runs, a 600 s released run) in\n"
+    "about half a minute.\n"
+    "Ctrl-C (or SIGTERM) stops after the command under way, keeps the finished figures, removes\n"
     "the temporary files and exits with status 130.\n";
 
 static volatile sig_atomic_t stop_requested;
@@ -852,8 +853,9 @@ static void memo_row(struct study *s, int i, double ours, const char *ours_text,
         snprintf(diff, sizeof diff, "%+.3g (%+.2f %%)", ours - q->value,
                  100 * (ours - q->value) / fabs(q->value));
     else snprintf(diff, sizeof diff, "%+.3g", ours - q->value);
-    /* agreement: within the memo's printed digits, or within `tol` (a sweep step) */
-    double allow = fmax(q->half_digit, tol);
+    /* agreement: within the memo's printed digits, or within `tol` (a sweep step; the 1e-9
+     * keeps a difference of exactly one step, 0.212 - 0.211, from failing on its rounding) */
+    double allow = fmax(q->half_digit, tol) * (1 + 1e-9);
     const char *word = isnan(ours) ? "FAILED: not computed"
                        : fabs(ours - q->value) <= allow ? "agrees"
                                                         : why;

@@ -61,7 +61,7 @@ for sig in INT TERM; do
   out="$work/int-$sig"
   "$br" reproduce --quick --out "$out" > "$work/int.out" 2> "$work/int.err" &
   pid=$!
-  for i in $(seq 1 200); do [ -s "$out/span-a/sweep.png" ] && break; sleep 0.1; done
+  for i in $(seq 1 600); do [ -s "$out/span-a/sweep.png" ] && break; sleep 0.1; done
   kill -$sig $pid
   wait $pid
   rc=$?
