@@ -198,15 +198,17 @@ int cmd_simulate(int argc, char **argv)
         goto restore;
     }
     double wall = cli_now() - sink.progress.start;
-    if (plot && br_plot_simulation(run.out, m, report.t_end, &err))
-        fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
-    rc = cli_exit_code(report.status);
-    char status[160];
+    char status[160], title[1200];
     if (report.criterion)
-        snprintf(status, sizeof status, "%s at t = %.6g s (%s)", br_status_string(report.status),
+        snprintf(status, sizeof status, "%s at t = %.4g s (%s)", br_status_string(report.status),
                  report.t_end, report.criterion);
     else
-        snprintf(status, sizeof status, "bounded to t = %.6g s", report.t_end);
+        snprintf(status, sizeof status, "bounded for the whole %g s", report.t_end);
+    snprintf(title, sizeof title, "%s: %s", c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"),
+             status);
+    if (plot && br_plot_simulation(run.out, m, report.t_end, title, &err))
+        fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
+    rc = cli_exit_code(report.status);
     rc = cli_run_finish(&run, &c, br_model_params(m), status, rc);
     if (rc != EXIT_FAILURE_IO && (!quiet || report.status)) summary(m, &report, wall, run.dir);
 restore:
