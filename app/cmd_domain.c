@@ -1,5 +1,6 @@
 /* beamrider boundary, domain and overlay: the domain of stability (the memo's execution mode 2,
  * and complete maps). Under mpirun (Open MPI) the map's points and rays are shared by ranks. */
+#include <errno.h>
 #include <getopt.h>
 #include <limits.h>
 #include <math.h>
@@ -66,6 +67,7 @@ struct run {
     struct cli_case c;
     const char *out;
     int quiet, plot, resume, threads, fast;
+    const char *cmd; /* "boundary" or "domain", for messages */
     int rank, ranks;
     struct cli_progress progress;
 };
@@ -74,20 +76,65 @@ struct run {
 struct hooks_ctx {
     struct br_checkpoint *ck;
     struct run *run;
-    long runs; /* runs made now (not from the checkpoint) */
+    long runs;        /* runs made now (not from the checkpoint) */
+    const char *what; /* what the progress counts: "points" or "rays" */
 };
 
-static void finished(void *ctx, const struct br_domain_point *pt)
+static enum br_status finished(void *ctx, const struct br_domain_point *pt, struct br_error *err)
 {
     struct hooks_ctx *h = ctx;
     h->runs++;
-    br_checkpoint_append(h->ck, pt);
+    return br_checkpoint_append(h->ck, pt, err);
 }
 
 static void progress(void *ctx, int done, int total)
 {
-    struct run *r = ((struct hooks_ctx *)ctx)->run;
-    if (r->rank == 0) cli_progress_show(&r->progress, "domain", done, total, "runs");
+    struct hooks_ctx *h = ctx;
+    if (h->run->rank == 0) cli_progress_show(&h->run->progress, "domain", done, total, h->what);
+}
+
+/* the boundary search's total is not known in advance: runs made and rows finished */
+static void search_progress(void *ctx, int runs, int rows)
+{
+    struct hooks_ctx *h = ctx;
+    char unit[64];
+    snprintf(unit, sizeof unit, "runs, %d row%s finished", rows, rows == 1 ? "" : "s");
+    cli_progress_show(&h->run->progress, "boundary", runs, 0, unit);
+}
+
+/* a whole number in [lo, hi] for an option, or an error naming it */
+static int parse_count(const char *cmd, const char *option, const char *arg, long lo, long hi,
+                       int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(arg, &end, 10);
+    if (end == arg || *end || errno || v < lo || v > hi) {
+        fprintf(stderr, "beamrider %s: %s %s: expected a whole number from %ld to %ld\n", cmd,
+                option, arg, lo, hi);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
+
+/* SIGINT and SIGTERM raise `interrupted` while a search runs */
+struct signals {
+    struct sigaction sigint, sigterm;
+};
+
+static void catch_signals(struct signals *old)
+{
+    struct sigaction sa = {0};
+    sa.sa_handler = on_signal;
+    sigaction(SIGINT, &sa, &old->sigint);
+    sigaction(SIGTERM, &sa, &old->sigterm);
+}
+
+static void restore_signals(const struct signals *old)
+{
+    sigaction(SIGINT, &old->sigint, NULL);
+    sigaction(SIGTERM, &old->sigterm, NULL);
 }
 
 static int parse_axis(const char *text, struct br_sweep_axis *a)
@@ -115,7 +162,7 @@ static int search_option(struct run *r, int opt, const char *arg)
     case 'q': r->quiet = 1; return 1;
     case 'N': r->plot = 0; return 1;
     case 'R': r->resume = 1; return 1;
-    case 'j': r->threads = atoi(arg); return 1;
+    case 'j': return parse_count(r->cmd, "--threads", arg, 1, BR_MAX_THREADS, &r->threads) ? -1 : 1;
     case 'F': r->fast = 1; return 1;
     default: return 0;
     }
@@ -145,15 +192,28 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
     return EXIT_OK;
 }
 
+/* whether the search's quadrant (x >= 0, y >= 0) mirrors into the other three: the case must
+ * be unchanged by the reflections x -> -x and y -> -y each. The reflector (its half-spans a, b
+ * and beam exponents n_x, n_y may differ: each is even in its own coordinate), the beam and the
+ * source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis, hinge axes along
+ * x or y (a reflection maps them onto themselves, up to sign) at zero angle and rate, no slider
+ * offset along a tilted mast, and a start at rest apart from the (x, y) offset: no velocity,
+ * attitude or rate (a spin turns the other way in a mirror). */
 static int symmetric(const struct br_params *p)
 {
     const struct br_initial *ic = &p->initial;
-    int still = 1;
+    int sym = 1;
     for (int i = 0; i < 3; i++)
-        still &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
-    return still && p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
-           p->source[0] == 0 && p->source[1] == 0 && p->joint_axis[0][0] != 0 &&
-           p->hinge_angle_deg[0] == 0 && p->hinge_angle_deg[1] == 0;
+        sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
+    sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;
+    sym &= p->r1[0] == 0 && p->r1[1] == 0 && p->r2[0] == 0 && p->r2[1] == 0;
+    for (int j = 0; j < 2; j++) {
+        const double *e = p->joint_axis[j];
+        int along_x = e[1] == 0 && e[2] == 0, along_y = e[0] == 0 && e[2] == 0;
+        sym &= (p->hinge_locked[j] || along_x || along_y) && p->hinge_angle_deg[j] == 0 &&
+               p->hinge_rate_deg_s[j] == 0;
+    }
+    return sym;
 }
 
 static int finish_checkpoint(struct br_checkpoint *ck, enum br_status st, int rc)
@@ -172,6 +232,7 @@ int cmd_boundary(int argc, char **argv)
         {"help", no_argument, 0, 'h'},       {0, 0, 0, 0}};
     struct run r = {0};
     r.plot = 1;
+    r.cmd = "boundary";
     int opt;
     optind = 1;
     while ((opt = getopt_long(argc, argv, "o:s:c:j:qh", opts, NULL)) != -1) {
@@ -189,15 +250,17 @@ int cmd_boundary(int argc, char **argv)
     int rc = prepare(&r, argc, argv, "boundary", &m);
     if (rc) goto done;
     struct br_error err = {0};
-    struct br_domain_cache *cache = br_domain_cache_create(2);
-    if (!(r.c.p.boundary_increment[0] > 0) || !(r.c.p.boundary_increment[1] > 0)) {
-        struct br_error e = {0};
-        snprintf(e.field, sizeof e.field, "Inputs for stability analysis: Increment");
-        snprintf(e.message, sizeof e.message, "the boundary search needs positive increments");
-        br_provenance_locate(r.c.pv, &e);
-        cli_report(&e);
+    enum { MAX = 4096 };
+    if (br_boundary_check(&r.c.p, MAX, &err)) {
+        br_provenance_locate(r.c.pv, &err);
+        cli_report(&err);
         rc = EXIT_BAD_INPUT;
-        br_domain_cache_free(cache);
+        goto done;
+    }
+    struct br_domain_cache *cache = br_domain_cache_create(2);
+    if (!cache) {
+        fprintf(stderr, "beamrider boundary: no memory for the search\n");
+        rc = EXIT_FAILURE_IO;
         goto done;
     }
     if (cli_mkdirs(r.out)) {
@@ -216,18 +279,18 @@ int cmd_boundary(int argc, char **argv)
         goto done;
     }
     if (loaded && !r.quiet) printf("resuming: %d finished runs from the checkpoint\n", loaded);
-    struct hooks_ctx hc = {ck, &r, 0};
-    struct br_domain_hooks hooks = {&hc, finished, NULL, &interrupted, 0, 1};
-    struct sigaction sa = {0}, old;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old);
-    enum { MAX = 4096 };
+    struct hooks_ctx hc = {ck, &r, 0, "runs"};
+    struct br_domain_hooks hooks = {&hc, finished, NULL, search_progress, &interrupted, 0, 1};
+    struct signals old;
+    catch_signals(&old);
     double *bx = malloc(MAX * sizeof *bx), *by = malloc(MAX * sizeof *by);
     int n = 0;
     cli_progress_start(&r.progress, r.quiet);
-    enum br_status st = bx && by ? br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err)
-                                 : BR_ERR_NOMEM;
-    sigaction(SIGINT, &old, NULL);
+    enum br_status st = BR_ERR_NOMEM;
+    if (bx && by) st = br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err);
+    else snprintf(err.message, sizeof err.message, "no memory for the search");
+    restore_signals(&old);
+    cli_progress_end(&r.progress);
     double wall = cli_now() - r.progress.start;
     if (st == BR_INTERRUPTED) {
         fprintf(stderr, "beamrider boundary: interrupted; finished runs are in the checkpoint, "
@@ -257,6 +320,21 @@ done:
     br_model_free(m);
     cli_case_free(&r.c);
     return rc;
+}
+
+/* the largest of every rank's value (every rank must call it, in the same order) */
+static int agree(int mpi, int value)
+{
+#ifdef BR_WITH_MPI
+    if (mpi) {
+        int worst;
+        MPI_Allreduce(&value, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+        return worst;
+    }
+#else
+    (void)mpi;
+#endif
+    return value;
 }
 
 #ifdef BR_WITH_MPI
@@ -308,6 +386,7 @@ int cmd_domain(int argc, char **argv)
     struct run r = {0};
     r.plot = 1;
     r.ranks = 1;
+    r.cmd = "domain";
     struct br_sweep_axis axes[3];
     int naxes = 0, nrays = 0, opt;
     double ray_tol = 0;
@@ -324,14 +403,27 @@ int cmd_domain(int argc, char **argv)
             }
             naxes++;
             break;
-        case 'K': nrays = atoi(optarg); break;
-        case 'T': ray_tol = atof(optarg); break;
+        case 'K':
+            if (parse_count("domain", "--rays", optarg, 1, BR_MAX_RAYS, &nrays))
+                return EXIT_BAD_INPUT;
+            break;
+        case 'T': {
+            char *end;
+            ray_tol = strtod(optarg, &end);
+            if (end == optarg || *end || !(ray_tol > 0) || !isfinite(ray_tol)) {
+                fprintf(stderr, "beamrider domain: --ray-tol %s: expected a length in metres "
+                                "above 0\n", optarg);
+                return EXIT_BAD_INPUT;
+            }
+            break;
+        }
         case 'h': fputs(domain_help, stdout); return EXIT_OK;
         default: fputs(domain_help, stderr); return EXIT_BAD_INPUT;
         }
     }
+    int mpi = 0;
 #ifdef BR_WITH_MPI
-    int mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE");
+    mpi = getenv("OMPI_COMM_WORLD_SIZE") || getenv("PMI_SIZE");
     if (mpi) {
         int provided;
         MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
@@ -339,40 +431,45 @@ int cmd_domain(int argc, char **argv)
         MPI_Comm_size(MPI_COMM_WORLD, &r.ranks);
     }
 #endif
+    /* from here on every rank reaches each agree() below, whatever happened to it */
     struct br_model *m = NULL;
     struct br_domain_point *pts = NULL;
     double *rays = NULL;
+    struct br_domain_cache *cache = NULL;
+    struct br_checkpoint *ck = NULL;
+    struct br_error err = {0};
+    int64_t total = 0;
+    int loaded = 0;
+    double dr = 0, rmax = 0, tol = 0;
+    struct hooks_ctx hc = {NULL, &r, 0, "points"};
+    const struct br_params *p = NULL;
     int rc = prepare(&r, argc, argv, "domain", &m);
-    if (rc) goto done;
-    const struct br_params *p = br_model_params(m);
+    if (rc) goto setup_done;
+    p = br_model_params(m);
     if (!naxes) {
         double R = p->bound_radius;
         axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
         axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
         naxes = 2;
     }
-    struct br_error err = {0};
-    if (br_domain_check_axes(axes, naxes, &err)) {
+    dr = axes[0].step;
+    rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
+    tol = ray_tol > 0 ? ray_tol : dr / 64;
+    if (br_domain_check_axes(axes, naxes, &err) ||
+        br_grid_count(axes, naxes, sizeof *pts, &total, &err) ||
+        (nrays > 0 && br_domain_rays_check(nrays, rmax, dr, tol, &err))) {
         cli_report(&err);
         rc = EXIT_BAD_INPUT;
-        goto done;
+        goto setup_done;
     }
-    double points = 1;
-    for (int a = 0; a < naxes; a++) points *= br_sweep_axis_count(&axes[a]);
-    if (points > 1e8) {
-        fprintf(stderr, "beamrider domain: %.3g points is too many (at most 1e8)\n", points);
-        rc = EXIT_BAD_INPUT;
-        goto done;
-    }
-    int total = (int)points;
     pts = calloc((size_t)total, sizeof *pts);
     rays = nrays > 0 ? calloc((size_t)nrays, sizeof *rays) : NULL;
-    if (!pts || (nrays > 0 && !rays)) {
-        fprintf(stderr, "beamrider domain: no memory for %d points\n", total);
+    cache = br_domain_cache_create(naxes);
+    if (!pts || (nrays > 0 && !rays) || !cache) {
+        fprintf(stderr, "beamrider domain: no memory for %lld points\n", (long long)total);
         rc = EXIT_FAILURE_IO;
-        goto done;
+        goto setup_done;
     }
-    struct br_domain_cache *cache = br_domain_cache_create(naxes);
     char what[400], key[64];
     snprintf(what, sizeof what, "domain %d rays %d tol %.17g", naxes, nrays, ray_tol);
     for (int a = 0; a < naxes; a++)
@@ -381,66 +478,84 @@ int cmd_domain(int argc, char **argv)
     br_domain_key(p, what, key, sizeof key);
     if (cli_mkdirs(r.out)) {
         rc = EXIT_FAILURE_IO;
-        br_domain_cache_free(cache);
-        goto done;
+        goto setup_done;
     }
-    int loaded;
-    struct br_checkpoint *ck;
     if (br_checkpoint_open(r.out, "domain.ckpt", r.rank, key, r.resume, cache, &loaded, &ck,
                            &err)) {
         cli_report(&err);
         rc = cli_exit_code(err.status);
-        br_domain_cache_free(cache);
+        goto setup_done;
+    }
+setup_done:;
+    int rc_all = agree(mpi, rc);
+    if (rc_all) {
+        if (!rc && r.rank == 0)
+            fprintf(stderr, "beamrider domain: another rank could not start; nothing run\n");
+        rc = rc ? rc : rc_all;
         goto done;
     }
     if (loaded && !r.quiet && r.rank == 0)
         printf("resuming: %d finished runs from the checkpoint\n", loaded);
-    struct hooks_ctx hc = {ck, &r, 0};
-    struct br_domain_hooks hooks = {&hc, finished, progress, &interrupted, r.rank, r.ranks};
-    struct sigaction sa = {0}, old;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old);
-    sigaction(SIGTERM, &sa, NULL);
+    hc.ck = ck;
+    struct br_domain_hooks hooks = {&hc, finished, progress, NULL, &interrupted, r.rank, r.ranks};
+    struct signals old;
+    catch_signals(&old);
     cli_progress_start(&r.progress, r.quiet);
     enum br_status st = br_domain_map(m, axes, naxes, pts, cache, &hooks, &err);
     if (!st && nrays > 0) {
-        double dr = axes[0].step, rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
-        st = br_domain_rays(m, nrays, rmax, dr, ray_tol > 0 ? ray_tol : dr / 64, rays, cache,
-                            &hooks, &err);
+        cli_progress_end(&r.progress);
+        hc.what = "rays";
+        st = br_domain_rays(m, nrays, rmax, dr, tol, rays, cache, &hooks, &err);
     }
-    sigaction(SIGINT, &old, NULL);
+    restore_signals(&old);
     cli_progress_end(&r.progress);
     double wall = cli_now() - r.progress.start;
+    /* one outcome for all ranks before the gather, which every rank must join or none */
+    enum br_status all = (enum br_status)agree(mpi, (int)st);
 #ifdef BR_WITH_MPI
-    if (mpi && !st) gather(pts, total, rays, nrays, r.rank, r.ranks);
+    if (mpi && all == BR_OK) gather(pts, (int)total, rays, nrays, r.rank, r.ranks);
 #endif
-    if (st == BR_INTERRUPTED) {
-        fprintf(stderr, "beamrider domain: interrupted; finished runs are in the checkpoint, "
-                        "--resume continues\n");
+    if (st == BR_INTERRUPTED || (!st && all == BR_INTERRUPTED)) {
+        if (r.rank == 0 || st)
+            fprintf(stderr, "beamrider domain: interrupted; finished runs are in the checkpoint, "
+                            "--resume continues\n");
         rc = EXIT_INTERRUPTED;
     } else if (st) {
         cli_report(&err);
         rc = cli_exit_code(st);
+    } else if (all) {
+        if (r.rank == 0)
+            fprintf(stderr, "beamrider domain: another rank failed (%s); nothing written, "
+                            "finished runs are in the checkpoints\n",
+                    br_status_string(all));
+        rc = cli_exit_code(all);
     } else if (r.rank == 0) {
-        if (br_write_domain(r.out, axes, naxes, pts, total, p->final_time, rays, nrays, r.plot,
-                            &err)) {
+        if (br_write_domain(r.out, axes, naxes, pts, (int)total, p->final_time, rays, nrays,
+                            r.plot, &err)) {
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
-        int nb = 0;
-        for (int i = 0; i < total; i++) nb += pts[i].status == BR_OK;
-        printf("beamrider domain: %d points (%d bounded), %ld runs on rank 0 (%d from the "
-               "checkpoint), %.2f s on %d rank%s\n",
-               total, nb, hc.runs, loaded, wall, r.ranks, r.ranks > 1 ? "s" : "");
-        if (!r.quiet) printf("wrote %s/domain.csv%s\n", r.out, nrays ? " and rays.csv" : "");
+        if (!rc) {
+            int64_t nb = 0;
+            for (int64_t i = 0; i < total; i++) nb += pts[i].status == BR_OK;
+            printf("beamrider domain: %lld points (%lld bounded), %ld runs on rank 0 (%d from "
+                   "the checkpoint), %.2f s on %d rank%s\n",
+                   (long long)total, (long long)nb, hc.runs, loaded, wall, r.ranks,
+                   r.ranks > 1 ? "s" : "");
+            if (!r.quiet) printf("wrote %s/domain.csv%s\n", r.out, nrays ? " and rays.csv" : "");
+        }
     }
-    rc = finish_checkpoint(ck, st, rc);
+    /* the checkpoints go only when every rank finished and the results are written */
+    rc_all = agree(mpi, rc);
+    br_checkpoint_close(ck, rc_all == EXIT_OK);
+    ck = NULL;
 #ifdef BR_WITH_MPI
     if (mpi) MPI_Barrier(MPI_COMM_WORLD); /* every rank has closed its checkpoint */
 #endif
-    if (st == BR_OK && rc == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.out, "domain.ckpt");
-    br_domain_cache_free(cache);
+    if (rc_all == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.out, "domain.ckpt");
 done:
+    br_checkpoint_close(ck, 0);
+    br_domain_cache_free(cache);
     free(pts);
     free(rays);
     br_model_free(m);

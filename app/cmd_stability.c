@@ -1,4 +1,5 @@
 /* beamrider linearize, floquet and sweep: linear stability (the memo's execution mode 3) */
+#include <errno.h>
 #include <getopt.h>
 #include <math.h>
 #include <signal.h>
@@ -357,7 +358,18 @@ int cmd_sweep(int argc, char **argv)
             if (opt == 'S') axes[naxes - 1].step = v;
             set[naxes - 1] |= opt == 'F' ? 1 : opt == 'T' ? 2 : 4;
             break;
-        case 'j': threads = atoi(optarg); break;
+        case 'j': {
+            char *end;
+            errno = 0;
+            long t = strtol(optarg, &end, 10);
+            if (end == optarg || *end || errno || t < 1 || t > BR_MAX_THREADS) {
+                fprintf(stderr, "beamrider sweep: --threads %s: expected a whole number from 1 "
+                                "to %d\n", optarg, BR_MAX_THREADS);
+                return EXIT_BAD_INPUT;
+            }
+            threads = (int)t;
+            break;
+        }
         case 'N': plot = 0; break;
         case 'f':
             if (!strcmp(optarg, "raw")) form = BR_JACOBIAN_RAW;
@@ -388,12 +400,14 @@ int cmd_sweep(int argc, char **argv)
         if ((rc = cli_model(&o.c, &m))) goto done;
         br_model_free(m);
     }
-    int total = br_sweep_axis_count(&axes[0]) * (naxes > 1 ? br_sweep_axis_count(&axes[1]) : 1);
-    if (total > 10000000) {
-        fprintf(stderr, "beamrider sweep: %d points is too many\n", total);
+    int64_t count;
+    struct br_error cerr = {0};
+    if (br_grid_count(axes, naxes, sizeof(struct br_sweep_point), &count, &cerr)) {
+        fprintf(stderr, "beamrider sweep: %s\n", cerr.message);
         rc = EXIT_BAD_INPUT;
         goto done;
     }
+    int total = (int)count; /* (the limit keeps it well inside an int) */
     struct br_sweep_point *pts = calloc((size_t)total, sizeof *pts);
     if (!pts) {
         fprintf(stderr, "beamrider sweep: no memory for %d points\n", total);

@@ -14,6 +14,7 @@
 
 #include <signal.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #ifdef __cplusplus
 extern "C" {
@@ -425,8 +426,17 @@ struct br_sweep_axis {
     double from, to, step;
 };
 
-/* Number of values along an axis (at least 1). */
+/* Number of values along an axis (at least 1; at most 1e9, more is refused by br_grid_count). */
 int br_sweep_axis_count(const struct br_sweep_axis *axis);
+
+/* The most memory a grid's array of points may take (sweeps and maps), bytes. */
+#define BR_MAX_GRID_BYTES ((int64_t)1 << 30)
+
+/* The number of points of a grid over `axes` (the product of their counts, 64-bit). Refused
+ * (BR_ERR_INPUT, naming the axes) when an axis is not finite or an array of `point_bytes` per
+ * point would take more than BR_MAX_GRID_BYTES. */
+enum br_status br_grid_count(const struct br_sweep_axis *axes, int naxes, size_t point_bytes,
+                             int64_t *count, struct br_error *err);
 
 struct br_sweep_point {
     double value[2];          /* the parameter values (second unused for a 1-D sweep) */
@@ -445,8 +455,14 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
                             void (*progress)(void *ctx, int done, int total), void *ctx,
                             const volatile sig_atomic_t *cancel, struct br_error *err);
 
-/* Threads for sweeps and maps (OpenMP); 0 or less keeps the default (OMP_NUM_THREADS). */
+/* The most threads sweeps and searches use. */
+#define BR_MAX_THREADS 1024
+
+/* Threads for sweeps and maps (OpenMP); 0 or less keeps the default (OMP_NUM_THREADS), more than
+ * BR_MAX_THREADS is BR_MAX_THREADS (callers refuse such counts: br_threads_check). */
 void br_set_threads(int n);
+/* BR_ERR_INPUT (field `field`) unless 1 <= n <= BR_MAX_THREADS */
+enum br_status br_threads_check(int n, const char *field, struct br_error *err);
 
 /* ---- domain of stability ----------------------------------------------------------------------- */
 
@@ -471,9 +487,13 @@ int br_domain_cache_put(struct br_domain_cache *c, const struct br_domain_point 
 
 struct br_domain_hooks {
     void *ctx;
-    /* a new result (not from the cache); called from one thread at a time */
-    void (*finished)(void *ctx, const struct br_domain_point *pt);
+    /* a new result (not from the cache); called from one thread at a time. A status other than
+     * BR_OK (with `err` filled) stops the search with that status. */
+    enum br_status (*finished)(void *ctx, const struct br_domain_point *pt, struct br_error *err);
+    /* maps and rays: `done` of `total` points or rays of this rank's share */
     void (*progress)(void *ctx, int done, int total);
+    /* the boundary search, whose total is not known in advance: runs made, rows finished */
+    void (*search_progress)(void *ctx, int runs, int rows);
     const volatile sig_atomic_t *cancel;
     int rank, ranks; /* this process's share of the points: index % ranks == rank */
 };
@@ -483,8 +503,19 @@ enum br_status br_domain_run(const struct br_model *m, const char *const *names,
                              struct br_domain_point *pt, struct br_domain_cache *cache,
                              struct br_error *err);
 
+/* The most steps a boundary search's row may take (bound_radius / the x increment) and the
+ * most rays a map may have. */
+#define BR_MAX_ROW_STEPS 1000000
+#define BR_MAX_RAYS 100000
+
+/* Checks the boundary search's inputs: positive increments, at most BR_MAX_ROW_STEPS steps
+ * across bound_radius and at most `max` rows up to it. */
+enum br_status br_boundary_check(const struct br_params *p, int max, struct br_error *err);
+
 /* The memo's boundary search (its execution mode 2) over x0, y0 from "Inputs for stability
- * analysis". Writes up to `max` boundary points (x*, y*) into `bx`, `by`; *n gets the count. */
+ * analysis". Writes up to `max` boundary points (x*, y*) into `bx`, `by`; *n gets the count.
+ * With several threads, runs the serial search would need next are made ahead of time on
+ * guesses of their outcome; the points are those of the serial search. */
 enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cache *cache,
                                   const struct br_domain_hooks *hooks, double *bx, double *by,
                                   int max, int *n, struct br_error *err);
@@ -501,7 +532,11 @@ enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
                                     struct br_error *err);
 
 /* The boundary along `nrays` rays from the origin of the (x0, y0) plane, each bracketed at steps
- * of `dr` out to `rmax` and bisected to `tol`: radii into r[] (NAN where no crossing). */
+ * of `dr` out to `rmax` and bisected to `tol`: radii into r[] (NAN where no crossing). At most
+ * BR_MAX_RAYS rays and BR_MAX_ROW_STEPS steps; `tol` at least BR_RAY_TOL_MIN * rmax. */
+#define BR_RAY_TOL_MIN 1e-12
+enum br_status br_domain_rays_check(int nrays, double rmax, double dr, double tol,
+                                    struct br_error *err);
 enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, double dr,
                               double tol, double *r, struct br_domain_cache *cache,
                               const struct br_domain_hooks *hooks, struct br_error *err);
@@ -529,8 +564,12 @@ struct br_checkpoint;
 enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, const char *key,
                                   int resume, struct br_domain_cache *cache, int *loaded,
                                   struct br_checkpoint **out, struct br_error *err);
-/* a br_domain_hooks `finished` callback; ctx is the checkpoint */
-void br_checkpoint_append(void *ctx, const struct br_domain_point *pt);
+/* Append a point as one self-checking record (the values exact, a CRC-32 of the record last);
+ * a failed write is BR_ERR_IO and every later append fails too. A resume reads records,
+ * refuses damaged ones (naming file and line), drops a last record cut short and cuts this
+ * rank's file back to its last whole record before appending. */
+enum br_status br_checkpoint_append(struct br_checkpoint *c, const struct br_domain_point *pt,
+                                    struct br_error *err);
 /* close; `done`: the run finished, so the checkpoint may be removed */
 void br_checkpoint_close(struct br_checkpoint *c, int done);
 /* remove every rank's checkpoint file of that name in dir (a finished map, after a resume

@@ -2,6 +2,7 @@
  * Each point builds its own model from its own inputs, so results are identical for any
  * number of threads. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -17,6 +18,33 @@ int br_sweep_axis_count(const struct br_sweep_axis *a)
     if (!(a->step > 0) || !(a->to >= a->from)) return 1;
     double n = floor((a->to - a->from) / a->step + 1e-9) + 1;
     return n < 1e9 ? (int)n : 1000000000; /* callers refuse what they cannot hold */
+}
+
+enum br_status br_grid_count(const struct br_sweep_axis *axes, int naxes, size_t point_bytes,
+                             int64_t *count, struct br_error *err)
+{
+    *count = 0;
+    const int64_t limit = BR_MAX_GRID_BYTES / (int64_t)(point_bytes ? point_bytes : 1);
+    double total = 1;
+    char sizes[200] = "";
+    for (int a = 0; a < naxes; a++) {
+        const struct br_sweep_axis *x = &axes[a];
+        if (!(x->step > 0) || !(x->to >= x->from) || !isfinite(x->from) || !isfinite(x->to))
+            return br_fail(err, BR_ERR_INPUT, x->name, "%s: need finite from <= to and a positive step",
+                           x->name);
+        double n = floor((x->to - x->from) / x->step + 1e-9) + 1;
+        total *= n;
+        snprintf(sizes + strlen(sizes), sizeof sizes - strlen(sizes), "%s%.6g (%s)",
+                 a ? " x " : "", n, x->name);
+    }
+    if (!(total <= (double)limit))
+        return br_fail(err, BR_ERR_INPUT, axes[0].name,
+                       "%s = %.6g points would take %.3g GB, more than the %.3g GB a grid may "
+                       "take (at most %lld points)",
+                       sizes, total, total * (double)point_bytes / 1e9,
+                       (double)BR_MAX_GRID_BYTES / 1e9, (long long)limit);
+    *count = (int64_t)total;
+    return BR_OK;
 }
 
 /* one sweep point, start to end */
@@ -61,18 +89,19 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
             return br_fail(err, BR_ERR_INPUT, axes[a].name,
                            "%s: need from <= to and a positive step", axes[a].name);
     }
-    const int n0 = br_sweep_axis_count(&axes[0]);
-    const int n1 = naxes > 1 ? br_sweep_axis_count(&axes[1]) : 1;
-    const int total = n0 * n1;
+    int64_t total;
+    enum br_status s = br_grid_count(axes, naxes, sizeof *out, &total, err);
+    if (s) return s;
+    const int64_t n0 = br_sweep_axis_count(&axes[0]);
     memset(out, 0, sizeof *out * (size_t)total);
     int done = 0, stopped = 0;
 
 #pragma omp parallel for schedule(dynamic, 1)
-    for (int k = 0; k < total; k++) {
+    for (int64_t k = 0; k < total; k++) {
         struct br_sweep_point *pt = &out[k];
         /* values from integer counts, never from a running sum */
-        pt->value[0] = axes[0].from + (k % n0) * axes[0].step;
-        if (naxes > 1) pt->value[1] = axes[1].from + (k / n0) * axes[1].step;
+        pt->value[0] = axes[0].from + (double)(k % n0) * axes[0].step;
+        if (naxes > 1) pt->value[1] = axes[1].from + (double)(k / n0) * axes[1].step;
         int skip;
 #pragma omp atomic read
         skip = stopped;
@@ -86,16 +115,24 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
 #pragma omp critical(br_sweep_progress)
         {
             done++;
-            if (progress) progress(ctx, done, total);
+            if (progress) progress(ctx, done, (int)total); /* (below the limit, an int) */
         }
     }
     return stopped ? BR_INTERRUPTED : BR_OK;
 }
 
+enum br_status br_threads_check(int n, const char *field, struct br_error *err)
+{
+    if (n < 1 || n > BR_MAX_THREADS)
+        return br_fail(err, BR_ERR_INPUT, field, "the number of threads must be 1 to %d, got %d",
+                       BR_MAX_THREADS, n);
+    return BR_OK;
+}
+
 void br_set_threads(int n)
 {
 #ifdef _OPENMP
-    if (n > 0) omp_set_num_threads(n);
+    if (n > 0) omp_set_num_threads(n < BR_MAX_THREADS ? n : BR_MAX_THREADS);
 #else
     (void)n;
 #endif

@@ -14,10 +14,14 @@
 
 /* ---- checkpoints --------------------------------------------------------------------------- */
 
+/* the first line of a checkpoint; the format number changes when records do */
+#define HEADER "# beamrider checkpoint 2 "
+
 struct br_checkpoint {
     FILE *fp;
     char path[1100];
     double last_sync;
+    int failed; /* a write failed: the file may end in a torn record, append nothing more */
 };
 
 static double wall(void)
@@ -27,57 +31,251 @@ static double wall(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
+static uint64_t fnv(uint64_t h, const void *data, size_t n)
+{
+    const unsigned char *b = data;
+    for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 1099511628211ULL;
+    return h;
+}
+
+static uint64_t fnv_doubles(uint64_t h, const double *v, int n)
+{
+    for (int i = 0; i < n; i++) h = fnv(h, &v[i], sizeof v[i]);
+    return h;
+}
+
+static uint64_t fnv_ints(uint64_t h, const int *v, int n)
+{
+    for (int i = 0; i < n; i++) h = fnv(h, &v[i], sizeof v[i]);
+    return h;
+}
+
+static uint64_t fnv_initial(uint64_t h, const struct br_initial *ic)
+{
+    h = fnv_doubles(h, ic->position, 3);
+    h = fnv_doubles(h, ic->velocity, 3);
+    h = fnv_doubles(h, ic->attitude_deg, 3);
+    return fnv_doubles(h, ic->rate_deg_s, 3);
+}
+
 void br_domain_key(const struct br_params *p, const char *what, char *key, size_t size)
 {
-    /* FNV-1a over the inputs' bytes: the struct is zero-filled where it has padding */
+    /* FNV-1a over every field's value, one at a time (never the struct's padding bytes) */
     uint64_t h = 1469598103934665603ULL;
-    const unsigned char *b = (const unsigned char *)p;
-    for (size_t i = 0; i < sizeof *p; i++) h = (h ^ b[i]) * 1099511628211ULL;
-    for (const char *c = what; *c; c++) h = (h ^ (unsigned char)*c) * 1099511628211ULL;
+    int quad = (int)p->quadrature, integ = (int)p->integrator;
+    h = fnv_doubles(h, &p->areal_density_g_m2, 1);
+    h = fnv_doubles(h, p->half_span, 2);
+    h = fnv_ints(h, p->elements, 2);
+    h = fnv_ints(h, &p->shape_terms, 1);
+    h = fnv_doubles(h, p->shape, BR_SHAPE_MAX);
+    h = fnv_doubles(h, p->r1, 3);
+    h = fnv_doubles(h, p->r2, 3);
+    h = fnv_doubles(h, &p->tube_density, 1);
+    h = fnv_doubles(h, &p->tube_radius, 1);
+    h = fnv_doubles(h, &p->tube_thickness, 1);
+    h = fnv_doubles(h, &p->ball_density, 1);
+    h = fnv_doubles(h, &p->ball_radius, 1);
+    h = fnv_ints(h, p->hinge_locked, 2);
+    h = fnv_doubles(h, p->joint_axis[0], 3);
+    h = fnv_doubles(h, p->joint_axis[1], 3);
+    h = fnv_doubles(h, p->hinge_freq_hz, 2);
+    h = fnv_doubles(h, p->hinge_damping_ratio, 2);
+    h = fnv_ints(h, &p->slider_locked, 1);
+    h = fnv_doubles(h, &p->slider_freq_hz, 1);
+    h = fnv_doubles(h, &p->slider_damping_ratio, 1);
+    h = fnv_doubles(h, &p->slider_offset, 1);
+    h = fnv_doubles(h, &p->slider_rate, 1);
+    h = fnv_doubles(h, p->gravity, 3);
+    h = fnv_doubles(h, p->source, 3);
+    h = fnv_doubles(h, p->power_index, 2);
+    h = fnv_doubles(h, &p->reflectivity, 1);
+    h = fnv_ints(h, &p->power_trim, 1);
+    h = fnv_doubles(h, &p->power_w, 1);
+    h = fnv_ints(h, &quad, 1);
+    h = fnv_ints(h, &p->gauss_radial, 1);
+    h = fnv_ints(h, &p->gauss_angular, 1);
+    h = fnv_ints(h, &integ, 1);
+    h = fnv_doubles(h, &p->tolerance, 1);
+    h = fnv_doubles(h, &p->max_step, 1);
+    h = fnv_doubles(h, &p->step, 1);
+    h = fnv_doubles(h, &p->final_time, 1);
+    h = fnv_doubles(h, &p->output_dt, 1);
+    h = fnv_doubles(h, &p->bounce_check_dt, 1);
+    h = fnv_doubles(h, &p->bound_radius, 1);
+    h = fnv_doubles(h, &p->bound_height, 1);
+    h = fnv_doubles(h, &p->bound_tilt_deg, 1);
+    h = fnv_ints(h, &p->stop_on_multiple_reflection, 1);
+    h = fnv_initial(h, &p->linearization);
+    h = fnv_initial(h, &p->initial);
+    h = fnv_doubles(h, p->hinge_angle_deg, 2);
+    h = fnv_doubles(h, p->hinge_rate_deg_s, 2);
+    h = fnv_doubles(h, p->boundary_start, 2);
+    h = fnv_doubles(h, p->boundary_increment, 2);
+    /* and the parameter table's text, so a parameter added to the table is never missed */
+    for (int i = 0; i < br_param_count(); i++) {
+        char value[64];
+        const char *name = br_param_at(i)->name;
+        br_params_format(p, name, value, sizeof value);
+        h = fnv(h, name, strlen(name) + 1);
+        h = fnv(h, value, strlen(value) + 1);
+    }
+    h = fnv(h, what, strlen(what));
     snprintf(key, size, "%016llx", (unsigned long long)h);
 }
 
-/* read one checkpoint file's complete lines into the cache */
-static enum br_status load(const char *path, const char *key, struct br_domain_cache *cache,
-                           int *loaded, struct br_error *err)
+/* CRC-32 (the IEEE polynomial, reflected), bit by bit: records are short */
+static uint32_t crc32(const char *s, size_t n)
 {
-    FILE *fp = fopen(path, "r");
-    if (!fp) return br_fail(err, BR_ERR_IO, NULL, "cannot read %s: %s", path, strerror(errno));
-    char line[512];
-    int lineno = 0;
-    enum br_status s = BR_OK;
-    while (fgets(line, sizeof line, fp)) {
-        lineno++;
-        size_t n = strlen(line);
-        if (n == 0 || line[n - 1] != '\n') break; /* a line cut short by a kill: not a result */
-        if (lineno == 1) {
-            char k[64] = "";
-            if (sscanf(line, "# beamrider checkpoint %63s", k) != 1 || strcmp(k, key) != 0) {
-                s = br_fail(err, BR_ERR_INPUT, "checkpoint",
-                            "%s belongs to other inputs (key %s, these are %s): remove it or "
-                            "run with the inputs that made it",
-                            path, k, key);
-                break;
-            }
-            continue;
-        }
-        struct br_domain_point pt;
-        int status;
-        if (sscanf(line, "%lf %lf %lf %d %lf", &pt.value[0], &pt.value[1], &pt.value[2], &status,
-                   &pt.t_end) != 5) {
-            s = br_fail(err, BR_ERR_INPUT, "checkpoint", "%s:%d: not a checkpoint line", path,
-                        lineno);
+    uint32_t c = 0xffffffffu;
+    for (size_t i = 0; i < n; i++) {
+        c ^= (unsigned char)s[i];
+        for (int k = 0; k < 8; k++) c = c & 1 ? (c >> 1) ^ 0xedb88320u : c >> 1;
+    }
+    return ~c;
+}
+
+/* a record: "x y z status t_end crc\n", the doubles exactly (%.17g reads back bit for bit),
+ * the CRC-32 of the text before its own field in 8 hex digits */
+static int format_record(const struct br_domain_point *pt, char *buf, size_t size)
+{
+    int n = snprintf(buf, size, "%.17g %.17g %.17g %d %.17g", pt->value[0], pt->value[1],
+                     pt->value[2], (int)pt->status, pt->t_end);
+    if (n < 0 || (size_t)n + 11 > size) return -1;
+    return n + snprintf(buf + n, size - (size_t)n, " %08lx\n",
+                        (unsigned long)crc32(buf, (size_t)n));
+}
+
+/* the outcomes a finished run can have */
+static int run_outcome(long s)
+{
+    return s == BR_OK || s == BR_FELL_OVER || s == BR_LEFT_BEAM || s == BR_DIVERGED ||
+           s == BR_MULTIPLE_REFLECTION;
+}
+
+/* parse one complete record (without its newline); 0 or a reason it is not one */
+static const char *parse_record(const char *line, size_t n, struct br_domain_point *pt)
+{
+    if (memchr(line, '\0', n)) return "a NUL byte";
+    const char *sp = NULL;
+    for (size_t i = n; i-- > 0;)
+        if (line[i] == ' ') {
+            sp = line + i;
             break;
         }
-        pt.status = (enum br_status)status;
+    if (!sp || line + n - sp != 9) return "no checksum";
+    char *end;
+    errno = 0;
+    unsigned long crc = strtoul(sp + 1, &end, 16);
+    if (end != line + n || errno) return "no checksum";
+    if (crc != crc32(line, (size_t)(sp - line))) return "a wrong checksum";
+    const char *c = line;
+    double v[4];
+    long status = 0;
+    for (int f = 0; f < 5; f++) {
+        if (f > 0) {
+            if (*c != ' ') return "fields not separated by one space";
+            c++;
+        }
+        errno = 0;
+        if (f == 3) status = strtol(c, &end, 10);
+        else v[f < 3 ? f : 3] = strtod(c, &end);
+        if (end == c || errno == ERANGE) return "a field that is not a number";
+        c = end;
+    }
+    if (c != sp) return "extra fields";
+    if (!isfinite(v[0]) || !isfinite(v[1]) || !isfinite(v[2])) return "a non-finite value";
+    if (!run_outcome(status)) return "an unknown status";
+    if (!isfinite(v[3]) || v[3] < 0) return "an end time that is not a finite time";
+    *pt = (struct br_domain_point){{v[0], v[1], v[2]}, (enum br_status)status, v[3]};
+    return NULL;
+}
+
+/* read one checkpoint file's records into the cache. A last record cut short (no newline: a
+ * kill or a full disk while it was written) is not a result; *valid_end gets the length of
+ * what precedes it. Anything else that is not a record is an error. */
+static enum br_status load(const char *path, const char *key, struct br_domain_cache *cache,
+                           int *loaded, long long *valid_end, struct br_error *err)
+{
+    *valid_end = 0;
+    FILE *fp = fopen(path, "r");
+    if (!fp) return br_fail(err, BR_ERR_IO, NULL, "cannot read %s: %s", path, strerror(errno));
+    char *line = NULL;
+    size_t cap = 0;
+    ssize_t len;
+    int lineno = 0;
+    long long offset = 0;
+    enum br_status s = BR_OK;
+    while (!s && (len = getline(&line, &cap, fp)) > 0) {
+        lineno++;
+        size_t n = (size_t)len;
+        int complete = line[n - 1] == '\n';
+        if (lineno == 1) {
+            char want[128];
+            snprintf(want, sizeof want, HEADER "%s\n", key);
+            if (complete && n == strlen(want) && !memcmp(line, want, n)) {
+                offset += len;
+                *valid_end = offset;
+                continue;
+            }
+            if (complete && n > strlen(HEADER) && !memcmp(line, HEADER, strlen(HEADER)) &&
+                !memchr(line, '\0', n))
+                s = br_fail(err, BR_ERR_INPUT, "checkpoint",
+                            "%s belongs to other inputs (key %.*s, these are %s): remove it or "
+                            "run with the inputs that made it",
+                            path, (int)(n - 1 - strlen(HEADER)), line + strlen(HEADER), key);
+            else
+                s = br_fail(err, BR_ERR_INPUT, "checkpoint",
+                            "%s:1: not a beamrider checkpoint header (%s): remove the file to "
+                            "start again",
+                            path, complete ? "unknown format" : "cut short");
+            break;
+        }
+        if (!complete) break; /* the torn last record */
+        struct br_domain_point pt;
+        const char *why = parse_record(line, n - 1, &pt);
+        if (why) {
+            s = br_fail(err, BR_ERR_INPUT, "checkpoint",
+                        "%s:%d: a damaged record (%s): remove the file to start again", path,
+                        lineno, why);
+            break;
+        }
         if (br_domain_cache_put(cache, &pt)) {
             s = br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the checkpoint");
             break;
         }
         (*loaded)++;
+        offset += len;
+        *valid_end = offset;
     }
+    if (!s && ferror(fp))
+        s = br_fail(err, BR_ERR_IO, NULL, "cannot read %s: %s", path, strerror(errno));
+    if (!s && lineno == 0)
+        s = br_fail(err, BR_ERR_INPUT, "checkpoint",
+                    "%s is empty, not a beamrider checkpoint: remove it to start again", path);
+    free(line);
     fclose(fp);
     return s;
+}
+
+/* a new checkpoint: the header written to a temporary, then renamed into place, so that other
+ * ranks reading the directory never see a file without its header */
+static enum br_status create(const char *path, const char *key, struct br_error *err)
+{
+    char tmp[1200];
+    snprintf(tmp, sizeof tmp, "%s.new", path);
+    FILE *fp = fopen(tmp, "w");
+    if (!fp) return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", tmp, strerror(errno));
+    int bad = fprintf(fp, HEADER "%s\n", key) < 0;
+    bad |= fflush(fp) != 0;
+    bad |= fsync(fileno(fp)) != 0;
+    int e = errno;
+    bad |= fclose(fp) != 0;
+    if (bad || rename(tmp, path) != 0) {
+        if (!bad) e = errno;
+        unlink(tmp);
+        return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", path, strerror(e));
+    }
+    return BR_OK;
 }
 
 enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, const char *key,
@@ -93,49 +291,71 @@ enum br_status br_checkpoint_open(const char *dir, const char *name, int rank, c
     if (!d) return br_fail(err, BR_ERR_IO, NULL, "cannot read %s: %s", dir, strerror(errno));
     struct dirent *e;
     enum br_status s = BR_OK;
+    long long own_end = -1;
     while (!s && (e = readdir(d))) {
-        if (strncmp(e->d_name, prefix, strlen(prefix)) != 0) continue;
+        const char *tail = e->d_name + strlen(prefix);
+        if (strncmp(e->d_name, prefix, strlen(prefix)) != 0 || !*tail ||
+            strspn(tail, "0123456789") != strlen(tail))
+            continue; /* (another rank's header being written: NAME.RANK.new) */
         char path[1100];
         snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
-        /* other ranks may be creating theirs right now: only this rank's own file refuses a
-         * fresh start; a resume reads every rank's (results are keyed to the inputs) */
-        if (!resume && !strcmp(e->d_name, own))
+        /* only this rank's own file refuses a fresh start; a resume reads every rank's
+         * (results are keyed to the inputs) */
+        int mine = !strcmp(e->d_name, own);
+        long long end;
+        if (!resume && mine)
             s = br_fail(err, BR_ERR_INPUT, "checkpoint",
                         "%s exists: continue it with --resume, or remove it to start again",
                         path);
-        else if (resume)
-            s = load(path, key, cache, loaded, err);
+        else if (resume && !(s = load(path, key, cache, loaded, &end, err)) && mine)
+            own_end = end;
     }
     closedir(d);
     if (s) return s;
     struct br_checkpoint *c = calloc(1, sizeof *c);
     if (!c) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the checkpoint");
-    snprintf(c->path, sizeof c->path, "%s/%s.%d", dir, name, rank);
-    int exists = access(c->path, F_OK) == 0;
-    c->fp = fopen(c->path, "a");
-    if (!c->fp) {
+    snprintf(c->path, sizeof c->path, "%s/%s", dir, own);
+    /* a resumed file is cut back to its last whole record, so that nothing is appended to a
+     * torn one */
+    if (own_end >= 0 && truncate(c->path, (off_t)own_end) != 0)
+        s = br_fail(err, BR_ERR_IO, NULL, "cannot cut %s back to its last record: %s", c->path,
+                    strerror(errno));
+    if (!s && own_end < 0) s = create(c->path, key, err);
+    if (!s && !(c->fp = fopen(c->path, "a")))
+        s = br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", c->path, strerror(errno));
+    if (s) {
         free(c);
-        return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", c->path, strerror(errno));
+        return s;
     }
-    if (!exists) fprintf(c->fp, "# beamrider checkpoint %s\n", key);
-    fflush(c->fp);
     c->last_sync = wall();
     *out = c;
     return BR_OK;
 }
 
-void br_checkpoint_append(void *ctx, const struct br_domain_point *pt)
+enum br_status br_checkpoint_append(struct br_checkpoint *c, const struct br_domain_point *pt,
+                                    struct br_error *err)
 {
-    struct br_checkpoint *c = ctx;
-    if (!c || !c->fp) return;
-    fprintf(c->fp, "%.17g %.17g %.17g %d %.17g\n", pt->value[0], pt->value[1], pt->value[2],
-            (int)pt->status, pt->t_end);
-    fflush(c->fp); /* a killed process loses nothing it finished */
+    if (!c || !c->fp) return BR_OK;
+    if (c->failed)
+        return br_fail(err, BR_ERR_IO, NULL, "cannot write the checkpoint %s", c->path);
+    char rec[256];
+    int n = format_record(pt, rec, sizeof rec);
+    if (n < 0) return br_fail(err, BR_ERR_IO, NULL, "a checkpoint record too long for %s", c->path);
+    errno = 0;
+    int bad = fwrite(rec, 1, (size_t)n, c->fp) != (size_t)n;
+    bad |= fflush(c->fp) != 0; /* a killed process loses nothing it finished */
     double now = wall();
-    if (now - c->last_sync > 1.0) { /* and a crashed machine at most a second */
-        fsync(fileno(c->fp));
+    if (!bad && now - c->last_sync > 1.0) { /* and a crashed machine at most a second */
+        bad |= fsync(fileno(c->fp)) != 0;
         c->last_sync = now;
     }
+    if (bad) {
+        int e = errno;
+        c->failed = 1;
+        return br_fail(err, BR_ERR_IO, NULL, "cannot write the checkpoint %s: %s", c->path,
+                       e ? strerror(e) : "write failed");
+    }
+    return BR_OK;
 }
 
 void br_checkpoint_close(struct br_checkpoint *c, int done)
