@@ -3,6 +3,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "cli.h"
 
@@ -229,13 +230,25 @@ void cli_progress_start(struct cli_progress *pg, int quiet)
 void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
                        const char *unit)
 {
+    /* on a terminal one line rewritten twice a second; in a log a line every ten seconds */
+    const int tty = isatty(fileno(stderr));
     double now = cli_now(), elapsed = now - pg->start;
-    if (pg->quiet || elapsed < 1.0 || (now - pg->last < 0.5 && done < total)) return;
+    int last = total > 0 && done >= total;
+    if (pg->quiet || elapsed < 1.0 || (now - pg->last < (tty ? 0.5 : 10.0) && !last)) return;
     pg->last = now;
-    pg->shown = 1;
-    fprintf(stderr, "\r%s: %.6g of %.6g %s (%3.0f%%), %.0f s, about %.0f s left   ", what, done,
-            total, unit, 100.0 * done / total, elapsed,
-            done > 0 ? elapsed * (total - done) / done : 0.0);
+    char line[256];
+    if (total > 0) /* a known total */
+        snprintf(line, sizeof line, "%s: %.6g of %.6g %s (%3.0f%%), %.0f s, about %.0f s left",
+                 what, done, total, unit, 100.0 * done / total, elapsed,
+                 done > 0 ? elapsed * (total - done) / done : 0.0);
+    else
+        snprintf(line, sizeof line, "%s: %.6g %s, %.0f s", what, done, unit, elapsed);
+    if (tty) {
+        fprintf(stderr, "\r%s   ", line);
+        pg->shown = 1;
+    } else {
+        fprintf(stderr, "%s\n", line);
+    }
 }
 
 void cli_progress_end(struct cli_progress *pg)

@@ -54,8 +54,9 @@ int cli_mkdirs(const char *dir);
 
 double cli_now(void);
 
-/* progress on stderr for long work: from the first second on, at most twice a second, with an
- * estimate of the time left; quiet: never */
+/* progress on stderr for long work: from the first second on, at most twice a second on a
+ * terminal (one line rewritten) and every ten seconds otherwise (a line each), with an estimate
+ * of the time left when `total` is known (> 0); quiet: never */
 struct cli_progress {
     double start, last;
     int quiet, shown;

@@ -25,6 +25,8 @@ br_test(test_hinge physics/test_hinge.c)
 br_test(test_integrator analysis/test_integrator.c)
 br_test(test_stability analysis/test_stability.c)
 br_test(test_accuracy analysis/test_accuracy.c)
+br_test(test_domain_limits analysis/test_domain_limits.c)
+set_tests_properties(test_domain_limits PROPERTIES TIMEOUT 300)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
@@ -38,6 +40,8 @@ add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_checkpoints
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_checkpoint.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME domain_limits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_limits.sh $<TARGET_FILE:beamrider-cli>)
 
 # the slow end-to-end paths run once, not again under the sanitizers
 if(NOT BR_SANITIZE)

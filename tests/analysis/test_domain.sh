@@ -29,6 +29,31 @@ if command -v mpirun > /dev/null; then
   [ -s "$work/mpi/domain.csv" ] || tail -20 "$work/mpi.txt"
   check "grep -q 'on 2 ranks' '$work/mpi.txt'" "2 ranks took part"
   check "cmp -s '$work/one/domain.csv' '$work/mpi/domain.csv' && cmp -s '$work/one/rays.csv' '$work/mpi/rays.csv'" "2 ranks: identical map and rays"
+  # one rank fails or stops while the other goes on: every rank agrees on the outcome before
+  # the gather, so the job ends (a hang is timeout's status 124) with a nonzero status and
+  # writes no map. First a rank that cannot start (its checkpoint exists, no --resume)...
+  mkdir -p "$work/mpi-bad"
+  echo "# beamrider checkpoint 2 0000000000000000" > "$work/mpi-bad/domain.ckpt.1"
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" timeout -k 10 120 mpirun $root --oversubscribe -x ASAN_OPTIONS \
+    -np 2 "$br" domain $map --set final_time=20 --threads 1 --out "$work/mpi-bad" > "$work/mpi-bad.txt" 2>&1
+  rc=$?
+  check "[ $rc -ne 0 ] && [ $rc -ne 124 ] && [ ! -e '$work/mpi-bad/domain.csv' ] && grep -q 'domain.ckpt.1 exists' '$work/mpi-bad.txt'" "rank 1 cannot start: the job ends (exit $rc), no map"
+  # ...then a rank interrupted part-way (SIGINT to rank 1 alone)
+  mkdir -p "$work/mpi-int"
+  ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" timeout -k 10 180 mpirun $root --oversubscribe -x ASAN_OPTIONS \
+    -np 2 sh -c 'echo $$ > "$0/pid.$OMPI_COMM_WORLD_RANK"; exec "$@"' "$work/mpi-int" \
+    "$br" domain $map --set final_time=60 --threads 1 --out "$work/mpi-int" > "$work/mpi-int.txt" 2>&1 &
+  job=$!
+  for _ in $(seq 1 3000); do
+    n=$(($(cat "$work/mpi-int/domain.ckpt.1" 2> /dev/null | wc -l) - 1))
+    [ "$n" -ge 10 ] && break
+    sleep 0.01
+  done
+  kill -INT "$(cat "$work/mpi-int/pid.1")"
+  wait "$job"
+  rc=$?
+  check "[ $rc -ne 0 ] && [ $rc -ne 124 ] && [ ! -e '$work/mpi-int/domain.csv' ] && grep -q 'interrupted' '$work/mpi-int.txt'" "rank 1 interrupted part-way: the job ends (exit $rc), no map"
+  [ "$rc" -eq 124 ] && tail -5 "$work/mpi-int.txt"
 else
   echo "skip: no mpirun"
 fi
@@ -61,6 +86,14 @@ check '[ $? -eq 0 ]' "resume with no checkpoint: a fresh run"
 check '[ $? -eq 0 ]' "boundary search exits 0"
 check "grep -q '^bndry = \\[' '$work/bnd/bnd_data.m' && grep -q '^bndry_full = \\[' '$work/bnd/bnd_data.m'" "bnd_data.m has bndry and the reflected bndry_full"
 check "awk -F, 'NR > 1 && \$3 == 1 && \$1 == 0 { z = 1 } END { exit !z }' '$work/bnd/boundary.csv'" "the quadrant's boundary reaches the y axis"
+
+# mirroring the quadrant needs each reflection x -> -x and y -> -y to leave the case unchanged:
+# a reflector and beam that differ in x and y are still even in each, a source off the axis is not
+sym="boundary --case p-star --set quadrature=gauss --set final_time=20 --set boundary_dx=0.004 --set boundary_dy=0.004 --no-plot --quiet"
+"$br" $sym --set power_index_x=2.4 --set power_index_y=2.6 --set half_span_y=0.1 --out "$work/sym1" > /dev/null
+check "[ \$? -eq 0 ] && grep -q '^bndry_full' '$work/sym1/bnd_data.m'" "n_x != n_y and a != b: mirrored into four quadrants"
+"$br" $sym --set source_x=0.002 --out "$work/sym2" > /dev/null
+check "[ \$? -eq 0 ] && ! grep -q '^bndry_full' '$work/sym2/bnd_data.m'" "a source off the axis: the quadrant alone"
 
 # bad inputs: status 2 and nothing written
 "$br" domain --case p-star --axis spam=0:1:0.1 --out "$work/never1" 2> /dev/null
