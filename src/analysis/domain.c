@@ -183,10 +183,13 @@ enum br_status br_domain_run(const struct br_model *m, const char *const *names,
 
 static int bounded(const struct br_domain_point *pt) { return pt->status == BR_OK; }
 
+/* the threads a search uses: OpenMP's default (OMP_NUM_THREADS, br_set_threads), at most
+ * BR_MAX_THREADS */
 static int max_threads(void)
 {
 #ifdef _OPENMP
-    return omp_get_max_threads();
+    int n = omp_get_max_threads();
+    return n < BR_MAX_THREADS ? n : BR_MAX_THREADS;
 #else
     return 1;
 #endif
@@ -501,7 +504,7 @@ enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axi
     const int rank = hooks ? hooks->rank : 0, ranks = hooks && hooks->ranks > 0 ? hooks->ranks : 1;
     const int mine = (int)(total / ranks + (rank < total % ranks));
     int done = 0, stop = 0;
-#pragma omp parallel for schedule(dynamic, 4)
+#pragma omp parallel for schedule(dynamic, 4) num_threads(max_threads())
     for (int64_t k = 0; k < total; k++) {
         struct br_domain_point *pt = &out[k];
         int64_t i = k, idx[3];
@@ -597,7 +600,7 @@ enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, 
     const int rank = hooks ? hooks->rank : 0, ranks = hooks && hooks->ranks > 0 ? hooks->ranks : 1;
     int done = 0, stop = 0;
     const int mine = nrays / ranks + (rank < nrays % ranks);
-#pragma omp parallel for schedule(dynamic, 1)
+#pragma omp parallel for schedule(dynamic, 1) num_threads(max_threads())
     for (int k = 0; k < nrays; k++) {
         r[k] = NAN;
         if (k % ranks != rank) continue;

@@ -96,7 +96,13 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
     memset(out, 0, sizeof *out * (size_t)total);
     int done = 0, stopped = 0;
 
-#pragma omp parallel for schedule(dynamic, 1)
+#ifdef _OPENMP
+    const int threads = omp_get_max_threads() < BR_MAX_THREADS ? omp_get_max_threads() : BR_MAX_THREADS;
+#else
+    const int threads = 1;
+#endif
+    (void)threads;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int64_t k = 0; k < total; k++) {
         struct br_sweep_point *pt = &out[k];
         /* values from integer counts, never from a running sum */
