@@ -30,8 +30,8 @@ enum br_status br_grid_count(const struct br_sweep_axis *axes, int naxes, size_t
     for (int a = 0; a < naxes; a++) {
         const struct br_sweep_axis *x = &axes[a];
         if (!(x->step > 0) || !(x->to >= x->from) || !isfinite(x->from) || !isfinite(x->to))
-            return br_fail(err, BR_ERR_INPUT, x->name, "%s: need finite from <= to and a positive step",
-                           x->name);
+            return br_fail(err, BR_ERR_INPUT, x->name,
+                           "%s: need finite from <= to and a positive step", x->name);
         double n = floor((x->to - x->from) / x->step + 1e-9) + 1;
         total *= n;
         snprintf(sizes + strlen(sizes), sizeof sizes - strlen(sizes), "%s%.6g (%s)",
@@ -97,7 +97,8 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
     int done = 0, stopped = 0;
 
 #ifdef _OPENMP
-    const int threads = omp_get_max_threads() < BR_MAX_THREADS ? omp_get_max_threads() : BR_MAX_THREADS;
+    const int threads = omp_get_max_threads() < BR_MAX_THREADS ? omp_get_max_threads()
+                                                                : BR_MAX_THREADS;
 #else
     const int threads = 1;
 #endif

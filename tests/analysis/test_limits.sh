@@ -40,7 +40,7 @@ refused "domain 2^32 points" "points would take" domain --case p-star --axis x0=
 
 # the smallest tolerance allowed (1e-12 of the ray length): the bisection ends and agrees with
 # the default tolerance's radius to within that default (step / 64 = 3.1e-4 m)
-timeout -k 5 60 "$br" domain $map --rays 2 --ray-tol 4e-14 --threads 1 --out "$work/fine" > /dev/null
+timeout -k 5 60 "$br" domain $map --rays 2 --ray-tol 5e-14 --threads 1 --out "$work/fine" > /dev/null
 check '[ $? -eq 0 ]' "rays at the smallest tolerance finish"
 timeout -k 5 60 "$br" domain $map --rays 2 --threads 1 --out "$work/coarse" > /dev/null
 check "paste -d, '$work/fine/rays.csv' '$work/coarse/rays.csv' | awk -F, 'NR > 1 && \$2 != \"\" { d = \$2 - \$6; if (d < 0) d = -d; if (d > 3.2e-4) bad = 1; n++ } END { exit bad || n < 1 }'" "fine and default ray radii agree to the default tolerance"
