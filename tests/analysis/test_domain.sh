@@ -87,6 +87,23 @@ check '[ $? -eq 0 ]' "boundary search exits 0"
 check "grep -q '^bndry = \\[' '$work/bnd/bnd_data.m' && grep -q '^bndry_full = \\[' '$work/bnd/bnd_data.m'" "bnd_data.m has bndry and the reflected bndry_full"
 check "awk -F, 'NR > 1 && \$3 == 1 && \$1 == 0 { z = 1 } END { exit !z }' '$work/bnd/boundary.csv'" "the quadrant's boundary reaches the y axis"
 
+# the boundary search on 2 threads (runs made ahead on guesses), interrupted and resumed: the
+# uninterrupted boundary
+bs="boundary --case p-star --set quadrature=gauss --set final_time=300 --no-plot --quiet --threads 2"
+"$br" $bs --out "$work/bs-full" > /dev/null
+"$br" $bs --out "$work/bs-int" > /dev/null 2> "$work/bs-int.txt" &
+pid=$!
+for _ in $(seq 1 3000); do
+  n=$(($(cat "$work/bs-int/boundary.ckpt.0" 2> /dev/null | wc -l) - 1))
+  [ "$n" -ge 10 ] && break
+  sleep 0.01
+done
+kill -INT "$pid"
+wait "$pid"
+check "[ \$? -eq 130 ] && grep -q interrupted '$work/bs-int.txt'" "boundary interrupted: 130"
+"$br" $bs --resume --out "$work/bs-int" > /dev/null
+check "[ \$? -eq 0 ] && cmp -s '$work/bs-full/bnd_data.m' '$work/bs-int/bnd_data.m'" "boundary resumed on 2 threads = uninterrupted"
+
 # mirroring the quadrant needs each reflection x -> -x and y -> -y to leave the case unchanged:
 # a reflector and beam that differ in x and y are still even in each, a source off the axis is not
 sym="boundary --case p-star --set quadrature=gauss --set final_time=20 --set boundary_dx=0.004 --set boundary_dy=0.004 --no-plot --quiet"
