@@ -392,18 +392,25 @@ void cli_progress_start(struct cli_progress *pg, int quiet)
 void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
                        const char *unit)
 {
-    /* on a terminal one line redrawn twice a second; in a log a line every 10 s */
-    double now = cli_now(), elapsed = now - pg->start, every = pg->tty ? 0.5 : 10.0;
-    if (pg->quiet || elapsed < 1.0 || (now - pg->last < every && done < total)) return;
-    if (!pg->tty && done >= total && !pg->shown) return; /* (finished within the first line) */
+    /* on a terminal one line rewritten twice a second; in a log a line every ten seconds */
+    double now = cli_now(), elapsed = now - pg->start;
+    int last = total > 0 && done >= total;
+    if (pg->quiet || elapsed < 1.0 || (now - pg->last < (pg->tty ? 0.5 : 10.0) && !last)) return;
+    if (last && !pg->tty && !pg->shown) return; /* (finished before the first line was due) */
     pg->last = now;
     pg->shown = 1;
-    char left[32] = "";
-    if (done > 0 && done < total)
-        snprintf(left, sizeof left, ", about %.0f s left", elapsed * (total - done) / done);
-    fprintf(stderr, "%s%s: %.6g of %.6g %s (%3.0f%%), %.0f s%s%s", pg->tty ? "\r" : "", what,
-            done, total, unit, total > 0 ? 100.0 * done / total : 0.0, elapsed, left,
-            pg->tty ? "   " : "\n");
+    char line[256];
+    if (total > 0) /* a known total */
+        snprintf(line, sizeof line, "%s: %.6g of %.6g %s (%3.0f%%), %.0f s", what, done, total,
+                 unit, 100.0 * done / total, elapsed);
+    else
+        snprintf(line, sizeof line, "%s: %.6g %s, %.0f s", what, done, unit, elapsed);
+    if (total > 0 && done > 0 && done < total) {
+        size_t n = strlen(line);
+        snprintf(line + n, sizeof line - n, ", about %.0f s left", elapsed * (total - done) / done);
+    }
+    if (pg->tty) fprintf(stderr, "\r%s   ", line);
+    else fprintf(stderr, "%s\n", line);
 }
 
 void cli_progress_end(struct cli_progress *pg)

@@ -98,9 +98,9 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
 
 double cli_now(void);
 
-/* progress on stderr for long work: from the first second on, with an estimate of the time
- * left - on a terminal one line redrawn twice a second, otherwise a line every 10 s; quiet:
- * never */
+/* progress on stderr for long work: from the first second on, at most twice a second on a
+ * terminal (one line rewritten) and every ten seconds otherwise (a line each), with an estimate
+ * of the time left when `total` is known (> 0); quiet: never */
 struct cli_progress {
     double start, last;
     int quiet, shown, tty;

@@ -33,6 +33,8 @@ br_test(test_stability analysis/test_stability.c)
 br_test(test_run_bounds analysis/test_run_bounds.c)
 br_test(test_floquet_spin analysis/test_floquet_spin.c)
 br_test(test_accuracy analysis/test_accuracy.c)
+br_test(test_domain_limits analysis/test_domain_limits.c)
+set_tests_properties(test_domain_limits PROPERTIES TIMEOUT 300)
 target_compile_definitions(test_accuracy PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 br_test(test_format io/test_format.c)
 br_test(test_case_files io/test_case_files.c)
@@ -50,6 +52,10 @@ add_test(NAME figures
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/test_figures.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_maps
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_domain.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME domain_checkpoints
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_checkpoint.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME domain_limits
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_limits.sh $<TARGET_FILE:beamrider-cli>)
 
 # the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
 # 100 s runs take a minute there; its code runs under them in domain_maps)

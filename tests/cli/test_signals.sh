@@ -12,7 +12,10 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 check() { if eval "$1"; then ok; else bad "$2"; fi; }
 
-# run "$@" in the background, send $sig after $delay s, and return its exit status
+# run "$@" in the background, send $sig after $delay s, and return its exit status. A signal
+# that arrives before a command has set up (while the model is built) ends it the usual way:
+# 130 for SIGINT, 143 for SIGTERM, nothing written; after that it is caught: 130
+status_ok() { [ "$1" -eq 0 ] || [ "$1" -eq 130 ] || { [ "$2" = TERM ] && [ "$1" -eq 143 ]; }; }
 interrupt() {
   local sig=$1 delay=$2; shift 2
   "$@" > /dev/null 2>&1 &
@@ -45,7 +48,7 @@ for sig in INT TERM KILL; do
     interrupt $sig $delay "$br" simulate --memo-numerics --set final_time=400 --quiet --out "$d"
     rc=$?
     if [ $sig != KILL ]; then
-      check "[ $rc -eq 130 ] || [ $rc -eq 0 ]" "simulate, SIG$sig at $delay s: status 130 ($rc)"
+      check "status_ok $rc $sig" "simulate, SIG$sig at $delay s: status 130 ($rc)"
     fi
     check "sim_whole $d && no_debris $d $sig" "simulate, SIG$sig at $delay s: files whole"
     "$br" simulate --quiet --no-plot --set final_time=1 --out "$d" > /dev/null 2>&1
@@ -56,7 +59,7 @@ for sig in INT TERM KILL; do
       --param height --from 0.05 --to 0.07 --step 0.002 --threads 2 --quiet --no-plot --out "$d"
     rc=$?
     if [ $sig != KILL ]; then
-      check "[ $rc -eq 130 ] || [ $rc -eq 0 ]" "sweep, SIG$sig at $delay s: status 130 ($rc)"
+      check "status_ok $rc $sig" "sweep, SIG$sig at $delay s: status 130 ($rc)"
     fi
     check "no_debris $d $sig && { [ ! -e $d/sweep.csv ] || [ \$(wc -l < $d/sweep.csv) -eq 17612 ]; }" \
       "sweep, SIG$sig at $delay s: sweep.csv absent or whole (every point a row)"
