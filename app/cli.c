@@ -339,9 +339,12 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
                    const char *status, int exit_code)
 {
     if (!r->stage) return exit_code;
-    struct br_run_info info = {r->command, r->argc, r->argv,
-                               c->dir ? c->dir : (c->builtin ? c->builtin : "fig18"),
-                               used ? used : &c->p, status, exit_code, r->start, epoch_now()};
+    struct br_run_info info = {r->command, r->argc, r->argv, NULL, used, status, exit_code,
+                               r->start, epoch_now()};
+    if (c) { /* a command without a case (overlay) records none */
+        info.case_name = c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
+        if (!used) info.params = &c->p;
+    }
     struct br_error err = {0};
     if (status && exit_code != EXIT_FAILURE_IO && br_stage_publish(r->stage, &info, &err)) {
         cli_report(&err);

@@ -65,7 +65,8 @@ static void on_signal(int sig)
 
 struct run {
     struct cli_case c;
-    const char *out;
+    const char *out; /* --out */
+    struct cli_run rec; /* the output directory, its stage and run.json */
     int quiet, plot, resume, threads, fast;
     const char *cmd; /* "boundary" or "domain", for messages */
     int rank, ranks;
@@ -176,7 +177,7 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
         fprintf(stderr, "beamrider %s: give at most one CASE_DIR, or --case (see --help)\n", cmd);
         return EXIT_BAD_INPUT;
     }
-    if (!r->out) r->out = r->c.dir ? r->c.dir : "beamrider-out";
+    cli_run_init(&r->rec, cmd, argc, argv, &r->c, r->out);
     int rc = cli_load(&r->c);
     if (rc) return rc;
     if (r->fast) {
@@ -263,7 +264,7 @@ int cmd_boundary(int argc, char **argv)
         rc = EXIT_FAILURE_IO;
         goto done;
     }
-    if (cli_mkdirs(r.out)) {
+    if (cli_run_start(&r.rec)) {
         rc = EXIT_FAILURE_IO;
         br_domain_cache_free(cache);
         goto done;
@@ -272,7 +273,8 @@ int cmd_boundary(int argc, char **argv)
     br_domain_key(&r.c.p, "boundary", key, sizeof key);
     int loaded;
     struct br_checkpoint *ck;
-    if (br_checkpoint_open(r.out, "boundary.ckpt", 0, key, r.resume, cache, &loaded, &ck, &err)) {
+    if (br_checkpoint_open(r.rec.dir, "boundary.ckpt", 0, key, r.resume, cache, &loaded, &ck,
+                           &err)) {
         cli_report(&err);
         rc = cli_exit_code(err.status);
         br_domain_cache_free(cache);
@@ -289,7 +291,6 @@ int cmd_boundary(int argc, char **argv)
     enum br_status st = BR_ERR_NOMEM;
     if (bx && by) st = br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err);
     else snprintf(err.message, sizeof err.message, "no memory for the search");
-    restore_signals(&old);
     cli_progress_end(&r.progress);
     double wall = cli_now() - r.progress.start;
     if (st == BR_INTERRUPTED) {
@@ -300,23 +301,29 @@ int cmd_boundary(int argc, char **argv)
         cli_report(&err);
         rc = cli_exit_code(st);
     } else {
-        if (br_write_boundary(r.out, bx, by, n, symmetric(&r.c.p), r.plot, &err)) {
+        if (br_write_boundary(r.rec.out, bx, by, n, symmetric(&r.c.p), r.plot, &err)) {
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
+        char status[64];
+        snprintf(status, sizeof status, "%d boundary points from %ld runs", n, hc.runs + loaded);
+        rc = cli_run_finish(&r.rec, &r.c, br_model_params(m), status, rc);
         printf("beamrider boundary: %d boundary points from %ld runs (%d from the checkpoint) "
                "in %.2f s (%s elements, %s)\n",
                n, hc.runs, loaded, wall,
                r.c.p.quadrature == BR_QUAD_MEMO_GRID ? "memo grid" : "polar Gauss",
                r.c.p.integrator == BR_INTEGRATOR_RK4 ? "RK4" : "rk8pd");
         for (int i = 0; i < n && !r.quiet; i++) printf("  x* = %.4f m, y* = %.4f m\n", bx[i], by[i]);
-        if (!r.quiet) printf("wrote %s/bnd_data.m and boundary.csv\n", r.out);
+        if (!r.quiet && rc != EXIT_FAILURE_IO)
+            printf("wrote %s/bnd_data.m and boundary.csv\n", r.rec.dir);
     }
+    restore_signals(&old); /* (a signal while the results were written waited for them) */
     free(bx);
     free(by);
     rc = finish_checkpoint(ck, st, rc);
     br_domain_cache_free(cache);
 done:
+    rc = cli_run_finish(&r.rec, &r.c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_model_free(m);
     cli_case_free(&r.c);
     return rc;
@@ -476,11 +483,12 @@ int cmd_domain(int argc, char **argv)
         snprintf(what + strlen(what), sizeof what - strlen(what), " %s %.17g %.17g %.17g",
                  axes[a].name, axes[a].from, axes[a].to, axes[a].step);
     br_domain_key(p, what, key, sizeof key);
-    if (cli_mkdirs(r.out)) {
+    /* rank 0 writes the results (through its stage); every rank its checkpoint */
+    if (r.rank == 0 ? cli_run_start(&r.rec) : cli_mkdirs(r.rec.dir)) {
         rc = EXIT_FAILURE_IO;
         goto setup_done;
     }
-    if (br_checkpoint_open(r.out, "domain.ckpt", r.rank, key, r.resume, cache, &loaded, &ck,
+    if (br_checkpoint_open(r.rec.dir, "domain.ckpt", r.rank, key, r.resume, cache, &loaded, &ck,
                            &err)) {
         cli_report(&err);
         rc = cli_exit_code(err.status);
@@ -507,7 +515,6 @@ setup_done:;
         hc.what = "rays";
         st = br_domain_rays(m, nrays, rmax, dr, tol, rays, cache, &hooks, &err);
     }
-    restore_signals(&old);
     cli_progress_end(&r.progress);
     double wall = cli_now() - r.progress.start;
     /* one outcome for all ranks before the gather, which every rank must join or none */
@@ -530,19 +537,24 @@ setup_done:;
                     br_status_string(all));
         rc = cli_exit_code(all);
     } else if (r.rank == 0) {
-        if (br_write_domain(r.out, axes, naxes, pts, (int)total, p->final_time, rays, nrays,
+        if (br_write_domain(r.rec.out, axes, naxes, pts, (int)total, p->final_time, rays, nrays,
                             r.plot, &err)) {
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
+        int64_t nb = 0;
+        for (int64_t i = 0; i < total; i++) nb += pts[i].status == BR_OK;
+        char status[96];
+        snprintf(status, sizeof status, "%lld points, %lld bounded", (long long)total,
+                 (long long)nb);
+        rc = cli_run_finish(&r.rec, &r.c, p, status, rc);
         if (!rc) {
-            int64_t nb = 0;
-            for (int64_t i = 0; i < total; i++) nb += pts[i].status == BR_OK;
             printf("beamrider domain: %lld points (%lld bounded), %ld runs on rank 0 (%d from "
                    "the checkpoint), %.2f s on %d rank%s\n",
                    (long long)total, (long long)nb, hc.runs, loaded, wall, r.ranks,
                    r.ranks > 1 ? "s" : "");
-            if (!r.quiet) printf("wrote %s/domain.csv%s\n", r.out, nrays ? " and rays.csv" : "");
+            if (!r.quiet)
+                printf("wrote %s/domain.csv%s\n", r.rec.dir, nrays ? " and rays.csv" : "");
         }
     }
     /* the checkpoints go only when every rank finished and the results are written */
@@ -552,8 +564,10 @@ setup_done:;
 #ifdef BR_WITH_MPI
     if (mpi) MPI_Barrier(MPI_COMM_WORLD); /* every rank has closed its checkpoint */
 #endif
-    if (rc_all == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.out, "domain.ckpt");
+    if (rc_all == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.rec.dir, "domain.ckpt");
+    restore_signals(&old); /* (a signal while the results were written waited for them) */
 done:
+    rc = cli_run_finish(&r.rec, &r.c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_checkpoint_close(ck, 0);
     br_domain_cache_free(cache);
     free(pts);
@@ -589,18 +603,20 @@ int cmd_overlay(int argc, char **argv)
         fputs(overlay_help, stderr);
         return EXIT_BAD_INPUT;
     }
-    const char *labels[32], *dirs[32];
-    char *paths[32] = {0};
+    const char *dirs[32];
+    char *paths[32] = {0}, *labels[32] = {0};
     int rc = EXIT_OK;
+    struct cli_case none = {0}; /* (an overlay runs no case) */
+    struct cli_run rec;
+    cli_run_init(&rec, "overlay", argc, argv, &none, out);
     for (int i = 0; i < n; i++) {
-        char *arg = argv[optind + i], *eq = strrchr(arg, '='); /* labels may hold '=' */
+        const char *arg = argv[optind + i], *eq = strrchr(arg, '='); /* labels may hold '=' */
         if (!eq) {
             fprintf(stderr, "beamrider overlay: '%s' is not LABEL=RESULT_DIR\n", arg);
             rc = EXIT_BAD_INPUT;
             goto done;
         }
-        *eq = '\0';
-        labels[i] = arg;
+        labels[i] = strndup(arg, (size_t)(eq - arg));
         paths[i] = realpath(eq + 1, NULL);
         char csv[1200];
         snprintf(csv, sizeof csv, "%s/boundary.csv", paths[i] ? paths[i] : eq + 1);
@@ -611,18 +627,23 @@ int cmd_overlay(int argc, char **argv)
         }
         dirs[i] = paths[i];
     }
-    if (cli_mkdirs(out)) {
+    if (cli_run_start(&rec)) {
         rc = EXIT_FAILURE_IO;
         goto done;
     }
     struct br_error err = {0};
-    if (br_write_overlay(out, dirs, labels, n, &err)) {
+    if (br_write_overlay(rec.out, dirs, (const char *const *)labels, n, &err)) {
         cli_report(&err);
         rc = EXIT_FAILURE_IO;
-    } else {
-        printf("wrote %s/overlay.png\n", out);
     }
+    char status[32];
+    snprintf(status, sizeof status, "%d boundaries", n);
+    rc = cli_run_finish(&rec, NULL, NULL, rc ? NULL : status, rc);
+    if (!rc) printf("wrote %s/overlay.png\n", rec.dir);
 done:
-    for (int i = 0; i < n; i++) free(paths[i]);
+    for (int i = 0; i < n; i++) {
+        free(paths[i]);
+        free(labels[i]);
+    }
     return rc;
 }

@@ -454,8 +454,6 @@ int cmd_sweep(int argc, char **argv)
     struct br_error err = {0};
     enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, sweep_progress, &pg,
                                      &interrupted, &err);
-    sigaction(SIGINT, &old, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
     cli_progress_end(&pg);
     if (st && st != BR_INTERRUPTED) {
         cli_report(&err);
@@ -498,6 +496,9 @@ int cmd_sweep(int argc, char **argv)
         printf("wrote %s/sweep.csv%s\n", o.run.dir, plot ? ", sweep.gp and sweep.png" : "");
 free_points:
     rc = cli_run_finish(&o.run, &o.c, NULL, NULL, rc);
+    /* (a signal while the results were written waited for them) */
+    sigaction(SIGINT, &old, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
     free(pts);
 done:
     cli_case_free(&o.c);

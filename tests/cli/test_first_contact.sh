@@ -60,6 +60,18 @@ check "[ -s $d/pos_data ] && [ -s $d/eig_data.m ]" "linearize beside simulate ke
 check "grep -q '\"command\": \"simulate\"' $d/run.json && grep -q '\"command\": \"linearize\"' $d/run.json" \
   "the record holds both commands"
 
+# a map with rays, then one without: the first map's rays.csv does not pass for the second's
+"$br" domain --case p-star --fast --axis x0=0:0.04:0.02 --axis y0=0:0.04:0.02 --rays 4 \
+  --set final_time=2 --quiet --no-plot --out map > /dev/null 2>&1
+check "[ -s map/rays.csv ] && grep -q '\"command\": \"domain\"' map/run.json" "domain: rays.csv and its record"
+"$br" domain --case p-star --fast --axis x0=0:0.04:0.02 --axis y0=0:0.04:0.02 \
+  --set final_time=2 --quiet --no-plot --out map > /dev/null 2>&1
+check "[ -s map/domain.csv ] && [ ! -e map/rays.csv ]" "a later map without rays removes the stale rays.csv"
+"$br" boundary --case p-star --set final_time=2 --set boundary_dx=0.01 --set boundary_dy=0.02 \
+  --quiet --no-plot --out map > /dev/null 2>&1
+check "[ -s map/bnd_data.m ] && [ -s map/domain.csv ] && grep -q '\"command\": \"boundary\"' map/run.json" \
+  "boundary beside domain: both sets and both entries"
+
 # a full file system: the old output set stays whole, status 1 and a message
 "$br" simulate --quiet --no-plot --set final_time=10 --out full > /dev/null 2>&1
 before=$(cat full/pos_data full/vel_data full/simulation.csv | md5sum)

@@ -66,5 +66,34 @@ for sig in INT TERM KILL; do
   done
 done
 
+# a map and a boundary search interrupted at several moments, then resumed: the results of
+# the uninterrupted runs, byte for byte
+map=(--case p-star --fast --axis x0=-0.06:0.06:0.02 --axis y0=-0.06:0.06:0.02 --set final_time=60
+  --threads 2 --quiet --no-plot)
+bnd=(--case p-star --set final_time=60 --set boundary_dx=0.004 --set boundary_dy=0.004
+  --threads 2 --quiet --no-plot)
+"$br" domain "${map[@]}" --out map-ref > /dev/null 2>&1
+"$br" boundary "${bnd[@]}" --out bnd-ref > /dev/null 2>&1
+for sig in INT TERM KILL; do
+  for delay in 0.3 1.0; do
+    d=map-$sig-$delay
+    interrupt $sig $delay "$br" domain "${map[@]}" --out "$d"
+    rc=$?
+    [ $sig != KILL ] && check "status_ok $rc $sig" "domain, SIG$sig at $delay s: status 130 ($rc)"
+    check "no_debris $d $sig && [ ! -e $d/domain.csv ] || [ $rc -eq 0 ]" \
+      "domain, SIG$sig at $delay s: no map until it is finished"
+    "$br" domain "${map[@]}" --out "$d" --resume > /dev/null 2>&1
+    check "cmp -s map-ref/domain.csv $d/domain.csv" "domain resumed after SIG$sig at $delay s = uninterrupted"
+
+    d=bnd-$sig-$delay
+    interrupt $sig $delay "$br" boundary "${bnd[@]}" --out "$d"
+    rc=$?
+    [ $sig != KILL ] && check "status_ok $rc $sig" "boundary, SIG$sig at $delay s: status 130 ($rc)"
+    "$br" boundary "${bnd[@]}" --out "$d" --resume > /dev/null 2>&1
+    check "cmp -s bnd-ref/boundary.csv $d/boundary.csv && cmp -s bnd-ref/bnd_data.m $d/bnd_data.m" \
+      "boundary resumed after SIG$sig at $delay s = uninterrupted"
+  done
+done
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
