@@ -1,11 +1,27 @@
 /* loading cases, reporting errors, and the parameter table as text */
 #include <errno.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "cli.h"
+
+int cli_parse_count(const char *cmd, const char *option, const char *arg, long lo, long hi,
+                    int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(arg, &end, 10);
+    if (end == arg || *end || errno || v < lo || v > hi) {
+        fprintf(stderr, "beamrider %s: %s %s: expected a whole number from %ld to %ld\n", cmd,
+                option, arg, lo, hi);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
 
 /* edit distance (insertions, deletions, substitutions; '-' and '_' alike) */
 static int distance(const char *a, const char *b)

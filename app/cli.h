@@ -52,6 +52,10 @@ int cli_load(struct cli_case *c);
 int cli_model(struct cli_case *c, struct br_model **m);
 void cli_case_free(struct cli_case *c);
 
+/* a whole number from lo to hi for an option ("--threads 4"); prints the error, returns -1 */
+int cli_parse_count(const char *cmd, const char *option, const char *arg, long lo, long hi,
+                    int *out);
+
 /* the candidate nearest to a misspelt word, or NULL when none is near */
 const char *cli_nearest(const char *word, const char *const *candidates, int n);
 

@@ -104,21 +104,6 @@ static void search_progress(void *ctx, int runs, int rows)
 }
 
 /* a whole number in [lo, hi] for an option, or an error naming it */
-static int parse_count(const char *cmd, const char *option, const char *arg, long lo, long hi,
-                       int *out)
-{
-    char *end;
-    errno = 0;
-    long v = strtol(arg, &end, 10);
-    if (end == arg || *end || errno || v < lo || v > hi) {
-        fprintf(stderr, "beamrider %s: %s %s: expected a whole number from %ld to %ld\n", cmd,
-                option, arg, lo, hi);
-        return -1;
-    }
-    *out = (int)v;
-    return 0;
-}
-
 /* SIGINT and SIGTERM raise `interrupted` while a search runs */
 struct signals {
     struct sigaction sigint, sigterm;
@@ -163,7 +148,7 @@ static int search_option(struct run *r, int opt, const char *arg)
     case 'q': r->quiet = 1; return 1;
     case 'N': r->plot = 0; return 1;
     case 'R': r->resume = 1; return 1;
-    case 'j': return parse_count(r->cmd, "--threads", arg, 1, BR_MAX_THREADS, &r->threads) ? -1 : 1;
+    case 'j': return cli_parse_count(r->cmd, "--threads", arg, 1, BR_MAX_THREADS, &r->threads) ? -1 : 1;
     case 'F': r->fast = 1; return 1;
     default: return 0;
     }
@@ -411,7 +396,7 @@ int cmd_domain(int argc, char **argv)
             naxes++;
             break;
         case 'K':
-            if (parse_count("domain", "--rays", optarg, 1, BR_MAX_RAYS, &nrays))
+            if (cli_parse_count("domain", "--rays", optarg, 1, BR_MAX_RAYS, &nrays))
                 return EXIT_BAD_INPUT;
             break;
         case 'T': {

@@ -1023,7 +1023,10 @@ int cmd_reproduce(int argc, char **argv)
     while ((opt = getopt_long(argc, argv, "o:j:h", opts, NULL)) != -1) {
         if (opt == 'o') s.out = optarg;
         else if (opt == 'Q') s.quick = 1;
-        else if (opt == 'j') s.threads = atoi(optarg);
+        else if (opt == 'j') {
+            if (cli_parse_count("reproduce", "--threads", optarg, 1, BR_MAX_THREADS, &s.threads))
+                return EXIT_BAD_INPUT;
+        }
         else if (opt == 'h') {
             fputs(help, stdout);
             return EXIT_OK;

@@ -388,18 +388,10 @@ int cmd_sweep(int argc, char **argv)
             if (opt == 'S') axes[naxes - 1].step = v;
             set[naxes - 1] |= opt == 'F' ? 1 : opt == 'T' ? 2 : 4;
             break;
-        case 'j': {
-            char *end;
-            errno = 0;
-            long t = strtol(optarg, &end, 10);
-            if (end == optarg || *end || errno || t < 1 || t > BR_MAX_THREADS) {
-                fprintf(stderr, "beamrider sweep: --threads %s: expected a whole number from 1 "
-                                "to %d\n", optarg, BR_MAX_THREADS);
+        case 'j':
+            if (cli_parse_count("sweep", "--threads", optarg, 1, BR_MAX_THREADS, &threads))
                 return EXIT_BAD_INPUT;
-            }
-            threads = (int)t;
             break;
-        }
         case 'N': plot = 0; break;
         case 'f':
             if (!strcmp(optarg, "raw")) form = BR_JACOBIAN_RAW;
