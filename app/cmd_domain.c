@@ -30,7 +30,17 @@ static const char boundary_help[] =
     "bound_height and bound_tilt (defaults for searches: max(a, b), D/2, 45 deg). Writes\n"
     "bnd_data.m (bndry, and bndry_full reflected into all quadrants when the case is\n"
     "symmetric), boundary.csv and boundary.png. Finished runs go to a checkpoint as they end;\n"
-    "--resume continues an interrupted search without repeating them.\n";
+    "--resume continues an interrupted search without repeating them.\n"
+    "\n"
+    "options:\n"
+    "  --resume            continue from the checkpoint of an interrupted search\n"
+    "  --threads N         threads (1 to 1024; default OMP_NUM_THREADS or every core): while\n"
+    "                      one makes the run the search needs, others run ahead on a guess\n"
+    "  --no-plot           no boundary.png\n"
+    CLI_CASE_OPTIONS
+    "\n"
+    "Exit status: 0 done, 1 a file could not be written, 2 bad input, 130 interrupted\n"
+    "(SIGINT or SIGTERM; the checkpoint keeps the finished runs).\n";
 
 static const char domain_help[] =
     "usage: beamrider domain [CASE_DIR] [--axis NAME=FROM:TO:STEP]... [--rays K]\n"
@@ -48,7 +58,21 @@ static const char domain_help[] =
     "axes, domain.png. --fast uses\n"
     "polar Gauss 6 x 24 and tolerance 1e-8. Points run in parallel on threads (OpenMP) and,\n"
     "under mpirun, on ranks; the results do not depend on how many. Finished points go to a\n"
-    "checkpoint as they end; --resume continues an interrupted map.\n";
+    "checkpoint as they end; --resume continues an interrupted map.\n"
+    "\n"
+    "options:\n"
+    "  --axis NAME=FROM:TO:STEP\n"
+    "                      one axis of the grid, an initial-state parameter (up to three)\n"
+    "  --rays K            also bisect the boundary along K rays (1 to 100000)\n"
+    "  --ray-tol METRES    the rays' bisection tolerance (default: the grid step / 64)\n"
+    "  --fast              polar Gauss 6 x 24 and rk8pd at 1e-8 (maps of many points)\n"
+    "  --resume            continue from the checkpoint of an interrupted map\n"
+    "  --threads N         threads (1 to 1024; default OMP_NUM_THREADS or every core)\n"
+    "  --no-plot           no domain.png\n"
+    CLI_CASE_OPTIONS
+    "\n"
+    "Exit status: 0 done, 1 a file could not be written, 2 bad input, 130 interrupted\n"
+    "(SIGINT or SIGTERM; the checkpoints keep the finished points).\n";
 
 static const char overlay_help[] =
     "usage: beamrider overlay --out DIR LABEL=RESULT_DIR...\n"

@@ -3,11 +3,15 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <threads.h>
 
 #include "core/error.h"
 #include "model.h"
 
 #define SPEED_OF_LIGHT 299792458.0
+
+static once_flag gsl_handler_once = ONCE_FLAG_INIT;
+static void gsl_handler_off(void) { gsl_set_error_handler_off(); }
 
 static vec3 reflector_centroid(const struct br_elements *el)
 {
@@ -114,8 +118,9 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
                                struct br_error *err)
 {
     *out = NULL;
-    /* GSL's default error handler aborts; beamrider reports GSL's errors as statuses */
-    gsl_set_error_handler_off();
+    /* GSL's default error handler aborts; beamrider reports GSL's errors as statuses. The
+     * handler is process-wide and models are built on many threads: turned off once */
+    call_once(&gsl_handler_once, gsl_handler_off);
     enum br_status s = br_params_check(p, err);
     if (s) return s;
     struct br_model *m = calloc(1, sizeof *m);
