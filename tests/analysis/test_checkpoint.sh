@@ -6,10 +6,7 @@
 # result or summary.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+. "$(dirname "$0")/../check.sh"
 
 # a small map: 25 points, 5 s each
 map="--case p-star --fast --axis x0=-0.05:0.05:0.025 --axis y0=-0.04:0.04:0.02 --set final_time=5 --threads 1 --quiet --no-plot"
@@ -84,5 +81,4 @@ rc=$?
 check "[ $rc -eq 1 ] && grep -q 'cannot write the checkpoint .*domain.ckpt.0' '$d/err.txt'" "a checkpoint that cannot be written: exit 1 naming it (exit $rc: $(head -c 200 "$d/err.txt"))"
 check "[ ! -s '$d/out.txt' ] && [ ! -e '$d/domain.csv' ]" "no summary and no domain.csv after the failed write"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

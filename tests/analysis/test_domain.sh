@@ -4,10 +4,7 @@
 # boundary search writes bnd_data.m.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
-pass=0 fail=0
-check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+. "$(dirname "$0")/../check.sh"
 runs() { sed -n 's/.* \([0-9]*\) runs on rank 0 (\([0-9]*\) from the checkpoint).*/\1 \2/p' "$1"; }
 
 map="--case p-star --fast --axis x0=-0.06:0.06:0.01 --axis y0=-0.06:0.06:0.01 --rays 8 --quiet --no-plot"
@@ -120,5 +117,4 @@ check '[ $? -eq 2 ] && [ ! -e "$work/never2" ]' "a map of 1e18 points is refused
 "$br" boundary --case p-star --set boundary_dx=0 --out "$work/never3" 2> /dev/null
 check '[ $? -eq 2 ] && [ ! -e "$work/never3" ]' "a boundary search with a zero increment is refused"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

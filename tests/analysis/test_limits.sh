@@ -4,10 +4,7 @@
 # search stopped by SIGTERM says so and exits 130.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'kill -9 $(jobs -p) 2>/dev/null; rm -rf "$work"' EXIT
-pass=0 fail=0
-check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+. "$(dirname "$0")/../check.sh"
 
 # refused: exit 2 within 20 s (a hang is status 124), the message naming `what`, no output dir
 refused() { # label, expected message part, command...
@@ -63,5 +60,4 @@ for cmd in "domain $map --rays 64 --set final_time=2000 --threads 1" \
   check "[ $took -le 5 ]" "$name stopped ${took} s after SIGTERM"
 done
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

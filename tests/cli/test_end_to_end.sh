@@ -3,12 +3,7 @@
 # init + simulate of the written case gives the same rows; info and --help answer.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { if eval "$1"; then ok; else bad "$2"; fi; }
+. "$(dirname "$0")/../check.sh"
 
 "$br" simulate --out "$work/fig18" --quiet > "$work/stdout" 2> "$work/stderr"
 check '[ $? -eq 0 ]' "simulate exits 0"
@@ -91,5 +86,4 @@ done
 "$br" help params | grep -q '^  span ' ; check '[ $? -eq 0 ]' "help params lists span"
 "$br" frobnicate 2> /dev/null; check '[ $? -eq 2 ]' "unknown command: status 2"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

@@ -3,13 +3,8 @@
 # run record in every output directory, no stale or half-written files, bad starts refused.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/../check.sh"
 cd "$work" || exit 1
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { if eval "$1"; then ok; else bad "$2"; fi; }
 
 # typos: a suggestion and status 2
 expect_hint() { # hint, then the command
@@ -115,5 +110,4 @@ check "[ $rc -eq 130 ] && [ $done_rows -gt 0 ] && [ $left_rows -gt 0 ]" \
   "interrupted sweep: status 130, finished points kept ($done_rows), the rest marked ($left_rows)"
 check "grep -q 'interrupted after' sw.err" "and it says how far it got"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

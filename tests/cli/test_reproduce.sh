@@ -3,10 +3,7 @@
 # the report's "Alone" commands give the same numbers; an interrupt cleans up
 set -u
 br=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+. "$(dirname "$0")/../check.sh"
 "$br" reproduce --quick --out "$work/r" > "$work/out.txt" 2> "$work/err.txt"
 check '[ $? -eq 0 ]' "reproduce --quick exits 0"
 r="$work/r/report.md"
@@ -71,5 +68,4 @@ for sig in INT TERM; do
   check "[ -z \"\$(find '$out' -name '*.tmp*')\" ]" "SIG$sig: no temporary files left"
   check "[ -s '$out/shapes/shapes.png' ] && [ -s '$out/span-a/sweep.png' ]" "SIG$sig: finished figures kept"
 done
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

@@ -4,13 +4,8 @@
 # run removes; an interrupted map resumes to the uninterrupted result.
 set -u
 br=$1
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "$0")/../check.sh"
 cd "$work" || exit 1
-pass=0 fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
-check() { if eval "$1"; then ok; else bad "$2"; fi; }
 
 # run "$@" in the background, send $sig after $delay s, and return its exit status. A signal
 # that arrives before a command has set up (while the model is built) ends it the usual way:
@@ -95,5 +90,4 @@ for sig in INT TERM KILL; do
   done
 done
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary

@@ -2,10 +2,7 @@
 # the gnuplot scripts beside every figure: quoted strings, labels, legends, ranges
 set -u
 br=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() { if eval "$1"; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: $2"; fi; }
+. "$(dirname "$0")/../check.sh"
 cd "$work"
 
 # a short boundary search to overlay (the numbers do not matter here)
@@ -70,5 +67,4 @@ fi
 # domain.png: the colour bar says what its colours mean
 "$br" domain --case p-star --axis x0=0:0.04:0.04 --axis y0=0:0.04:0.04 --set final_time=1 --out dm --quiet > /dev/null 2>&1
 check "grep -q \"set cblabel 'time the run stayed bounded (s)'\" dm/domain.gp" "domain.png labels its colour bar"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+check_summary
