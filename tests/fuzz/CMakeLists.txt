@@ -1,0 +1,35 @@
+# fuzz harnesses (libFuzzer): configure with CC=clang -DBR_FUZZ=ON; docs/testing.md
+if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "BR_FUZZ needs clang's libFuzzer: configure with CC=clang")
+endif()
+
+# the library is instrumented for coverage and checked by the sanitizers; the harnesses link
+# libFuzzer's driver
+set(BR_FUZZ_FLAGS -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+  -fno-omit-frame-pointer -g)
+target_compile_options(beamrider PRIVATE ${BR_FUZZ_FLAGS})
+target_link_options(beamrider INTERFACE -fsanitize=address,undefined)
+# clang 14 crashes instrumenting the alignment assumptions of the kernels' omp simd loops, and
+# the instrumented loops do not vectorise (not a defect in a fuzz build)
+set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/physics/radiation.c
+  ${PROJECT_SOURCE_DIR}/src/physics/bounce.c DIRECTORY ${PROJECT_SOURCE_DIR}
+  APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=alignment -Wno-pass-failed)
+
+function(br_fuzz name)
+  add_executable(${name} ${name}.c fuzz_dir.c)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/include)
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined
+    -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE beamrider)
+endfunction()
+
+br_fuzz(fuzz_case)
+br_fuzz(fuzz_set)
+br_fuzz(fuzz_checkpoint)
+
+# writes the checkpoint seeds through the public API (tests/fuzz/corpus/checkpoint)
+add_executable(fuzz_checkpoint_seeds checkpoint_seeds.c)
+target_link_libraries(fuzz_checkpoint_seeds PRIVATE beamrider)
+
+add_custom_target(fuzz DEPENDS fuzz_case fuzz_set fuzz_checkpoint fuzz_checkpoint_seeds)
