@@ -307,7 +307,8 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                 fold(line, group, sizeof group);
                 snprintf(group_text, sizeof group_text, "%.*s", (int)(n - 1), line);
                 if (!known_group(file, group)) {
-                    s = fail_at(&r, r.line, group_text, "unknown group '%s'", line);
+                    s = fail_at(&r, r.line, group_text[0] ? group_text : file_names[file],
+                                "unknown group '%s'", line);
                     break;
                 }
                 for (int i = 0; i < FIELD_COUNT; i++) {
@@ -335,7 +336,12 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
         *sep = '\0';
         char *label = line, *values = sep + 1, shown[128];
         trim(label);
+        if (!label[0]) {
+            s = fail_at(&r, r.line, file_names[file], "a value without a label: '%s'", values);
+            break;
+        }
         clean_label(label, shown, sizeof shown);
+        if (!shown[0]) snprintf(shown, sizeof shown, "%s", file_names[file]); /* a unit alone */
         if (file != SIM && !group[0]) {
             s = fail_at(&r, r.line, shown, "'%s' comes before any group header", label);
             break;
