@@ -200,7 +200,8 @@ static enum br_status parse_values(struct reader *r, const struct field *f, char
     field_name(f, name, sizeof name);
     double v[8];
     int n = 0;
-    for (char *tok = strtok(text, " \t"); tok; tok = strtok(NULL, " \t")) {
+    char *save = NULL;
+    for (char *tok = strtok_r(text, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
         if (n == f->count)
             return fail_at(r, r->line, name, "expected %d value%s, found more", f->count,
                            f->count > 1 ? "s" : "");
