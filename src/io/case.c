@@ -247,10 +247,10 @@ static const struct field *find_field(enum file_id file, const char *group, cons
 /* a label as a person reads it: without its unit and padding */
 static void clean_label(const char *label, char *out, size_t size)
 {
-    snprintf(out, size, "%s", label);
-    char *paren = strchr(out, '(');
-    if (paren) *paren = '\0';
-    size_t n = strlen(out);
+    size_t n = strcspn(label, "(");
+    if (n >= size) n = size - 1; /* shown cut short */
+    memcpy(out, label, n);
+    out[n] = '\0';
     while (n > 0 && isspace((unsigned char)out[n - 1])) out[--n] = '\0';
 }
 
@@ -265,6 +265,19 @@ static int known_group(enum file_id file, const char *group)
     return 0;
 }
 
+/* one line and its '\n' (if any) into buf, NUL bytes included: its length, 0 at the end */
+static size_t read_line(FILE *fp, char *buf, size_t size)
+{
+    size_t n = 0;
+    int c;
+    while (n + 1 < size && (c = getc(fp)) != EOF) {
+        buf[n++] = (char)c;
+        if (c == '\n') break;
+    }
+    buf[n] = '\0';
+    return n;
+}
+
 static enum br_status read_file(const char *dir, enum file_id file, struct br_params *p,
                                 struct br_provenance *pv, int seen[], struct br_error *err)
 {
@@ -276,9 +289,9 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     char line[1024], group[128] = "", group_text[128] = "";
     int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
     enum br_status s = BR_OK;
-    while (!s && fgets(line, sizeof line, fp)) {
+    size_t len;
+    while (!s && (len = read_line(fp, line, sizeof line)) > 0) {
         r.line++;
-        size_t len = strlen(line);
         if (len == sizeof line - 1 && line[len - 1] != '\n') {
             s = fail_at(&r, r.line, file_names[file], "line longer than %d characters",
                         (int)sizeof line - 2);
@@ -293,10 +306,6 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
             }
         }
         if (s) break;
-        if (strlen(line) < len) { /* an embedded NUL */
-            s = fail_at(&r, r.line, file_names[file], "not a text line (byte 0x00)");
-            break;
-        }
         trim(line);
         if (!line[0]) continue;
         const char want = file == SIM ? ':' : '=';
