@@ -304,6 +304,14 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                             "not a text line (byte 0x%02x at column %zu)", c, i + 1);
                 break;
             }
+            /* DOS line ends (CR LF) are read; a CR anywhere else would hide a line break */
+            if (c == '\r' && !(i + 1 == len || (i + 2 == len && line[i + 1] == '\n'))) {
+                s = fail_at(&r, r.line, file_names[file],
+                            "a carriage return inside a line (column %zu): lines end in LF or "
+                            "CR LF",
+                            i + 1);
+                break;
+            }
         }
         if (s) break;
         trim(line);

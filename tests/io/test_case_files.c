@@ -67,8 +67,28 @@ int main(void)
     CHECK(fp && fgets(line, sizeof line, fp) && !strcmp(line, "Integration Step Size (sec): 0.005\n"),
           "param_sim written with 'label: value'");
     if (fp) fclose(fp);
+
+    /* DOS line ends: the memo's sample with CR LF reads as the same inputs */
+    static const char *const names[] = {"param_inputs", "param_sim", "param_ic"};
     for (int i = 0; i < 3; i++) {
-        static const char *const names[] = {"param_inputs", "param_sim", "param_ic"};
+        char from[300];
+        snprintf(from, sizeof from, "%s/memo_sample/%s", DATA_DIR, names[i]);
+        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        FILE *in = fopen(from, "rb"), *out = fopen(path, "wb");
+        int c;
+        while (in && out && (c = getc(in)) != EOF) {
+            if (c == '\n') putc('\r', out);
+            putc(c, out);
+        }
+        if (in) fclose(in);
+        if (out) fclose(out);
+    }
+    struct br_params crlf;
+    s = br_case_read(dir, &crlf, NULL, &err);
+    if (s) printf("CR LF: %s:%d: %s: %s\n", err.file, err.line, err.field, err.message);
+    CHECK(s == BR_OK, "a case with CR LF line ends reads");
+    CHECK(memcmp(&p, &crlf, sizeof p) == 0, "CR LF gives the very same inputs as LF");
+    for (int i = 0; i < 3; i++) {
         snprintf(path, sizeof path, "%s/%s", dir, names[i]);
         unlink(path);
     }
