@@ -329,11 +329,19 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                                 "unknown group '%s'", line);
                     break;
                 }
+                int first = 0;
                 for (int i = 0; i < FIELD_COUNT; i++) {
                     char key[128];
                     if (fields[i].file != file || !fields[i].group) continue;
                     fold(fields[i].group, key, sizeof key);
-                    if (!strcmp(key, group)) group_lines[i] = r.line;
+                    if (strcmp(key, group) != 0) continue;
+                    if (group_lines[i] && !first) first = group_lines[i];
+                    group_lines[i] = r.line;
+                }
+                if (first) {
+                    s = fail_at(&r, r.line, group_text, "group '%s' given twice (first on line %d)",
+                                group_text, first);
+                    break;
                 }
                 continue;
             }
