@@ -351,7 +351,8 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
             char name[128] = "";
             if (other) {
                 *other = '\0';
-                f = find_field(file, NULL, line);
+                f = find_field(file, group[0] ? group : NULL, line);
+                if (!f) f = find_field(file, NULL, line);
                 if (f) field_name(f, name, sizeof name);
             }
             s = fail_at(&r, r.line, f ? name : file_names[file], "%s lines read 'label%s value'%s",
