@@ -497,6 +497,10 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
     if (p->final_time / p->step > 1e10)
         return br_fail(err, bad, "Simulation Final Time", "%g steps are too many",
                        p->final_time / p->step);
+    /* the adaptive integrator takes at least final_time / max_step steps */
+    if (p->integrator == BR_INTEGRATOR_RK8PD && p->final_time / p->max_step > 1e10)
+        return br_fail(err, bad, "max_step", "a largest step of %g s needs %g steps or more",
+                       p->max_step, p->final_time / p->max_step);
     /* fixed steps land on the outputs; the adaptive integrator interpolates to them */
     const int fixed = p->integrator == BR_INTEGRATOR_RK4;
     if (!(p->output_dt > 0) || !isfinite(p->output_dt) ||

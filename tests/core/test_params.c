@@ -73,6 +73,17 @@ int main(void)
     q = br_params_default();
     q.output_dt = 0.3;
     CHECK(br_params_check(&q, &err) == BR_OK, "0.3 s is 60 steps of 5 ms");
+    /* a largest step so small that the run never ends (it hung the adaptive integrator) */
+    q = br_params_default();
+    CHECK(br_params_set(&q, "max_step", "4.9e-324", &err) == BR_OK, "any positive number sets");
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && !strcmp(err.field, "max_step"),
+          "a subnormal largest step is refused by name");
+    q.max_step = 1e-8; /* 100 s in 1e10 steps: RK4's limit on the number of steps */
+    CHECK(br_params_check(&q, &err) == BR_OK, "1e10 steps of the largest step are allowed");
+    q.max_step = 0.99e-8;
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT, "more than 1e10 steps are refused");
+    br_params_use_memo_numerics(&q);
+    CHECK(br_params_check(&q, &err) == BR_OK, "RK4 does not use max_step");
 
     /* the built-in cases */
     for (int i = 0; br_case_names[i]; i++) {
