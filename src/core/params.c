@@ -405,6 +405,74 @@ static enum br_status check_initial(const struct br_initial *ic, const char *gro
     return BR_OK;
 }
 
+/* magnitudes past which derived quantities (masses, inertias, the trimmed power, the flux)
+ * overflow or underflow: no input of a tabletop sail comes near them */
+static enum br_status check_magnitudes(const struct br_params *p, struct br_error *err)
+{
+    const double big = 1e6; /* in the field's unit: 1000 km, 1e6 Hz, 1e6 deg/s, ... */
+    const struct magnitude {
+        const char *field, *unit;
+        const double *v;
+        int n;
+        double max, min_nonzero; /* |v| <= max; v == 0 or |v| >= min_nonzero */
+    } rows[] = {
+        {"Mass / Area", "g/m^2", &p->areal_density_g_m2, 1, 1e9, 1e-6},
+        {"Half-Span X,Y", "m", p->half_span, 2, big, 1e-9},
+        {"vector r1", "m", p->r1, 3, big, 0},
+        {"vector r2", "m", p->r2, 3, big, 0},
+        {"tube density", "kg/m^3", &p->tube_density, 1, big, 1e-6},
+        {"tube radius", "m", &p->tube_radius, 1, big, 1e-9},
+        {"tube thickness", "m", &p->tube_thickness, 1, big, 1e-9},
+        {"ball density", "kg/m^3", &p->ball_density, 1, big, 1e-6},
+        {"ball radius", "m", &p->ball_radius, 1, big, 1e-9},
+        {"Joint1Orientation", "", p->joint_axis[0], 3, big, 0},
+        {"Joint2Orientation", "", p->joint_axis[1], 3, big, 0},
+        {"Stiffness", "Hz", p->hinge_freq_hz, 2, big, 0},
+        {"Damping", "", p->hinge_damping_ratio, 2, big, 0},
+        {"Slider Joint Properties: Stiffness", "Hz", &p->slider_freq_hz, 1, big, 0},
+        {"Slider Joint Properties: Damping", "", &p->slider_damping_ratio, 1, big, 0},
+        {"Slider Joint Properties: Initial Offset", "m", &p->slider_offset, 1, big, 0},
+        {"Slider Joint Properties: Initial Rate", "m/s", &p->slider_rate, 1, big, 0},
+        {"Accel Vector", "m/s^2", p->gravity, 3, big, 0},
+        {"ReflectorCM2Source", "m", p->source, 3, big, 0},
+        {"bound_radius", "m", &p->bound_radius, 1, big, 0},
+        {"bound_height", "m", &p->bound_height, 1, big, 0},
+        {"Inputs for linearization: Position", "m", p->linearization.position, 3, big, 0},
+        {"Inputs for linearization: Velocity", "m/s", p->linearization.velocity, 3, big, 0},
+        {"Inputs for linearization: Attitude[x,y,z]", "deg", p->linearization.attitude_deg, 3,
+         big, 0},
+        {"Inputs for linearization: Angular Rate", "deg/s", p->linearization.rate_deg_s, 3, big, 0},
+        {"Reflector Initial State: Position", "m", p->initial.position, 3, big, 0},
+        {"Reflector Initial State: Velocity", "m/s", p->initial.velocity, 3, big, 0},
+        {"Reflector Initial State: Attitude[x,y,z]", "deg", p->initial.attitude_deg, 3, big, 0},
+        {"Reflector Initial State: Angular Rate", "deg/s", p->initial.rate_deg_s, 3, big, 0},
+        {"Pendulum Angles Initial State: Hinge", "deg", p->hinge_angle_deg, 2, big, 0},
+        {"Pendulum Angles Initial State: Hinge Rates", "deg/s", p->hinge_rate_deg_s, 2, big, 0},
+        {"Inputs for stability analysis: Initial value", "m", p->boundary_start, 2, big, 0},
+        {"Inputs for stability analysis: Increment", "m", p->boundary_increment, 2, big, 0},
+    };
+    for (size_t r = 0; r < sizeof rows / sizeof rows[0]; r++)
+        for (int i = 0; i < rows[r].n; i++) {
+            const double a = fabs(rows[r].v[i]);
+            if (a > rows[r].max)
+                return br_fail(err, BR_ERR_INPUT, rows[r].field,
+                               "%g %s is out of range (magnitudes up to %g %s)", rows[r].v[i],
+                               rows[r].unit, rows[r].max, rows[r].unit);
+            if (a > 0 && a < rows[r].min_nonzero)
+                return br_fail(err, BR_ERR_INPUT, rows[r].field,
+                               "%g %s is too small (zero, or at least %g %s)", rows[r].v[i],
+                               rows[r].unit, rows[r].min_nonzero, rows[r].unit);
+        }
+    for (int k = 0; k < BR_SHAPE_MAX; k++)
+        if (fabs(p->shape[k]) > big) {
+            char field[32];
+            snprintf(field, sizeof field, "Shape Coeff %d", k);
+            return br_fail(err, BR_ERR_INPUT, field,
+                           "%g m is out of range (magnitudes up to %g m)", p->shape[k], big);
+        }
+    return BR_OK;
+}
+
 enum br_status br_params_check(const struct br_params *p, struct br_error *err)
 {
     const enum br_status bad = BR_ERR_INPUT;
@@ -540,5 +608,5 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         p->boundary_increment[1] < 0)
         return br_fail(err, bad, "Inputs for stability analysis: Increment",
                        "increments must be zero or positive");
-    return BR_OK;
+    return check_magnitudes(p, err);
 }
