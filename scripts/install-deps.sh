@@ -9,6 +9,7 @@ packages=(
   liblapacke-dev liblapack-dev      # eigenvalues
   gnuplot-nox                       # figures
   libopenmpi-dev openmpi-bin        # parallel runs on a cluster
+  clang libclang-rt-14-dev libomp-14-dev  # fuzzing (tests/fuzz): libFuzzer, clang's OpenMP
 )
 
 missing=()
