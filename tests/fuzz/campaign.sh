@@ -46,9 +46,9 @@ for t in "${targets[@]}"; do
     # the merged corpus first, then the seeds: the corpus directory gets what is new
     nice -n 10 "$build/tests/fuzz/fuzz_$t" "${opts[@]}" "$corpus" "$here/corpus/$t" >"$log" 2>&1 ||
         rc=$?
-    execs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | awk '{s += $2} END {print s + 0}')
+    execs=$(awk '/stat::number_of_executed_units:/ {s += $2} END {print s + 0}' "$log")
     if [ "$execs" -eq 0 ]; then # fork mode: the last progress line counts the executions
-        execs=$(grep -o '^#[0-9]*' "$log" | tail -1 | tr -d '#')
+        execs=$(awk -F'[#:]' '/^#[0-9]+:/ {n = $2} END {print n + 0}' "$log")
     fi
     found=$(find "$findings" -maxdepth 1 -type f \( -name 'crash-*' -o -name 'timeout-*' \
         -o -name 'oom-*' -o -name 'leak-*' -o -name 'slow-unit-*' \) | wc -l)
