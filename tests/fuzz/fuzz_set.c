@@ -67,7 +67,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (s) {
             if (s != BR_ERR_INPUT) fuzz_fail("unexpected status from br_params_set", err.message);
             check_error(s, &err);
-            if (strcmp(err.field, line) != 0) fuzz_fail("--set names another parameter", err.field);
+            /* (a long unknown name is cut to the record's field) */
+            if (strncmp(err.field, line, sizeof err.field - 1) != 0)
+                fuzz_fail("--set names another parameter", err.field);
             free(text);
             return 0;
         }
