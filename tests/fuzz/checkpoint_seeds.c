@@ -20,11 +20,13 @@ static int seed(const char *out, const char *name, const struct br_domain_point 
     struct br_checkpoint *ck;
     struct br_error err;
     int loaded;
-    if (!cache || br_checkpoint_open(dir, "domain.ckpt", 0, FUZZ_KEY, 0, cache, &loaded, &ck, &err)) {
+    if (!cache ||
+        br_checkpoint_open(dir, "domain.ckpt", 0, FUZZ_KEY, 0, cache, &loaded, &ck, &err)) {
         fprintf(stderr, "fuzz_checkpoint_seeds: %s\n", err.message);
         return 1;
     }
-    for (int i = 0; i < n; i++) br_checkpoint_append(ck, &pts[i]);
+    for (int i = 0; i < n; i++)
+        br_checkpoint_append(ck, &pts[i]);
     br_checkpoint_close(ck, 0);
     br_domain_cache_free(cache);
     snprintf(from, sizeof from, "%s/domain.ckpt.0", dir);
@@ -42,9 +44,9 @@ int main(int argc, char **argv)
     }
     mkdir(argv[1], 0755);
     const struct br_domain_point map[] = {
-        {{0.02, 0.01, 0}, BR_OK, 100},        {{0.04, 0.01, 0}, BR_OK, 100},
+        {{0.02, 0.01, 0}, BR_OK, 100},          {{0.04, 0.01, 0}, BR_OK, 100},
         {{0.06, 0.01, 0}, BR_FELL_OVER, 37.25}, {{0.08, 0.01, 0}, BR_LEFT_BEAM, 12.5},
-        {{-0.02, 0.03, 0}, BR_DIVERGED, 0.5}, {{1e-300, -0.0, 0}, BR_MULTIPLE_REFLECTION, 3},
+        {{-0.02, 0.03, 0}, BR_DIVERGED, 0.5},   {{1e-300, -0.0, 0}, BR_MULTIPLE_REFLECTION, 3},
     };
     const struct br_domain_point one[] = {{{0.055, 0, 0}, BR_OK, 4560}};
     int rc = seed(argv[1], "empty", NULL, 0) || seed(argv[1], "one", one, 1) ||

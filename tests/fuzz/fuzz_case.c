@@ -34,9 +34,9 @@ static int finite_sample(void *ctx, const struct br_model *m, const struct br_sa
 {
     (void)ctx;
     (void)m;
-    const double v[] = {s->t, s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2], s->hinge[0],
-                        s->hinge[1], s->hinge_rate[0], s->hinge_rate[1], s->slider,
-                        s->slider_rate, s->flux, s->tilt};
+    const double v[] = {s->t,        s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
+                        s->hinge[0], s->hinge[1],      s->hinge_rate[0], s->hinge_rate[1],
+                        s->slider,   s->slider_rate,   s->flux,          s->tilt};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i])) {
             char d[64];
@@ -91,12 +91,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (!pv) return 0;
     enum br_status s = br_case_read(dir, &p, pv, &err);
     if (s) {
-        if (s != BR_ERR_INPUT && s != BR_ERR_IO) fuzz_fail("unexpected status from the reader", err.message);
+        if (s != BR_ERR_INPUT && s != BR_ERR_IO)
+            fuzz_fail("unexpected status from the reader", err.message);
         check_error(s, &err, 1);
         br_provenance_free(pv);
         return 0;
     }
-    if (br_params_check(&p, &err)) fuzz_fail("the reader accepted what the check refuses", err.message);
+    if (br_params_check(&p, &err))
+        fuzz_fail("the reader accepted what the check refuses", err.message);
     round_trip(&p);
 
     /* a short run: a few steps on a coarse grid */

@@ -37,8 +37,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     struct br_checkpoint *ck = NULL;
     struct br_error err;
     int loaded = -1;
-    enum br_status s = br_checkpoint_open(dir, "domain.ckpt", 0, FUZZ_KEY, 1, cache, &loaded, &ck,
-                                          &err);
+    enum br_status s =
+        br_checkpoint_open(dir, "domain.ckpt", 0, FUZZ_KEY, 1, cache, &loaded, &ck, &err);
     if (s) {
         check_error(s, &err, ck);
         br_domain_cache_free(cache);

@@ -27,9 +27,9 @@ static int finite_sample(void *ctx, const struct br_model *m, const struct br_sa
 {
     (void)ctx;
     (void)m;
-    const double v[] = {s->t, s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2], s->hinge[0],
-                        s->hinge[1], s->hinge_rate[0], s->hinge_rate[1], s->slider,
-                        s->slider_rate, s->flux, s->tilt};
+    const double v[] = {s->t,        s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
+                        s->hinge[0], s->hinge[1],      s->hinge_rate[0], s->hinge_rate[1],
+                        s->slider,   s->slider_rate,   s->flux,          s->tilt};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
         if (!isfinite(v[i])) {
             char d[64];
@@ -46,7 +46,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     struct br_error err;
     int base = data[0] % 6;
     if (base < 5) {
-        if (br_params_case(br_case_names[base], &p, &err)) fuzz_fail("a built-in case", err.message);
+        if (br_params_case(br_case_names[base], &p, &err))
+            fuzz_fail("a built-in case", err.message);
     } else {
         p = br_params_default();
     }
