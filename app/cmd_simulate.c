@@ -84,6 +84,10 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
                p->bound_height);
     else if (r->status == BR_DIVERGED)
         printf("simulate: the state became non-finite; the last finite rows are kept\n");
+    else if (r->criterion && !strcmp(r->criterion, "step budget"))
+        printf("simulate: max_steps: the run took its budget of %d steps before the final "
+               "time\n",
+               p->max_steps);
     else if (r->status == BR_STALLED)
         printf("simulate: integration stalled at t = %.6g s: a step of %.3g s, below the minimum "
                "%.3g s (%g of the final time); the motion there is too violent to follow\n",

@@ -117,6 +117,7 @@ struct br_params {
     enum br_integrator_kind integrator;
     double tolerance;                   /* adaptive integrator: absolute error per step */
     double max_step;                    /* adaptive integrator: largest step, s */
+    int max_steps;                      /* the most steps a run may take; 0: BR_MAX_STEPS */
     double step, final_time, output_dt; /* s (param_sim); step: RK4's */
     double bounce_check_dt;             /* s between single-bounce checks; 0 = every output */
     /* boundedness: a run stops when the reflector CM leaves the cylinder of this radius about
@@ -152,7 +153,8 @@ const char *br_case_description(const char *name);
 /* Limits that keep every run bounded in time and output: output rows of one run (final time
  * over output interval) and steps (final time over the RK4 step or the adaptive integrator's
  * largest step). The adaptive integrator stops with BR_STALLED when a step falls below
- * BR_MIN_STEP_FRACTION of the final time. */
+ * BR_MIN_STEP_FRACTION of the final time, and every run when it has taken max_steps steps
+ * (a budget a caller may set lower). */
 #define BR_MAX_ROWS 1000000L
 #define BR_MAX_STEPS 1000000000L
 #define BR_MIN_STEP_FRACTION 1e-9
@@ -349,7 +351,8 @@ struct br_sim_observer {
 struct br_sim_report {
     enum br_status status; /* BR_OK, a physical outcome, BR_STALLED or BR_INTERRUPTED */
     /* what ended the run early: "bound_radius", "bound_height", "bound_tilt", "non-finite
-     * state", "minimum step", "multiple reflection", "interrupted"; NULL: it ran to the end */
+     * state", "minimum step", "step budget", "multiple reflection", "interrupted"; NULL: it ran
+     * to the end */
     const char *criterion;
     double t_end;          /* time reached */
     double last_step;      /* s, the last step tried (the one below the minimum if stalled) */

@@ -99,6 +99,14 @@ static enum br_status bounds(const struct br_model *m, const struct br_state *s,
     return BR_OK;
 }
 
+/* the run's step budget is spent before its final time */
+static int over_budget(const struct br_model *m, struct br_sim_report *r)
+{
+    if (!(m->p.max_steps > 0 && r->steps >= m->p.max_steps)) return 0;
+    r->criterion = "step budget";
+    return 1;
+}
+
 static int cancelled(const struct br_sim_observer *obs, struct br_sim_report *r)
 {
     if (!(obs && obs->cancel && *obs->cancel)) return 0;
@@ -146,6 +154,7 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
     enum br_status status = output(m, s, x0, measure, obs, r, &stop);
     for (long i = 1; i <= nsteps && !stop; i++) {
         if (cancelled(obs, r)) return BR_INTERRUPTED;
+        if (over_budget(m, r)) return BR_STALLED;
         status = br_integrator_step(it, m, s, h);
         s->t = t0 + (double)i * h; /* no drift from summing steps */
         r->steps = i;
@@ -187,6 +196,7 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     struct br_state at;
     while (!stop && s->t < tf) {
         if (cancelled(obs, r)) return BR_INTERRUPTED;
+        if (over_budget(m, r)) return BR_STALLED;
         /* steps are limited by max_step and end exactly at the final time */
         const double t_before = s->t, h_max = fmin(p->max_step, tf - s->t);
         status = br_integrator_step(it, m, s, h_max);

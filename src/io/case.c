@@ -200,7 +200,8 @@ static enum br_status parse_values(struct reader *r, const struct field *f, char
     field_name(f, name, sizeof name);
     double v[8];
     int n = 0;
-    for (char *tok = strtok(text, " \t"); tok; tok = strtok(NULL, " \t")) {
+    char *save = NULL;
+    for (char *tok = strtok_r(text, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
         if (n == f->count)
             return fail_at(r, r->line, name, "expected %d value%s, found more", f->count,
                            f->count > 1 ? "s" : "");
@@ -246,10 +247,10 @@ static const struct field *find_field(enum file_id file, const char *group, cons
 /* a label as a person reads it: without its unit and padding */
 static void clean_label(const char *label, char *out, size_t size)
 {
-    snprintf(out, size, "%s", label);
-    char *paren = strchr(out, '(');
-    if (paren) *paren = '\0';
-    size_t n = strlen(out);
+    size_t n = strcspn(label, "(");
+    if (n >= size) n = size - 1; /* shown cut short */
+    memcpy(out, label, n);
+    out[n] = '\0';
     while (n > 0 && isspace((unsigned char)out[n - 1])) out[--n] = '\0';
 }
 
@@ -264,6 +265,19 @@ static int known_group(enum file_id file, const char *group)
     return 0;
 }
 
+/* one line and its '\n' (if any) into buf, NUL bytes included: its length, 0 at the end */
+static size_t read_line(FILE *fp, char *buf, size_t size)
+{
+    size_t n = 0;
+    int c;
+    while (n + 1 < size && (c = getc(fp)) != EOF) {
+        buf[n++] = (char)c;
+        if (c == '\n') break;
+    }
+    buf[n] = '\0';
+    return n;
+}
+
 static enum br_status read_file(const char *dir, enum file_id file, struct br_params *p,
                                 struct br_provenance *pv, int seen[], struct br_error *err)
 {
@@ -275,9 +289,9 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     char line[1024], group[128] = "", group_text[128] = "";
     int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
     enum br_status s = BR_OK;
-    while (!s && fgets(line, sizeof line, fp)) {
+    size_t len;
+    while (!s && (len = read_line(fp, line, sizeof line)) > 0) {
         r.line++;
-        size_t len = strlen(line);
         if (len == sizeof line - 1 && line[len - 1] != '\n') {
             s = fail_at(&r, r.line, file_names[file], "line longer than %d characters",
                         (int)sizeof line - 2);
@@ -290,12 +304,16 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                             "not a text line (byte 0x%02x at column %zu)", c, i + 1);
                 break;
             }
+            /* DOS line ends (CR LF) are read; a CR anywhere else would hide a line break */
+            if (c == '\r' && !(i + 1 == len || (i + 2 == len && line[i + 1] == '\n'))) {
+                s = fail_at(&r, r.line, file_names[file],
+                            "a carriage return inside a line (column %zu): lines end in LF or "
+                            "CR LF",
+                            i + 1);
+                break;
+            }
         }
         if (s) break;
-        if (strlen(line) < len) { /* an embedded NUL */
-            s = fail_at(&r, r.line, file_names[file], "not a text line (byte 0x00)");
-            break;
-        }
         trim(line);
         if (!line[0]) continue;
         const char want = file == SIM ? ':' : '=';
@@ -307,14 +325,23 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                 fold(line, group, sizeof group);
                 snprintf(group_text, sizeof group_text, "%.*s", (int)(n - 1), line);
                 if (!known_group(file, group)) {
-                    s = fail_at(&r, r.line, group_text, "unknown group '%s'", line);
+                    s = fail_at(&r, r.line, group_text[0] ? group_text : file_names[file],
+                                "unknown group '%s'", line);
                     break;
                 }
+                int first = 0;
                 for (int i = 0; i < FIELD_COUNT; i++) {
                     char key[128];
                     if (fields[i].file != file || !fields[i].group) continue;
                     fold(fields[i].group, key, sizeof key);
-                    if (!strcmp(key, group)) group_lines[i] = r.line;
+                    if (strcmp(key, group) != 0) continue;
+                    if (group_lines[i] && !first) first = group_lines[i];
+                    group_lines[i] = r.line;
+                }
+                if (first) {
+                    s = fail_at(&r, r.line, group_text, "group '%s' given twice (first on line %d)",
+                                group_text, first);
+                    break;
                 }
                 continue;
             }
@@ -324,7 +351,8 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
             char name[128] = "";
             if (other) {
                 *other = '\0';
-                f = find_field(file, NULL, line);
+                f = find_field(file, group[0] ? group : NULL, line);
+                if (!f) f = find_field(file, NULL, line);
                 if (f) field_name(f, name, sizeof name);
             }
             s = fail_at(&r, r.line, f ? name : file_names[file], "%s lines read 'label%s value'%s",
@@ -335,7 +363,12 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
         *sep = '\0';
         char *label = line, *values = sep + 1, shown[128];
         trim(label);
+        if (!label[0]) {
+            s = fail_at(&r, r.line, file_names[file], "a value without a label: '%s'", values);
+            break;
+        }
         clean_label(label, shown, sizeof shown);
+        if (!shown[0]) snprintf(shown, sizeof shown, "%s", file_names[file]); /* a unit alone */
         if (file != SIM && !group[0]) {
             s = fail_at(&r, r.line, shown, "'%s' comes before any group header", label);
             break;

@@ -116,18 +116,31 @@ int main(void)
     CHECK(r.steps < 1000, "within a few steps");
     CHECK(r.last_step < BR_MIN_STEP_FRACTION * q.final_time, "at a step below the minimum");
 
-    /* starts that cannot be computed are input errors, not runs */
+    /* starts that cannot be computed are input errors, not runs: the input check refuses
+     * magnitudes like these, and a state that reaches the run anyway is checked again */
+    struct br_error err;
     q = p;
     q.initial.velocity[0] = 1e308; /* |v|^2 overflows */
-    r = run(&q, &st);
-    CHECK(st == BR_ERR_INPUT, "vx0 = 1e308 refused");
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && strstr(err.field, "Velocity"),
+          "vx0 = 1e308 refused, the field named");
     q = p;
     q.initial.position[0] = 1e308; /* the flux is 0/0 */
-    r = run(&q, &st);
-    CHECK(st == BR_ERR_INPUT, "x0 = 1e308 refused");
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && strstr(err.field, "Position"),
+          "x0 = 1e308 refused, the field named");
+    m = test_model(&p);
+    struct br_state bad;
+    br_state_from_initial(m, &p.initial, &bad);
+    bad.x[BR_X_VEL] = 1e308;
+    CHECK(br_state_check(m, &bad, &err) == BR_ERR_INPUT &&
+              !strcmp(err.field, "Reflector Initial State"),
+          "a state with |v|^2 = inf is refused by the run");
+    CHECK(br_simulate(m, &bad, NULL, &r, &err) == BR_ERR_INPUT, "and br_simulate refuses it");
+    bad.x[BR_X_VEL] = 0.0;
+    bad.x[BR_X_POS] = 1e308;
+    CHECK(br_state_check(m, &bad, &err) == BR_ERR_INPUT, "a state with a 0/0 flux too");
+    br_model_free(m);
     q = p;
-    q.ball_density = 2.2e-308; /* the ball's CM is 0/0 */
-    struct br_error err;
+    q.ball_density = 2.2e-308; /* the ball's CM would be 0/0 */
     CHECK(br_model_create(&q, &m, &err) == BR_ERR_INPUT && !strcmp(err.field, "ball density"),
           "a subnormal ball density refused, the field named");
 

@@ -81,6 +81,7 @@ static const struct expected expected[] = {
     {"step", "s", "0.375", {{FD(step), 0.375}}},
     {"max_step", "s", "0.375", {{FD(max_step), 0.375}}},
     {"tolerance", "", "0.375", {{FD(tolerance), 0.375}}},
+    {"max_steps", "", "7", {{FI(max_steps), 7}}},
     {"bound_radius", "m", "0.375", {{FD(bound_radius), 0.375}}},
     {"bound_height", "m", "0.375", {{FD(bound_height), 0.375}}},
     {"bound_tilt", "deg", "0.375", {{FD(bound_tilt_deg), 0.375}}},
@@ -269,6 +270,17 @@ int main(void)
     q = br_params_default();
     q.output_dt = 0.3;
     CHECK(br_params_check(&q, &err) == BR_OK, "0.3 s is 60 steps of 5 ms");
+    /* a largest step so small that the run never ends (it hung the adaptive integrator) */
+    q = br_params_default();
+    CHECK(br_params_set(&q, "max_step", "4.9e-324", &err) == BR_OK, "any positive number sets");
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT && !strcmp(err.field, "max_step"),
+          "a subnormal largest step is refused by name");
+    q.max_step = 1e-7; /* 100 s in 1e9 steps: BR_MAX_STEPS, RK4's limit too */
+    CHECK(br_params_check(&q, &err) == BR_OK, "1e9 steps of the largest step are allowed");
+    q.max_step = 0.99e-7;
+    CHECK(br_params_check(&q, &err) == BR_ERR_INPUT, "more than 1e9 steps are refused");
+    br_params_use_memo_numerics(&q);
+    CHECK(br_params_check(&q, &err) == BR_OK, "RK4 does not use max_step");
 
     /* the built-in cases */
     for (int i = 0; br_case_names[i]; i++) {
