@@ -26,7 +26,10 @@ static int seed(const char *out, const char *name, const struct br_domain_point 
         return 1;
     }
     for (int i = 0; i < n; i++)
-        br_checkpoint_append(ck, &pts[i]);
+        if (br_checkpoint_append(ck, &pts[i], &err)) {
+            fprintf(stderr, "fuzz_checkpoint_seeds: %s\n", err.message);
+            return 1;
+        }
     br_checkpoint_close(ck, 0);
     br_domain_cache_free(cache);
     snprintf(from, sizeof from, "%s/domain.ckpt.0", dir);

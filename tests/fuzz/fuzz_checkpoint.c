@@ -53,10 +53,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (s != BR_ERR_INPUT || fresh) fuzz_fail("a fresh start overwrote a checkpoint", NULL);
 
     const struct br_domain_point pt = {{0.0123, -0.0456, 0.0}, BR_FELL_OVER, 12.5};
-    br_checkpoint_append(ck, &pt);
+    if (br_checkpoint_append(ck, &pt, &err)) fuzz_fail("an append failed", err.message);
     br_checkpoint_close(ck, 0);
 
-#ifdef FUZZ_RESUME_AFTER_APPEND
     /* what this process appended must resume, and nothing that loaded before may be lost */
     struct br_domain_cache *again = br_domain_cache_create(2);
     if (!again) return 0;
@@ -70,7 +69,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     br_checkpoint_close(ck, 1);
     br_domain_cache_free(again);
-#endif
     br_domain_cache_free(cache);
     return 0;
 }
