@@ -489,8 +489,16 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
             write_field(out[file].fp, f, p);
         }
     }
+    /* the three together: all written out before any is renamed into place */
     for (int file = 0; file < FILE_COUNT; file++) {
-        enum br_status s = br_atomic_commit(&out[file], err);
+        enum br_status s = br_atomic_finish(&out[file], err);
+        if (s) {
+            for (int k = 0; k < FILE_COUNT; k++) br_atomic_abort(&out[k]);
+            return s;
+        }
+    }
+    for (int file = 0; file < FILE_COUNT; file++) {
+        enum br_status s = br_atomic_publish(&out[file], err);
         if (s) {
             for (int k = file + 1; k < FILE_COUNT; k++) br_atomic_abort(&out[k]);
             return s;

@@ -33,6 +33,20 @@ const char *br_gnuplot_quote(const char *text, char *out, size_t size)
     return out;
 }
 
+/* a PNG file ends with its IEND chunk: without it gnuplot's writing was cut short (it exits
+ * 0 when the disk fills) */
+static int png_complete(const char *path)
+{
+    static const unsigned char iend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    unsigned char tail[12];
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return 0;
+    int ok = fseek(fp, -12, SEEK_END) == 0 && fread(tail, 1, 12, fp) == 12 &&
+             memcmp(tail, iend, 12) == 0;
+    fclose(fp);
+    return ok;
+}
+
 enum br_status br_run_gnuplot(const char *dir, const char *script, const char *png,
                                   struct br_error *err)
 {
@@ -78,6 +92,12 @@ enum br_status br_run_gnuplot(const char *dir, const char *script, const char *p
         return br_fail(err, BR_ERR_IO, NULL, "gnuplot failed on %s/%s: %s", dir, script, first);
     }
     unlink(log);
+    if (!png_complete(tmp)) {
+        unlink(tmp);
+        return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: the figure was cut short (a full "
+                                             "disk or a file-size limit?)",
+                       final);
+    }
     if (rename(tmp, final) != 0)
         return br_fail(err, BR_ERR_IO, NULL, "cannot write %s: %s", final, strerror(errno));
     return BR_OK;

@@ -84,6 +84,39 @@ rc=$?
 after=$(cat lin/eig_data.m lin/eigenvalues.csv | md5sum)
 check "[ $rc -eq 1 ] && [ '$before' = '$after' ]" "linearize on a full disk: status 1, old pair whole"
 
+# every command that writes, on a file system that takes no more than a kilobyte per file (init,
+# whose files are smaller: none): the earlier set stays whole, status 1, a message
+full_disk() { # dir, blocks of 1 KB the file system takes per file, then the command
+  local d=$1 blocks=$2; shift 2
+  local before after rc
+  before=$(cd "$d" 2> /dev/null && find . -type f ! -name '*.ckpt*' -exec md5sum {} + | sort)
+  # (the messages through a pipe: a file would be under the limit too)
+  local out
+  out=$( (ulimit -f "$blocks"; "$@" 2>&1); echo "rc=$?")
+  rc=${out##*rc=}
+  printf '%s\n' "$out" > full.out
+  after=$(cd "$d" 2> /dev/null && find . -type f ! -name '*.ckpt*' -exec md5sum {} + | sort)
+  check "[ $rc -eq 1 ] && grep -q 'cannot' full.out && [ \"\$before\" = \"\$after\" ]" \
+    "full disk: $* leaves $d as it was, status 1 ($rc)"
+  check "[ -z \"\$(find $d -maxdepth 1 -name '*.tmp*' -o -maxdepth 1 -name '.beamrider-stage-*')\" ]" \
+    "full disk: $* leaves no temporary in $d"
+}
+"$br" init fcase --case p-star > /dev/null 2>&1
+full_disk fcase 0 "$br" init fcase --case damped34 --force
+"$br" floquet --case p-star --quiet --out ffl > /dev/null 2>&1
+full_disk ffl 1 "$br" floquet --case damped34 --set spin=100 --quiet --out ffl
+"$br" sweep --case p-star --param span --from 0.2 --to 0.22 --step 0.01 --quiet --out fsw > /dev/null 2>&1
+full_disk fsw 1 "$br" sweep --case p-star --param span --from 0.2 --to 0.26 --step 0.002 --quiet --out fsw
+"$br" boundary --case p-star --set final_time=1 --set boundary_dx=0.02 --set boundary_dy=0.04 --quiet \
+  --out fbd > /dev/null 2>&1
+full_disk fbd 1 "$br" boundary --case p-star --set final_time=2 --set boundary_dx=0.01 \
+  --set boundary_dy=0.01 --quiet --out fbd
+"$br" domain --case p-star --fast --axis x0=0:0.04:0.02 --set final_time=1 --quiet --out fdm > /dev/null 2>&1
+full_disk fdm 1 "$br" domain --case p-star --fast --axis x0=0:0.04:0.005 --axis y0=0:0.04:0.005 \
+  --set final_time=1 --quiet --out fdm
+"$br" overlay --out fov a=fbd > /dev/null 2>&1
+full_disk fov 1 "$br" overlay --out fov a=fbd b=fbd c=fbd
+
 # a killed run leaves its stage; the next run into the directory removes it
 "$br" simulate --quiet --no-plot --memo-numerics --set final_time=1000 --out killed > /dev/null 2>&1 &
 pid=$!
