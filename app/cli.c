@@ -362,7 +362,7 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
         if (!used) info.params = &c->p;
     }
     struct br_error err = {0};
-    if (status && exit_code != EXIT_FAILURE_IO && br_stage_publish(r->stage, &info, &err)) {
+    if (status && br_stage_publish(r->stage, &info, &err)) {
         cli_report(&err);
         exit_code = EXIT_FAILURE_IO;
     }

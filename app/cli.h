@@ -93,8 +93,8 @@ void cli_run_init(struct cli_run *r, const char *command, int argc, char **argv,
 /* make the directory, remove what killed runs left there, open the stage; prints the error,
  * returns -1 */
 int cli_run_start(struct cli_run *r);
-/* the run is done: with exit code EXIT_FAILURE_IO or no status its files are dropped (the
- * directory keeps what it had), otherwise they are moved in and run.json records the run, `used` the
+/* the run is done: without a status (a failed run) its files are dropped (the directory keeps
+ * what it had), otherwise they are moved in and run.json records the run, `used` the
  * parameters as used (NULL: the case's). Returns the exit code, EXIT_FAILURE_IO when the move
  * or the record failed. Safe to call when the run never started. */
 int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_params *used,

@@ -316,7 +316,8 @@ int cmd_boundary(int argc, char **argv)
         }
         char status[64];
         snprintf(status, sizeof status, "%d boundary points from %ld runs", n, hc.runs + loaded);
-        rc = cli_run_finish(&r.rec, &r.c, br_model_params(m), status, rc);
+        rc = cli_run_finish(&r.rec, &r.c, br_model_params(m),
+                            rc == EXIT_FAILURE_IO ? NULL : status, rc);
         printf("beamrider boundary: %d boundary points from %ld runs (%d from the checkpoint) "
                "in %.2f s (%s elements, %s)\n",
                n, hc.runs, loaded, wall,
@@ -556,7 +557,7 @@ setup_done:;
         char status[96];
         snprintf(status, sizeof status, "%lld points, %lld bounded", (long long)total,
                  (long long)nb);
-        rc = cli_run_finish(&r.rec, &r.c, p, status, rc);
+        rc = cli_run_finish(&r.rec, &r.c, p, rc == EXIT_FAILURE_IO ? NULL : status, rc);
         if (!rc) {
             printf("beamrider domain: %lld points (%lld bounded), %ld runs on rank 0 (%d from "
                    "the checkpoint), %.2f s on %d rank%s\n",

@@ -1039,7 +1039,11 @@ int cmd_reproduce(int argc, char **argv)
         fputs(help, stderr);
         return EXIT_BAD_INPUT;
     }
-    if (cli_mkdirs(s.out)) return EXIT_FAILURE_IO;
+    /* the report goes through a stage, with run.json; each study's directory has its own */
+    struct cli_case none = {0};
+    struct cli_run rec;
+    cli_run_init(&rec, "reproduce", argc, argv, &none, s.out);
+    if (cli_run_start(&rec)) return EXIT_FAILURE_IO;
     char *abs = realpath(s.out, NULL); /* the overlays run from their own directory */
     char out_abs[1024];
     snprintf(out_abs, sizeof out_abs, "%s", abs ? abs : s.out);
@@ -1047,13 +1051,13 @@ int cmd_reproduce(int argc, char **argv)
     s.out = out_abs;
     br_set_threads(s.threads);
     s.f.envelope_x = s.f.envelope_y = s.f.envelope_tilt = s.f.slider_tau = NAN;
-    char path[1200], tmp[1300];
+    char path[1200], staged[1300];
     snprintf(path, sizeof path, "%s/report.md", s.out);
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    s.md = fopen(tmp, "w");
+    snprintf(staged, sizeof staged, "%s/report.md", rec.out);
+    s.md = fopen(staged, "w");
     if (!s.md) {
-        fprintf(stderr, "beamrider reproduce: cannot write %s\n", tmp);
-        return EXIT_FAILURE_IO;
+        fprintf(stderr, "beamrider reproduce: cannot write %s\n", path);
+        return cli_run_finish(&rec, NULL, NULL, NULL, EXIT_FAILURE_IO);
     }
     stop_requested = 0;
     struct sigaction sa = {0}, old_int, old_term;
@@ -1080,7 +1084,7 @@ int cmd_reproduce(int argc, char **argv)
     double wall = cli_now() - t0;
     if (stopping(&s)) {
         fclose(s.md);
-        unlink(tmp);
+        cli_run_finish(&rec, NULL, NULL, NULL, EXIT_INTERRUPTED); /* (the report goes) */
         for (int i = 0; i < s.ndirs; i++) {
             char dir[1200];
             snprintf(dir, sizeof dir, "%s/%s", s.out, s.dirs[i]);
@@ -1096,9 +1100,16 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "---\n\nThe whole %s run took %.1f s%s.\n", s.quick ? "quick" : "full", wall,
        s.failures ? " and some studies FAILED (marked above; the messages are on standard error)"
                   : "");
-    fclose(s.md);
-    if (rename(tmp, path) != 0) return EXIT_FAILURE_IO;
-    printf("beamrider reproduce: %s in %.1f s%s\n", path, wall,
-           s.failures ? "; some studies failed" : "");
-    return s.failures ? EXIT_FAILURE_IO : EXIT_OK;
+    int bad = ferror(s.md) != 0;
+    bad |= fclose(s.md) != 0;
+    if (bad) {
+        fprintf(stderr, "beamrider reproduce: cannot write %s\n", path);
+        return cli_run_finish(&rec, NULL, NULL, NULL, EXIT_FAILURE_IO);
+    }
+    int rc = cli_run_finish(&rec, NULL, NULL, s.failures ? "some studies failed" : "done",
+                            s.failures ? EXIT_FAILURE_IO : EXIT_OK);
+    if (!access(path, R_OK))
+        printf("beamrider reproduce: %s in %.1f s%s\n", path, wall,
+               s.failures ? "; some studies failed" : "");
+    return rc;
 }

@@ -483,7 +483,7 @@ int cmd_sweep(int argc, char **argv)
     char status[64];
     snprintf(status, sizeof status, "%d of %d points%s", finished, total,
              st == BR_INTERRUPTED ? " (interrupted)" : "");
-    rc = cli_run_finish(&o.run, &o.c, &o.c.p, status, rc);
+    rc = cli_run_finish(&o.run, &o.c, &o.c.p, rc == EXIT_FAILURE_IO ? NULL : status, rc);
     if (!o.quiet && rc != EXIT_FAILURE_IO)
         printf("wrote %s/sweep.csv%s\n", o.run.dir, plot ? ", sweep.gp and sweep.png" : "");
 free_points:
