@@ -244,6 +244,11 @@ int cli_model(struct cli_case *c, struct br_model **m)
     return EXIT_OK;
 }
 
+const char *cli_case_name(const struct cli_case *c)
+{
+    return c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
+}
+
 void cli_case_free(struct cli_case *c)
 {
     br_provenance_free(c->pv);
@@ -358,7 +363,7 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
     struct br_run_info info = {r->command, r->argc, r->argv, NULL, used, status, exit_code,
                                r->start, epoch_now()};
     if (c) { /* a command without a case (overlay) records none */
-        info.case_name = c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
+        info.case_name = cli_case_name(c);
         if (!used) info.params = &c->p;
     }
     struct br_error err = {0};

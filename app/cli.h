@@ -51,6 +51,8 @@ int cli_load(struct cli_case *c);
 /* build the model; prints the error, returns exit code */
 int cli_model(struct cli_case *c, struct br_model **m);
 void cli_case_free(struct cli_case *c);
+/* the case directory, or the built-in case's name */
+const char *cli_case_name(const struct cli_case *c);
 
 /* a whole number from lo to hi for an option ("--threads 4"); prints the error, returns -1 */
 int cli_parse_count(const char *cmd, const char *option, const char *arg, long lo, long hi,

@@ -113,7 +113,7 @@ int cmd_info(int argc, char **argv)
     if (!rc) {
         char name[300];
         snprintf(name, sizeof name, "%s %s", c.dir ? "case" : "built-in case",
-                 c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"));
+                 cli_case_name(&c));
         report(name, m);
     }
     br_model_free(m);

@@ -126,6 +126,7 @@ int cmd_simulate(int argc, char **argv)
         {"help", no_argument, 0, 'h'},        {0, 0, 0, 0}};
     struct cli_case c = {0};
     struct cli_run run = {0};
+    struct sink sink = {0};
     const char *out = NULL;
     int quiet = 0, plot = 1, stop_bounce = 0, opt;
     optind = 1;
@@ -168,7 +169,7 @@ int cmd_simulate(int argc, char **argv)
 
     if (!quiet) {
         printf("beamrider simulate: %s%s\n", c.dir ? "case " : "built-in case ",
-               c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"));
+               cli_case_name(&c));
         cli_echo_params(stdout, &c.p);
         struct br_mass_props v;
         br_model_mass_props(m, BR_BODY_VEHICLE, &v);
@@ -181,7 +182,6 @@ int cmd_simulate(int argc, char **argv)
     }
     warn_aliasing(m);
     rc = EXIT_FAILURE_IO;
-    struct sink sink = {0};
     if (cli_run_start(&run)) goto free_model;
     if (br_sim_writer_open(run.out, &sink.writer, &err)) {
         cli_report(&err);
@@ -208,7 +208,7 @@ int cmd_simulate(int argc, char **argv)
                  report.t_end, report.criterion);
     else
         snprintf(status, sizeof status, "bounded for the whole %g s", report.t_end);
-    snprintf(title, sizeof title, "%s: %s", c.dir ? c.dir : (c.builtin ? c.builtin : "fig18"),
+    snprintf(title, sizeof title, "%s: %s", cli_case_name(&c),
              status);
     if (plot && br_plot_simulation(run.out, m, report.t_end, title, &err))
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);

@@ -155,11 +155,6 @@ static int load_linearization(struct common *o, int argc, char **argv, const cha
     return rc;
 }
 
-static const char *case_name(const struct cli_case *c)
-{
-    return c->dir ? c->dir : (c->builtin ? c->builtin : "fig18");
-}
-
 int cmd_linearize(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -206,7 +201,7 @@ int cmd_linearize(int argc, char **argv)
         rc = cli_exit_code(err.status);
         goto free_model;
     }
-    printf("beamrider linearize: %s\n", case_name(&o.c));
+    printf("beamrider linearize: %s\n", cli_case_name(&o.c));
     printf("%s power %.4f MW; Jacobian at \"Inputs for linearization\" (spin %g deg/s)\n",
            o.c.p.power_trim ? "levitation" : "transmitted (fixed)", br_model_power(m) * 1e-6,
            o.c.p.linearization.rate_deg_s[2]);
@@ -299,7 +294,7 @@ int cmd_floquet(int argc, char **argv)
     }
     int given = period_given;
     printf("beamrider floquet: %s\nFloquet multipliers over %.6g s (%s), tangent form:\n",
-           case_name(&o.c), period,
+           cli_case_name(&o.c), period,
            given ? "--period" : spin ? "two spin periods" : "no spin: the default 2 s");
     print_modes(&flo, 1);
     print_verdict("verdict", &flo, 1);
@@ -469,7 +464,7 @@ int cmd_sweep(int argc, char **argv)
         if (!rc) rc = EXIT_INTERRUPTED;
     }
     const struct br_param_info *info = br_param_find(axes[0].name);
-    printf("beamrider sweep: %s, %d points in %.3f s\n", case_name(&o.c), total, wall);
+    printf("beamrider sweep: %s, %d points in %.3f s\n", cli_case_name(&o.c), total, wall);
     if (naxes == 1) {
         int floquet = 0;
         for (int i = 0; i < total; i++) floquet |= pts[i].has_floquet;
