@@ -30,24 +30,6 @@ static void check_error(enum br_status s, const struct br_error *err, int need_p
     if (err->line < 1 && stat(err->file, &st) == 0) fuzz_fail("rejection names no line", detail);
 }
 
-static int finite_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
-{
-    (void)ctx;
-    (void)m;
-    const double v[] = {s->t,        s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
-                        s->hinge[0], s->hinge[1],      s->hinge_rate[0], s->hinge_rate[1],
-                        s->slider,   s->slider_rate,   s->flux,          s->tilt};
-    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
-        if (!isfinite(v[i])) {
-            char d[64];
-            snprintf(d, sizeof d, "column %zu at t = %g", i, s->t);
-            fuzz_fail("non-finite output row", d);
-        }
-    for (int i = 0; i < s->state->n; i++)
-        if (!isfinite(s->state->x[i])) fuzz_fail("non-finite state in an output row", NULL);
-    return 0;
-}
-
 static void round_trip(const struct br_params *p)
 {
     char dir[600];
@@ -120,7 +102,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     struct br_state st;
     br_state_from_initial(m, &p.initial, &st);
-    struct br_sim_observer obs = {NULL, finite_sample, NULL, NULL};
+    struct br_sim_observer obs = {NULL, fuzz_finite_row, NULL, NULL};
     struct br_sim_report report;
     s = br_simulate(m, &st, &obs, &report, &err);
     if (s && s != BR_ERR_INPUT) fuzz_fail("simulate failed", err.message);

@@ -1,11 +1,14 @@
-/* the harnesses' private scratch directory */
+/* the harnesses' private scratch directory and the checks they share */
 #include "fuzz_dir.h"
 
 #include <dirent.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+
+#include "beamrider.h"
 
 static char dir_path[256];
 
@@ -61,4 +64,22 @@ void fuzz_fail(const char *what, const char *detail)
 {
     fprintf(stderr, "fuzz finding: %s: %s\n", what, detail ? detail : "");
     abort();
+}
+
+int fuzz_finite_row(void *ctx, const struct br_model *m, const struct br_sample *s)
+{
+    (void)ctx;
+    (void)m;
+    const double v[] = {s->t,        s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
+                        s->hinge[0], s->hinge[1],      s->hinge_rate[0], s->hinge_rate[1],
+                        s->slider,   s->slider_rate,   s->flux,          s->tilt};
+    for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)
+        if (!isfinite(v[i])) {
+            char d[64];
+            snprintf(d, sizeof d, "column %zu at t = %g", i, s->t);
+            fuzz_fail("non-finite output row", d);
+        }
+    for (int i = 0; i < s->state->n; i++)
+        if (!isfinite(s->state->x[i])) fuzz_fail("non-finite state in an output row", NULL);
+    return 0;
 }

@@ -10,6 +10,11 @@ const char *fuzz_dir(void);
 void fuzz_write(const char *dir, const char *name, const void *data, size_t size);
 /* remove everything in dir */
 void fuzz_clear(const char *dir);
+struct br_model;
+struct br_sample;
+/* a br_sim_observer sample callback: every number of a row (and the state) finite, or a
+ * finding */
+int fuzz_finite_row(void *ctx, const struct br_model *m, const struct br_sample *s);
 /* abort with a message: a finding */
 void fuzz_fail(const char *what, const char *detail) __attribute__((noreturn));
 
