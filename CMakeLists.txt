@@ -36,9 +36,16 @@ if(BR_NATIVE)
   list(APPEND BR_KERNEL_FLAGS -march=native)
 endif()
 
+# one file per beam kind (src/physics/beams), each with its vectorised kernel
+set(BR_BEAM_SOURCES
+  src/physics/beams/cosn.c src/physics/beams/point_gaussian.c src/physics/beams/point_table.c
+  src/physics/beams/gaussian.c src/physics/beams/supergaussian.c src/physics/beams/tophat.c
+  src/physics/beams/ring.c src/physics/beams/donut.c src/physics/beams/table.c)
+
 set(BR_SOURCES
-  src/core/status.c src/core/params.c
-  src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/radiation.c
+  src/core/status.c src/core/params.c src/core/table.c
+  src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/optics.c
+  ${BR_BEAM_SOURCES}
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)
@@ -48,7 +55,7 @@ target_include_directories(beamrider
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
-set_source_files_properties(src/physics/radiation.c src/physics/bounce.c
+set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 

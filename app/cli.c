@@ -89,6 +89,14 @@ static int check_effect(const struct cli_case *c, const char *name)
              (!strcmp(name, "gauss_radial") || !strcmp(name, "gauss_angular")))
         why = "polar Gauss nodes; this run uses the memo grid (elements; quadrature=gauss "
               "selects polar Gauss)";
+    else if (br_beam_collimated(p->beam) == 1 &&
+             (!strcmp(name, "distance") || !strncmp(name, "source_", 7) ||
+              !strncmp(name, "power_index", 11)))
+        why = "the point source's; this run's beam is collimated (beam_x, beam_y, beam_tilt_x, "
+              "beam_tilt_y place its axis)";
+    else if (p->frame == BR_FRAME_FREE && !strcmp(name, "gravity"))
+        why = "gravity; in free flight the beam's acceleration takes its place (frame=levitation "
+              "selects gravity)";
     else if (p->integrator == BR_INTEGRATOR_RK8PD && !strcmp(name, "step"))
         why = "RK4's fixed step; this run uses the adaptive integrator (max_step, tolerance; "
               "integrator=rk4 or --memo-numerics selects RK4)";
@@ -255,11 +263,15 @@ void cli_case_free(struct cli_case *c)
     c->pv = NULL;
 }
 
-void cli_echo_params(FILE *fp, const struct br_params *p)
+void cli_echo_params(FILE *fp, const struct br_params *p, int all)
 {
     for (int i = 0; i < br_param_count(); i++) {
         const struct br_param_info *info = br_param_at(i);
-        char value[64];
+        /* the beam, optics and frame beyond the memo only when they say something */
+        if (!all && info->case_group && strcmp(info->name, "power") &&
+            br_params_is_default(p, info->name))
+            continue;
+        char value[BR_PATH_MAX + 8];
         br_params_format(p, info->name, value, sizeof value);
         fprintf(fp, "  %-16s = %-14s %-7s %s\n", info->name, value, info->unit, info->help);
     }
@@ -290,7 +302,36 @@ void cli_help_params(FILE *fp)
                 "built-in fig18 case (what simulate runs without a case) differs in power_index\n"
                 "= 2.3, x0 = 0.04 and y0 = 0.02.\n\n");
     fprintf(fp, "  %-16s   %-14s %-7s %s\n", "name", "default", "unit", "meaning");
-    cli_echo_params(fp, &p);
+    cli_echo_params(fp, &p, 1);
+}
+
+void cli_echo_beam(FILE *fp, const struct br_model *m)
+{
+    const struct br_params *p = br_model_params(m);
+    int memo = !strcmp(p->beam, "cosn") && p->frame == BR_FRAME_LEVITATION;
+    if (memo && !br_model_time_varying(m)) return;
+    fprintf(fp, "  beam %s (%s)%s", p->beam, br_beam_collimated(p->beam) ? "collimated" : "point source",
+            br_model_time_varying(m) ? ", varying in time" : "");
+    if (p->frame == BR_FRAME_FREE) {
+        double a0 = br_model_acceleration(m);
+        fprintf(fp, "; free flight: a0 = %.6g m/s^2 (%.4g g), the co-accelerating frame's "
+                    "pseudo-gravity",
+                a0, a0 / 9.80665);
+    }
+    fputc('\n', fp);
+}
+
+void cli_help_beams(FILE *fp)
+{
+    fprintf(fp, "Beams for --set beam=NAME (docs/beams.md). Point sources fall off as 1/s^2 from\n"
+                "the source (distance, source_x, source_y); collimated beams travel along +Z\n"
+                "with no fall-off, their axis through (beam_x, beam_y, 0). Every beam takes\n"
+                "beam_x, beam_y, beam_tilt_x, beam_tilt_y, power modulation and jitter.\n\n");
+    for (int i = 0; i < br_beam_count(); i++)
+        fprintf(fp, "  %-15s %-10s %s\n", br_beam_name(i),
+                br_beam_collimated(br_beam_name(i)) ? "collimated" : "point",
+                br_beam_description(i));
+    fprintf(fp, "\nframe=free (free flight) needs a collimated beam and the power (power=MW).\n");
 }
 
 int cli_mkdirs(const char *dir)

@@ -67,12 +67,17 @@ int cli_exit_code(enum br_status s);
 /* an input error, located in the case files, naming the --set options that changed inputs */
 void cli_report_input(const struct cli_case *c, struct br_error *err);
 
-/* the echo of inputs: every parameter of the table with its value and unit */
-void cli_echo_params(FILE *fp, const struct br_params *p);
+/* the echo of inputs: every parameter of the table with its value and unit (all = 0: the
+ * beam, optics and frame beyond the memo only where they differ from the defaults) */
+void cli_echo_params(FILE *fp, const struct br_params *p, int all);
 /* the joints' physical spring and dashpot constants */
 void cli_echo_joints(FILE *fp, const struct br_model *m);
 /* the parameter table as help text */
 void cli_help_params(FILE *fp);
+/* the beam and frame beyond the memo, one line (nothing for the memo's) */
+void cli_echo_beam(FILE *fp, const struct br_model *m);
+/* the beam kinds, one line each */
+void cli_help_beams(FILE *fp);
 
 /* make a directory and its parents; returns 0 or prints an error and returns -1 */
 int cli_mkdirs(const char *dir);

@@ -44,6 +44,7 @@ static void report(const char *name, const struct br_model *m)
                mp.inertia[0][0], mp.inertia[1][1], mp.inertia[2][2], mp.inertia[0][1],
                mp.inertia[0][2], mp.inertia[1][2]);
     }
+    cli_echo_beam(stdout, m);
     printf("\njoints:\n");
     cli_echo_joints(stdout, m);
     printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",

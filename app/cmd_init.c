@@ -67,8 +67,6 @@ int cmd_init(int argc, char **argv)
                        "its grid and RK4)"},
         {c.p.gauss_radial != d.gauss_radial || c.p.gauss_angular != d.gauss_angular,
          "gauss_radial, gauss_angular"},
-        {c.p.reflectivity != d.reflectivity, "reflectivity"},
-        {!c.p.power_trim, "power (the files always trim)"},
         {c.p.bounce_check_dt != d.bounce_check_dt, "bounce_check_dt"},
         {c.p.bound_radius != d.bound_radius || c.p.bound_height != d.bound_height ||
              c.p.bound_tilt_deg != d.bound_tilt_deg,

@@ -170,13 +170,14 @@ int cmd_simulate(int argc, char **argv)
     if (!quiet) {
         printf("beamrider simulate: %s%s\n", c.dir ? "case " : "built-in case ",
                cli_case_name(&c));
-        cli_echo_params(stdout, &c.p);
+        cli_echo_params(stdout, &c.p, 0);
         struct br_mass_props v;
         br_model_mass_props(m, BR_BODY_VEHICLE, &v);
         printf("  vehicle mass %.6g g, CM z %.6g m; %d elements, area %.6g cm^2; "
                "%s power %.6g MW\n",
                v.mass * 1e3, v.cm[2], br_model_element_count(m), br_model_area(m) * 1e4,
                c.p.power_trim ? "levitation" : "transmitted (fixed)", br_model_power(m) * 1e-6);
+        cli_echo_beam(stdout, m);
         cli_echo_joints(stdout, m);
         fflush(stdout);
     }

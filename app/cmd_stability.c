@@ -205,6 +205,7 @@ int cmd_linearize(int argc, char **argv)
     printf("%s power %.4f MW; Jacobian at \"Inputs for linearization\" (spin %g deg/s)\n",
            o.c.p.power_trim ? "levitation" : "transmitted (fixed)", br_model_power(m) * 1e-6,
            o.c.p.linearization.rate_deg_s[2]);
+    cli_echo_beam(stdout, m);
     const char *inst = spin != 0 ? " - instantaneous: NOT a stability test with spin" : "";
     if (forms & 2) {
         printf("\neigenvalues, tangent form (%d states, attitude as a rotation vector)%s:\n", n_tan,

@@ -84,6 +84,10 @@ int main(int argc, char **argv)
             cli_help_params(stdout);
             return EXIT_OK;
         }
+        if (!strcmp(argv[2], "beams")) {
+            cli_help_beams(stdout);
+            return EXIT_OK;
+        }
         for (int i = 0; commands[i]; i++) /* help COMMAND = COMMAND --help */
             if (!strcmp(argv[2], commands[i])) {
                 char *args[] = {argv[2], "--help", NULL};
@@ -92,12 +96,13 @@ int main(int argc, char **argv)
         const char *topics[32];
         int n = 0;
         topics[n++] = "params";
+        topics[n++] = "beams";
         for (int i = 0; commands[i] && n < 32; i++) topics[n++] = commands[i];
         const char *near = cli_nearest(argv[2], topics, n);
         fprintf(stderr, "beamrider: help: no topic '%s'", argv[2]);
         if (near) fprintf(stderr, "; did you mean '%s'?", near);
         fprintf(stderr, " ('beamrider help' lists the commands, 'beamrider help params' the "
-                        "parameters)\n");
+                        "parameters, 'beamrider help beams' the beams)\n");
         return EXIT_BAD_INPUT;
     }
     if (!strcmp(cmd, "--version")) {

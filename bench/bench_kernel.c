@@ -24,7 +24,7 @@ static double time_kernel(kernel_fn *fn, const struct br_model *m, int calls, do
 {
     struct br_state s;
     br_state_from_initial(m, &m->p.initial, &s);
-    struct br_beam_view b = br_beam_view(m, s.x, m->force_scale);
+    struct br_beam_view b = br_beam_view(m, s.t, s.x, m->power);
     double best = 1e30;
     for (int rep = 0; rep < 5; rep++) {
         double t0 = now();

@@ -64,6 +64,22 @@ enum br_quadrature {
     BR_QUAD_POLAR_GAUSS /* Gauss-Legendre in radius times midpoint rule in angle */
 };
 
+/* The frame the vehicle is simulated in (docs/beams.md, frames): levitation in gravity (the
+ * memo's; the power trimmed to hold the weight) or free flight (no gravity, the power given; the
+ * co-accelerating frame, in which the thrust's acceleration a0 acts like gravity -a0 Z). */
+enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
+
+/* Power modulation P(t) = P0 (1 + m w(t)): w a sine of the modulation frequency, or a pulse
+ * train (+1 for the duty fraction of each period, -1 for the rest). */
+enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
+
+/* Pointing jitter of the beam axis (or the point source) across the beam: none, a sinusoid
+ * along X, or a seeded Ornstein-Uhlenbeck process on X and Y. */
+enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
+
+/* Longest path a table-file parameter may hold. */
+#define BR_PATH_MAX 1024
+
 enum br_integrator_kind {
     BR_INTEGRATOR_RK4,  /* fixed-step classical Runge-Kutta, the memo's */
     BR_INTEGRATOR_RK8PD /* adaptive Prince-Dormand 8(7) with dense output */
@@ -107,9 +123,37 @@ struct br_params {
     double gravity[3];      /* m/s^2, inertial */
     double source[3];       /* reflector CM (nominal) -> source, inertial, m */
     double power_index[2];  /* n_x, n_y */
-    double reflectivity;    /* 1 = perfect specular reflector */
+    double reflectivity;    /* specular reflectance rho_s; 1 = perfect specular reflector */
     int power_trim;         /* 1: power = levitation power at the null state */
     double power_w;         /* transmitted power when power_trim == 0, W */
+
+    /* the beam beyond the memo (docs/beams.md): a kind by name (br_beam_name lists them;
+     * "cosn" is the memo's), the parameters its kind reads, where its axis is, how it varies */
+    char beam[32];
+    double beam_waist;          /* w, the 1/e^2 intensity radius, m */
+    double beam_order;          /* supergaussian order m */
+    double beam_radius;         /* tophat radius R_b, m */
+    double ring_radius;         /* ring: radius of the lobes' circle, m */
+    int ring_lobes;             /* ring: number of Gaussian lobes K */
+    double beam_divergence_deg; /* point-source gaussian: theta_0 (1/e^2 half-angle), deg */
+    char beam_table[BR_PATH_MAX]; /* table beams: the file of I(rho) or G(theta) */
+    double beam_offset[2];      /* the axis (or the source) moved along X, Y, m */
+    double beam_tilt_deg[2];    /* the axis leans toward +X, +Y by these angles, deg */
+    enum br_waveform power_waveform;
+    double power_mod, power_mod_hz, pulse_duty; /* depth m, frequency, pulse duty fraction */
+    enum br_jitter jitter;
+    double jitter_rms;          /* RMS offset per jittered axis, m */
+    double jitter_hz;           /* sine jitter frequency */
+    double jitter_time;         /* Ornstein-Uhlenbeck correlation time, s */
+    int jitter_seed;
+
+    /* optics (docs/beams.md, optics): with reflectivity rho_s, diffuse reflectance rho_d,
+     * transmittance tau and absorptance 1 - rho_s - rho_d - tau; thermal re-emission when an
+     * emissivity is positive; or rho_s, rho_d, tau against the incidence angle from a file */
+    double diffuse, transmittance;
+    double emissivity[2];       /* front (lit side), back */
+    char optics_table[BR_PATH_MAX];
+    enum br_frame frame;
 
     /* numerics */
     enum br_quadrature quadrature;
@@ -170,7 +214,14 @@ struct br_param_info {
     const char *name;  /* e.g. "span" */
     const char *unit;  /* e.g. "m", "deg/s", "" */
     const char *help;  /* one line */
+    /* the case files' group that holds it by this name, when the memo's labels do not: the
+     * optional "Beam, Optics and Frame" group of param_inputs; NULL otherwise */
+    const char *case_group;
+    int text;          /* 1: a word or a path, not a number (br_params_set_value refuses it) */
 };
+
+/* The group of param_inputs that the memo's program never sees: beam, optics and frame. */
+#define BR_BEYOND_GROUP "Beam, Optics and Frame"
 
 int br_param_count(void);
 const struct br_param_info *br_param_at(int index);
@@ -182,6 +233,8 @@ enum br_status br_params_set(struct br_params *p, const char *name, const char *
 /* Set a numeric parameter. */
 enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
                                    struct br_error *err);
+/* 1 when the parameter holds its br_params_default() value. */
+int br_params_is_default(const struct br_params *p, const char *name);
 /* Write the parameter's current value as text into `buf`. */
 void br_params_format(const struct br_params *p, const char *name, char *buf, size_t size);
 
@@ -224,8 +277,28 @@ double br_model_power(const struct br_model *m); /* transmitted power in use, W 
 /* Height z of the surface in frame A over (x, y) of frame A; NaN outside the rim. */
 double br_model_surface_height(const struct br_model *m, double x, double y);
 
-/* Beam flux at an inertial point, W/m^2. */
+/* Beam flux at an inertial point at t = 0 (steady beam), W/m^2. */
 double br_model_flux(const struct br_model *m, const double r[3]);
+
+/* The beam at inertial point r and time t: intensity (W/m^2 normal to the light) and, when
+ * `direction` is not NULL, the unit direction the light travels (inertial). */
+double br_model_intensity(const struct br_model *m, double t, const double r[3],
+                          double direction[3]);
+
+/* Free flight: the acceleration a0 the beam gives the vehicle in the trimmed null state, m/s^2
+ * (the co-accelerating frame's pseudo-gravity is -a0 Z); 0 in levitation. */
+double br_model_acceleration(const struct br_model *m);
+
+/* 1 when the beam varies in time (power modulation or jitter): linearisation and Floquet
+ * analysis need a steady beam and refuse such a model. */
+int br_model_time_varying(const struct br_model *m);
+
+/* The beam kinds, by index (0 .. br_beam_count() - 1): name and one line. */
+int br_beam_count(void);
+const char *br_beam_name(int index);
+const char *br_beam_description(int index);
+/* 1: the kind is collimated (no fall-off along the beam), 0: a point source, -1: unknown */
+int br_beam_collimated(const char *name);
 
 /* The memo's hopping-frequency estimate for a nearly flat circular reflector in a circular
  * beam: span w, source distance D, power index n, gravity g; rad/s. */

@@ -1,11 +1,11 @@
 # the test suite: physics and memo regressions (C), file formats, and the command line
 
 # the force kernel built a second time, plainly scalar, for the agreement test
-add_library(radiation_scalar_test OBJECT ${PROJECT_SOURCE_DIR}/src/physics/radiation.c)
+add_library(radiation_scalar_test OBJECT ${PROJECT_SOURCE_DIR}/src/physics/beams/cosn.c)
 target_include_directories(radiation_scalar_test PRIVATE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(radiation_scalar_test PRIVATE BR_KERNEL_NAME=br_radiation_kernel_scalar)
+target_compile_definitions(radiation_scalar_test PRIVATE BR_KERNEL_SCALAR_NAME=br_radiation_kernel_scalar)
 target_compile_options(radiation_scalar_test PRIVATE
-  -O2 -fno-tree-vectorize -fno-openmp-simd -ffp-contract=off -Wno-unknown-pragmas)
+  -O2 -fno-tree-vectorize -fno-openmp-simd -ffp-contract=off -Wno-unknown-pragmas -Wno-unused-function)
 
 function(br_test name source)
   add_executable(${name} ${source} ${ARGN})

@@ -13,7 +13,7 @@ static void fill_sample(const struct br_model *m, const struct br_state *s, stru
     br_state_vehicle_cm(m, s, out->vehicle_cm);
     br_state_hinge(m, s, out->hinge, out->hinge_rate);
     br_state_slider(m, s, &out->slider, &out->slider_rate);
-    out->flux = br_model_flux(m, s->x + BR_X_POS);
+    out->flux = br_model_intensity(m, s->t, s->x + BR_X_POS, NULL);
     out->tilt = br_state_tilt(s);
 }
 

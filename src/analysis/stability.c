@@ -120,9 +120,20 @@ static enum br_status moved_rate(const struct br_model *m, const struct br_state
     return BR_OK;
 }
 
+/* linearisation and Floquet theory need a beam that does not vary in time */
+static enum br_status check_steady(const struct br_model *m, struct br_error *err)
+{
+    if (!br_model_time_varying(m)) return BR_OK;
+    return br_fail(err, BR_ERR_UNSUPPORTED, br_model_params(m)->power_mod > 0 ? "power_mod" : "jitter",
+                   "the beam varies in time (power modulation or jitter): linear stability is "
+                   "that of the steady beam; set power_mod=0 and jitter=none, or simulate");
+}
+
 enum br_status br_model_jacobian(const struct br_model *m, const struct br_state *at,
                                  enum br_jacobian_form form, double *A, struct br_error *err)
 {
+    enum br_status st = check_steady(m, err);
+    if (st) return st;
     const int nz = br_model_jacobian_size(m, form);
     double z0[BR_STATE_MAX], plus[BR_STATE_MAX], minus[BR_STATE_MAX];
     quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
@@ -341,6 +352,8 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
 {
     const int n = m->nstate, nz = n - 1;
     memset(out, 0, sizeof *out);
+    enum br_status st = check_steady(m, err);
+    if (st) return st;
     out->form = BR_JACOBIAN_TANGENT;
     out->period = period;
     if (!(period > 0) || !isfinite(period))

@@ -1,5 +1,6 @@
 /* default inputs, the built-in cases, the parameter table and the input checks */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -34,6 +35,11 @@ struct br_params br_params_default(void)
     p.power_index[0] = p.power_index[1] = 2.5;
     p.reflectivity = 1.0;
     p.power_trim = 1;
+    snprintf(p.beam, sizeof p.beam, "cosn");
+    p.beam_order = 2.0;
+    p.ring_lobes = 4;
+    p.pulse_duty = 0.5;
+    p.jitter_seed = 1;
     p.quadrature = BR_QUAD_POLAR_GAUSS;
     p.gauss_radial = 8;
     p.gauss_angular = 32;
@@ -121,13 +127,15 @@ void br_params_domain_bounds(struct br_params *p)
 
 /* ---- the parameter table ----------------------------------------------------------------- */
 
-enum kind { REAL, INTEGER, FLAG, CHOICE };
+enum kind { REAL, INTEGER, FLAG, CHOICE, TEXT };
 
 struct entry {
     struct br_param_info info;
     enum kind kind;
     double (*get)(const struct br_params *);
     void (*set)(struct br_params *, double);
+    const char *const *choices; /* CHOICE: the words of values 0, 1, ... (NULL-terminated) */
+    size_t text_offset, text_size; /* TEXT: where the characters live */
 };
 
 /* name, unit, help, lvalue in terms of p: one row per directly stored parameter */
@@ -170,7 +178,6 @@ struct entry {
       p->source[1])                                                                             \
     X(REAL, power_index_x, "", "beam power index n_x", p->power_index[0])                       \
     X(REAL, power_index_y, "", "beam power index n_y", p->power_index[1])                       \
-    X(REAL, reflectivity, "", "fraction reflected specularly (1 = perfect)", p->reflectivity)   \
     X(INTEGER, gauss_radial, "", "polar Gauss nodes in radius N_r", p->gauss_radial)            \
     X(INTEGER, gauss_angular, "", "polar Gauss nodes in angle N_t", p->gauss_angular)           \
     X(REAL, step, "s", "RK4's integration step", p->step)                                      \
@@ -206,10 +213,42 @@ struct entry {
     X(REAL, boundary_dx, "m", "boundary search: x increment", p->boundary_increment[0])         \
     X(REAL, boundary_dy, "m", "boundary search: y increment", p->boundary_increment[1])
 
+/* the beam, optics and frame beyond the memo: numbers of the "Beam, Optics and Frame" group */
+#define BEYOND_PARAMS(X)                                                                        \
+    X(REAL, beam_waist, "m", "beam waist w, the 1/e^2 intensity radius (gaussian, "            \
+      "supergaussian, ring lobes, donut)", p->beam_waist)                                       \
+    X(REAL, beam_order, "", "supergaussian order m (1: Gaussian)", p->beam_order)               \
+    X(REAL, beam_radius, "m", "tophat beam radius", p->beam_radius)                            \
+    X(REAL, ring_radius, "m", "ring beam: radius of the circle of lobes", p->ring_radius)      \
+    X(INTEGER, ring_lobes, "", "ring beam: number of Gaussian lobes", p->ring_lobes)           \
+    X(REAL, beam_divergence, "deg", "point-gaussian pattern: 1/e^2 half-angle theta0",         \
+      p->beam_divergence_deg)                                                                   \
+    X(REAL, beam_x, "m", "beam axis (or source) moved along X", p->beam_offset[0])             \
+    X(REAL, beam_y, "m", "beam axis (or source) moved along Y", p->beam_offset[1])             \
+    X(REAL, beam_tilt_x, "deg", "beam axis leans toward +X", p->beam_tilt_deg[0])              \
+    X(REAL, beam_tilt_y, "deg", "beam axis leans toward +Y", p->beam_tilt_deg[1])              \
+    X(REAL, power_mod, "", "power modulation depth m: P (1 + m w(t))", p->power_mod)           \
+    X(REAL, power_mod_hz, "Hz", "power modulation frequency", p->power_mod_hz)                 \
+    X(REAL, pulse_duty, "", "pulse waveform: fraction of each period at P (1 + m)",            \
+      p->pulse_duty)                                                                            \
+    X(REAL, jitter_rms, "m", "pointing jitter: RMS offset per jittered axis", p->jitter_rms)    \
+    X(REAL, jitter_hz, "Hz", "sine jitter frequency", p->jitter_hz)                            \
+    X(REAL, jitter_time, "s", "Ornstein-Uhlenbeck jitter correlation time", p->jitter_time)    \
+    X(INTEGER, jitter_seed, "", "Ornstein-Uhlenbeck jitter seed (same seed, same run)",        \
+      p->jitter_seed)                                                                           \
+    X(REAL, reflectivity, "", "specular reflectance rho_s (1: the memo's perfect reflector)",  \
+      p->reflectivity)                                                                          \
+    X(REAL, diffuse, "", "diffuse (Lambertian) reflectance rho_d", p->diffuse)                 \
+    X(REAL, transmittance, "", "transmittance tau", p->transmittance)                          \
+    X(REAL, emissivity_front, "", "front (lit side) emissivity: thermal re-emission",          \
+      p->emissivity[0])                                                                         \
+    X(REAL, emissivity_back, "", "back emissivity", p->emissivity[1])
+
 #define ACCESSORS(kind, name, unit, help, lv)                                                  \
     static double get_##name(const struct br_params *p) { return (double)(lv); }              \
     static void set_##name(struct br_params *p, double v) { (lv) = v; }
 DIRECT_PARAMS(ACCESSORS)
+BEYOND_PARAMS(ACCESSORS)
 #undef ACCESSORS
 
 /* parameters that set several stored values at once */
@@ -252,6 +291,12 @@ static void set_power(struct br_params *p, double v)
     p->power_trim = isnan(v);
     p->power_w = isnan(v) ? 0.0 : v * 1e6;
 }
+static double get_waveform(const struct br_params *p) { return p->power_waveform; }
+static void set_waveform(struct br_params *p, double v) { p->power_waveform = (enum br_waveform)v; }
+static double get_jitter(const struct br_params *p) { return p->jitter; }
+static void set_jitter(struct br_params *p, double v) { p->jitter = (enum br_jitter)v; }
+static double get_frame(const struct br_params *p) { return p->frame; }
+static void set_frame(struct br_params *p, double v) { p->frame = (enum br_frame)v; }
 static double get_quadrature(const struct br_params *p) { return p->quadrature; }
 static void set_quadrature(struct br_params *p, double v) { p->quadrature = (enum br_quadrature)v; }
 static double get_integrator(const struct br_params *p) { return p->integrator; }
@@ -260,29 +305,60 @@ static void set_integrator(struct br_params *p, double v)
     p->integrator = (enum br_integrator_kind)v;
 }
 
-#define ROW(kind, name, unit, help, lv) {{#name, unit, help}, kind, get_##name, set_##name},
+static const char *const quadrature_words[] = {"memo", "gauss", NULL};
+static const char *const integrator_words[] = {"rk4", "rk8pd", NULL};
+static const char *const waveform_words[] = {"sine", "pulse", NULL};
+static const char *const jitter_words[] = {"none", "sine", "ou", NULL};
+static const char *const frame_words[] = {"levitation", "free", NULL};
+
+#define G BR_BEYOND_GROUP
+#define ROW(kind, name, unit, help, lv) {{#name, unit, help, NULL, 0}, kind, get_##name, set_##name, NULL, 0, 0},
+#define BEYOND_ROW(kind, name, unit, help, lv) {{#name, unit, help, G, 0}, kind, get_##name, set_##name, NULL, 0, 0},
+#define TEXT_ROW(name, help, member) \
+    {{#name, "", help, G, 1}, TEXT, NULL, NULL, NULL, offsetof(struct br_params, member), \
+     sizeof(((struct br_params *)0)->member)},
 static const struct entry table[] = {
-    {{"span", "m", "reflector span w = 2a = 2b (circular base)"}, REAL, get_span, set_span},
-    {{"height", "m", "cone height h (sets shape_c1 = -h)"}, REAL, get_height, set_height},
-    {{"elements", "", "memo grid elements per half-span, both axes"}, INTEGER, get_elements,
-     set_elements},
-    {{"quadrature", "", "element set: memo (memo grid) or gauss (polar Gauss)"}, CHOICE,
-     get_quadrature, set_quadrature},
-    {{"integrator", "", "rk8pd (adaptive, dense output) or rk4 (fixed step, the memo's)"},
-     CHOICE, get_integrator, set_integrator},
-    {{"distance", "m", "source distance D below the reflector CM"}, REAL, get_distance,
-     set_distance},
-    {{"mast_length", "m", "mast length L: hinge at (0, 0, -L) in frame A"}, REAL,
-     get_mast_length, set_mast_length},
-    {{"power_index", "", "beam power index n = n_x = n_y"}, REAL, get_power_index,
-     set_power_index},
-    {{"spin", "deg/s", "spin about z_A, initial and linearization states"}, REAL, get_spin,
-     set_spin},
-    {{"gravity", "m/s^2", "gravity g along -Z"}, REAL, get_gravity, set_gravity},
-    {{"power", "MW", "transmitted power, or 'trim' for the levitation power"}, CHOICE, get_power,
-     set_power},
+    {{"span", "m", "reflector span w = 2a = 2b (circular base)", NULL, 0}, REAL, get_span,
+     set_span, NULL, 0, 0},
+    {{"height", "m", "cone height h (sets shape_c1 = -h)", NULL, 0}, REAL, get_height,
+     set_height, NULL, 0, 0},
+    {{"elements", "", "memo grid elements per half-span, both axes", NULL, 0}, INTEGER,
+     get_elements, set_elements, NULL, 0, 0},
+    {{"quadrature", "", "element set: memo (memo grid) or gauss (polar Gauss)", NULL, 1}, CHOICE,
+     get_quadrature, set_quadrature, quadrature_words, 0, 0},
+    {{"integrator", "", "rk8pd (adaptive, dense output) or rk4 (fixed step, the memo's)", NULL,
+      1},
+     CHOICE, get_integrator, set_integrator, integrator_words, 0, 0},
+    {{"distance", "m", "source distance D below the reflector CM", NULL, 0}, REAL, get_distance,
+     set_distance, NULL, 0, 0},
+    {{"mast_length", "m", "mast length L: hinge at (0, 0, -L) in frame A", NULL, 0}, REAL,
+     get_mast_length, set_mast_length, NULL, 0, 0},
+    {{"power_index", "", "beam power index n = n_x = n_y", NULL, 0}, REAL, get_power_index,
+     set_power_index, NULL, 0, 0},
+    {{"spin", "deg/s", "spin about z_A, initial and linearization states", NULL, 0}, REAL,
+     get_spin, set_spin, NULL, 0, 0},
+    {{"gravity", "m/s^2", "gravity g along -Z", NULL, 0}, REAL, get_gravity, set_gravity, NULL,
+     0, 0},
+    {{"power", "MW", "transmitted power, or 'trim' for the levitation power", G, 0}, CHOICE,
+     get_power, set_power, NULL, 0, 0},
     DIRECT_PARAMS(ROW)
+    TEXT_ROW(beam, "beam kind (beamrider help beams lists them; cosn: the memo's)", beam)
+    TEXT_ROW(beam_table, "table beams: file of I(rho) (m) or G(theta) (deg)", beam_table)
+    {{"power_waveform", "", "power modulation: sine or pulse", G, 1}, CHOICE, get_waveform,
+     set_waveform, waveform_words, 0, 0},
+    {{"jitter", "", "pointing jitter: none, sine (along X) or ou (Ornstein-Uhlenbeck, X and Y)",
+      G, 1},
+     CHOICE, get_jitter, set_jitter, jitter_words, 0, 0},
+    TEXT_ROW(optics_table, "file of rho_s, rho_d, tau against the incidence angle (deg)",
+             optics_table)
+    {{"frame", "", "levitation (in gravity, power trimmed) or free (free flight, power given)",
+      G, 1},
+     CHOICE, get_frame, set_frame, frame_words, 0, 0},
+    BEYOND_PARAMS(BEYOND_ROW)
 };
+#undef G
+#undef BEYOND_ROW
+#undef TEXT_ROW
 #undef ROW
 
 enum { TABLE_SIZE = sizeof table / sizeof table[0] };
@@ -316,11 +392,20 @@ static void track_shape_terms(struct br_params *p)
         }
 }
 
+static int choice_count(const struct entry *e)
+{
+    int n = 0;
+    while (e->choices[n]) n++;
+    return n;
+}
+
 enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
                                    struct br_error *err)
 {
     const struct entry *e = find(name);
     if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
+    if (e->kind == TEXT)
+        return br_fail(err, BR_ERR_INPUT, name, "%s takes a word or a path, not a number", name);
     if (!isfinite(value) && !(e->set == set_power && isnan(value)))
         return br_fail(err, BR_ERR_INPUT, name, "%s: value must be finite", name);
     if ((e->kind == INTEGER || e->kind == FLAG) && value != floor(value))
@@ -330,6 +415,8 @@ enum br_status br_params_set_value(struct br_params *p, const char *name, double
         return br_fail(err, BR_ERR_INPUT, name, "%s: %g is out of range", name, value);
     if (e->kind == FLAG && value != 0 && value != 1)
         return br_fail(err, BR_ERR_INPUT, name, "%s: expected 0 or 1, got %g", name, value);
+    if (e->choices && !(value >= 0 && value < choice_count(e) && value == floor(value)))
+        return br_fail(err, BR_ERR_INPUT, name, "%s: no choice %g", name, value);
     e->set(p, value);
     track_shape_terms(p);
     return BR_OK;
@@ -340,24 +427,29 @@ enum br_status br_params_set(struct br_params *p, const char *name, const char *
 {
     const struct entry *e = find(name);
     if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
-    double v;
-    if (e->set == set_quadrature) {
-        if (!strcmp(text, "memo")) v = BR_QUAD_MEMO_GRID;
-        else if (!strcmp(text, "gauss")) v = BR_QUAD_POLAR_GAUSS;
-        else
-            return br_fail(err, BR_ERR_INPUT, name,
-                           "quadrature: expected 'memo' or 'gauss', got '%s'", text);
-        return br_params_set_value(p, name, v, err);
+    if (e->kind == TEXT) {
+        if (strlen(text) >= e->text_size)
+            return br_fail(err, BR_ERR_INPUT, name, "%s: longer than %zu characters", name,
+                           e->text_size - 1);
+        for (const char *c = text; *c; c++)
+            if ((unsigned char)*c < 0x20 || *c == 0x7f)
+                return br_fail(err, BR_ERR_INPUT, name, "%s: a control character in the text",
+                               name);
+        memcpy((char *)p + e->text_offset, text, strlen(text) + 1);
+        return BR_OK;
+    }
+    if (e->choices) {
+        char known[160] = "";
+        for (int i = 0; e->choices[i]; i++) {
+            if (!strcmp(text, e->choices[i])) return br_params_set_value(p, name, i, err);
+            snprintf(known + strlen(known), sizeof known - strlen(known), "%s'%s'",
+                     i ? (e->choices[i + 1] ? ", " : " or ") : "", e->choices[i]);
+        }
+        return br_fail(err, BR_ERR_INPUT, name, "%s: expected %s, got '%s'", name, known, text);
     }
     if (e->set == set_power && !strcmp(text, "trim")) return br_params_set_value(p, name, NAN, err);
-    if (e->set == set_integrator) {
-        if (!strcmp(text, "rk4")) return br_params_set_value(p, name, BR_INTEGRATOR_RK4, err);
-        if (!strcmp(text, "rk8pd")) return br_params_set_value(p, name, BR_INTEGRATOR_RK8PD, err);
-        return br_fail(err, BR_ERR_INPUT, name, "integrator: expected 'rk8pd' or 'rk4', got '%s'",
-                       text);
-    }
     char *end;
-    v = strtod(text, &end);
+    double v = strtod(text, &end);
     if (end == text || *end != '\0')
         return br_fail(err, BR_ERR_INPUT, name, "%s: '%s' is not a number", name, text);
     return br_params_set_value(p, name, v, err);
@@ -370,11 +462,14 @@ void br_params_format(const struct br_params *p, const char *name, char *buf, si
         snprintf(buf, size, "?");
         return;
     }
+    if (e->kind == TEXT) {
+        snprintf(buf, size, "%s", (const char *)p + e->text_offset);
+        return;
+    }
     double v = e->get(p);
-    if (e->set == set_quadrature)
-        snprintf(buf, size, "%s", p->quadrature == BR_QUAD_MEMO_GRID ? "memo" : "gauss");
-    else if (e->set == set_integrator)
-        snprintf(buf, size, "%s", p->integrator == BR_INTEGRATOR_RK4 ? "rk4" : "rk8pd");
+    if (e->choices)
+        snprintf(buf, size, "%s",
+                 v >= 0 && v < choice_count(e) ? e->choices[(int)v] : "?");
     else if (e->set == set_power && isnan(v))
         snprintf(buf, size, "trim");
     else if (e->kind != REAL)
@@ -384,6 +479,15 @@ void br_params_format(const struct br_params *p, const char *name, char *buf, si
             snprintf(buf, size, "%.*g", prec, v);
             if (strtod(buf, NULL) == v) break;
         }
+}
+
+int br_params_is_default(const struct br_params *p, const char *name)
+{
+    const struct br_params d = br_params_default();
+    char a[BR_PATH_MAX + 8], b[BR_PATH_MAX + 8];
+    br_params_format(p, name, a, sizeof a);
+    br_params_format(&d, name, b, sizeof b);
+    return !strcmp(a, b);
 }
 
 /* ---- input checks ------------------------------------------------------------------------ */

@@ -135,9 +135,14 @@ static void field_name(const struct field *f, char *out, size_t size)
 
 /* ---- provenance ---------------------------------------------------------------------------- */
 
+enum { BEYOND_MAX = 128 }; /* room for the parameter table's entries */
+
 struct br_provenance {
     char file[FIELD_COUNT][1024];
     int line[FIELD_COUNT];
+    /* the "Beam, Optics and Frame" group, by parameter table index */
+    char beyond_file[BEYOND_MAX][1024];
+    int beyond_line[BEYOND_MAX];
 };
 
 struct br_provenance *br_provenance_create(void) { return calloc(1, sizeof(struct br_provenance)); }
@@ -148,6 +153,14 @@ void br_provenance_locate(const struct br_provenance *pv, struct br_error *err)
     if (!pv || !err) return;
     char want[160], key[160];
     fold(err->field, want, sizeof want);
+    for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
+        fold(br_param_at(i)->name, key, sizeof key);
+        if (strcmp(key, want) == 0 && pv->beyond_line[i] > 0) {
+            snprintf(err->file, sizeof err->file, "%s", pv->beyond_file[i]);
+            err->line = pv->beyond_line[i];
+            return;
+        }
+    }
     for (int i = 0; i < FIELD_COUNT; i++) {
         field_key(&fields[i], key, sizeof key);
         if (strcmp(key, want) == 0 && pv->line[i] > 0) {
@@ -254,9 +267,57 @@ static void clean_label(const char *label, char *out, size_t size)
     while (n > 0 && isspace((unsigned char)out[n - 1])) out[--n] = '\0';
 }
 
+/* the group of parameters by their table names (docs/files.md, beyond the memo) */
+static int beyond_group(enum file_id file, const char *group)
+{
+    char key[128];
+    fold(BR_BEYOND_GROUP, key, sizeof key);
+    return file == INPUTS && strcmp(key, group) == 0;
+}
+
+/* a path of a table file relative to the case directory */
+static void resolve_path(const char *dir, struct br_params *p, const char *name)
+{
+    char value[BR_PATH_MAX], joined[2 * BR_PATH_MAX + 2];
+    br_params_format(p, name, value, sizeof value);
+    if (!value[0] || value[0] == '/') return;
+    snprintf(joined, sizeof joined, "%s/%s", dir, value);
+    if (strlen(joined) < BR_PATH_MAX) br_params_set(p, name, joined, NULL);
+}
+
+/* one "name = value" line of that group */
+static enum br_status read_beyond(struct reader *r, const char *label, char *value,
+                                  struct br_params *p, struct br_provenance *pv, int seen[])
+{
+    char want[128], key[128];
+    fold(label, want, sizeof want);
+    int idx = -1;
+    for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
+        const struct br_param_info *info = br_param_at(i);
+        fold(info->name, key, sizeof key);
+        if (info->case_group && strcmp(key, want) == 0) idx = i;
+    }
+    if (idx < 0)
+        return fail_at(r, r->line, label, "unknown label '%s' in group '%s' (its lines are "
+                                          "parameter names: beamrider help params)",
+                       label, BR_BEYOND_GROUP);
+    const char *name = br_param_at(idx)->name;
+    if (seen[idx]) return fail_at(r, r->line, name, "given twice (first on line %d)", seen[idx]);
+    seen[idx] = r->line;
+    trim(value);
+    struct br_error e = {0};
+    if (br_params_set(p, name, value, &e)) return fail_at(r, r->line, name, "%s", e.message);
+    if (pv) {
+        snprintf(pv->beyond_file[idx], sizeof pv->beyond_file[idx], "%s", r->path);
+        pv->beyond_line[idx] = r->line;
+    }
+    return BR_OK;
+}
+
 static int known_group(enum file_id file, const char *group)
 {
     char key[128];
+    if (beyond_group(file, group)) return 1;
     for (int i = 0; i < FIELD_COUNT; i++) {
         if (fields[i].file != file || !fields[i].group) continue;
         fold(fields[i].group, key, sizeof key);
@@ -288,6 +349,7 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     if (!fp) return fail_at(&r, 0, file_names[file], "cannot open: %s", strerror(errno));
     char line[1024], group[128] = "", group_text[128] = "";
     int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
+    int beyond_seen[BEYOND_MAX] = {0}, beyond_header = 0;
     enum br_status s = BR_OK;
     size_t len;
     while (!s && (len = read_line(fp, line, sizeof line)) > 0) {
@@ -328,6 +390,16 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                     s = fail_at(&r, r.line, group_text[0] ? group_text : file_names[file],
                                 "unknown group '%s'", line);
                     break;
+                }
+                if (beyond_group(file, group)) {
+                    if (beyond_header) {
+                        s = fail_at(&r, r.line, group_text,
+                                    "group '%s' given twice (first on line %d)", group_text,
+                                    beyond_header);
+                        break;
+                    }
+                    beyond_header = r.line;
+                    continue;
                 }
                 int first = 0;
                 for (int i = 0; i < FIELD_COUNT; i++) {
@@ -372,6 +444,10 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
         if (file != SIM && !group[0]) {
             s = fail_at(&r, r.line, shown, "'%s' comes before any group header", label);
             break;
+        }
+        if (beyond_group(file, group)) {
+            s = read_beyond(&r, label, values, p, pv, beyond_seen);
+            continue;
         }
         const struct field *f = find_field(file, file == SIM ? NULL : group, label);
         if (!f) {
@@ -429,6 +505,8 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
         enum br_status s = read_file(dir, (enum file_id)file, p, pv, seen, err);
         if (s) return s;
     }
+    resolve_path(dir, p, "beam_table");
+    resolve_path(dir, p, "optics_table");
     p->shape_terms = 5;
     for (int k = 5; k < BR_SHAPE_MAX; k++)
         for (int i = 0; i < FIELD_COUNT; i++)
@@ -465,6 +543,27 @@ static int slider_written(const struct br_params *p)
            p->slider_offset != d.slider_offset || p->slider_rate != d.slider_rate;
 }
 
+/* the parameters of the "Beam, Optics and Frame" group that differ from their defaults, as
+ * "  name = value" lines after a header; nothing when none differs */
+static void write_beyond(FILE *fp, const struct br_params *p)
+{
+    int header = 0;
+    for (int i = 0; i < br_param_count(); i++) {
+        const struct br_param_info *info = br_param_at(i);
+        if (!info->case_group || br_params_is_default(p, info->name)) continue;
+        if (!header) fprintf(fp, "\n%s:\n", BR_BEYOND_GROUP);
+        header = 1;
+        char value[BR_PATH_MAX + 8];
+        br_params_format(p, info->name, value, sizeof value);
+        /* a table path as an absolute one, so that the case reads from anywhere */
+        char *real = info->text && value[0] ? realpath(value, NULL) : NULL;
+        if (real && (!strcmp(info->name, "beam_table") || !strcmp(info->name, "optics_table")))
+            snprintf(value, sizeof value, "%s", real);
+        free(real);
+        fprintf(fp, "  %s = %s\n", info->name, value);
+    }
+}
+
 enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err)
 {
     struct br_atomic_file out[FILE_COUNT];
@@ -488,6 +587,7 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
             }
             write_field(out[file].fp, f, p);
         }
+        if (file == INPUTS) write_beyond(out[file].fp, p);
     }
     /* the three together: all written out before any is renamed into place */
     for (int file = 0; file < FILE_COUNT; file++) {

@@ -45,32 +45,41 @@ static inline double ray_end(const struct region *g, vec3 p, vec3 r)
 
 /* the power an element reflects, up to the factor P rho / (4 pi) common to all: the beam
  * bracket times dA_e cos(psi) / |s|^2, with s the source-to-element vector in frame A */
-static inline double reflected_power(const struct br_beam_view *b, double sx, double sy,
-                                     double sz, double sn, double w)
+static inline double reflected_power(const struct br_beam_view *b, double hx, double hy,
+                                     double sx, double sy, double sz, double sn, double w)
 {
     double s2 = sx * sx + sy * sy + sz * sz;
     double sa = sx * b->axis.x + sy * b->axis.y + sz * b->axis.z;
     double sxr = sx * b->xref.x + sy * b->xref.y + sz * b->xref.z;
     double lc = fm_log(sa * sa / s2 + 0x1p-1000); /* (keeps the log finite off the beam) */
-    double bx = fm_exp(b->half_n[0] * lc), by = fm_exp(b->half_n[1] * lc);
+    double bx = fm_exp(hx * lc), by = fm_exp(hy * lc);
     double cos2phi = sxr * sxr / (s2 - sa * sa + 0x1p-1000);
     return (by + cos2phi * (bx - by)) * w * sn / (s2 * sqrt(s2));
 }
 
-/* the reflected direction at an element and whether the element is lit */
-static inline int reflected(vec3 p, vec3 n, const struct br_beam_view *b, vec3 *r)
+/* does the ray p + t r (t > 0) meet the surface again before it leaves the region? A cone's
+ * end point decides exactly; other shapes are sampled */
+static inline int strikes_again(const struct br_params *p, const struct region *g, int cone,
+                                double tol, vec3 pe, vec3 r)
 {
-    vec3 s = v3_add(p, b->d);
-    double sn = v3_dot(s, n), sa = v3_dot(s, b->axis);
-    vec3 d = v3_scale(s, 1.0 / sqrt(v3_dot(s, s)));
-    *r = v3_sub(d, v3_scale(n, 2.0 * v3_dot(d, n)));
-    return (sa > 0.0) & (sn > 0.0);
+    double t = ray_end(g, pe, r);
+    if (!(t > 0.0)) return 0;
+    if (cone) {
+        vec3 q = v3_add(pe, v3_scale(r, t));
+        double qx = (q.x + g->off.x) * g->ia, qy = (q.y + g->off.y) * g->ib;
+        return q.z - (p->shape[0] + p->shape[1] * sqrt(qx * qx + qy * qy) - g->off.z) >= tol;
+    }
+    for (int k = 1; k <= SAMPLES; k++) {
+        vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
+        if (q.z - surface_z(p, g->off, q.x, q.y) >= tol) return 1;
+    }
+    return 0;
 }
 
 void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
                              struct br_bounce *out)
 {
-    const struct br_beam_view b = br_beam_view(m, s->x, 1.0);
+    const struct br_beam_view b = br_beam_view(m, s->t, s->x, 1.0);
     const struct br_params *p = &m->p;
     const struct region g = {1.0 / p->half_span[0], 1.0 / p->half_span[1], m->surface_offset,
                              m->surface_zmin};
@@ -82,8 +91,9 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
     for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= p->shape[k] == 0.0;
     int count = 0, lowest = n;
     double total = 0.0, again = 0.0;
-    if (cone) {
+    if (cone && m->beam.type == br_beam_type_find("cosn") && !m->optics.table) {
         const double c0 = p->shape[0], c1 = p->shape[1];
+        const double hx = m->beam.k[0], hy = m->beam.k[1];
 #pragma omp simd reduction(+ : count, total, again) reduction(min : lowest)
         for (int i = 0; i < n; i++) {
             /* reflected direction r at element i (written out: vectorises) */
@@ -97,25 +107,29 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
             double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
             double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
             int hit = (lit > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol);
-            double power = lit * reflected_power(&b, sx, sy, sz, sn, w[i]);
+            double power = lit * reflected_power(&b, hx, hy, sx, sy, sz, sn, w[i]);
             total += power;
             again += hit ? power : 0.0;
             count += hit;
             lowest = hit && i < lowest ? i : lowest;
         }
     } else {
+        /* any beam and optics: the light from the beam's scalar reference, the power each
+         * element reflects specularly I cos(psi) dA rho_s */
         for (int i = 0; i < n; i++) {
-            vec3 pe = v3(px[i], py[i], pz[i]), nv = v3(nx[i], ny[i], nz[i]), r;
-            if (!reflected(pe, nv, &b, &r)) continue;
-            vec3 sv = v3_add(pe, b.d);
-            double power = reflected_power(&b, sv.x, sv.y, sv.z, v3_dot(sv, nv), w[i]);
-            total += power;
-            double t = ray_end(&g, pe, r);
-            int hit = 0;
-            for (int k = 1; k <= SAMPLES && !hit && t > 0.0; k++) {
-                vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
-                hit = q.z - surface_z(p, g.off, q.x, q.y) >= tol;
+            vec3 pe = v3(px[i], py[i], pz[i]), nv = v3(nx[i], ny[i], nz[i]), u;
+            double I = br_beam_incident(&b, pe, &u), cpsi = v3_dot(u, nv);
+            if (!(I > 0.0) || !(cpsi > 0.0)) continue;
+            double rho_s = 0.5 * m->optics.specular;
+            if (m->optics.table) {
+                double cs, ca, cn;
+                br_optics_at(&m->optics, cpsi, &cs, &ca, &cn);
+                rho_s = 0.5 * cs;
             }
+            double power = I * cpsi * w[i] * rho_s;
+            total += power;
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi));
+            int hit = power > 0.0 && strikes_again(p, &g, cone, tol, pe, r);
             count += hit;
             again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;

@@ -87,17 +87,16 @@ double br_state_tilt(const struct br_state *s)
 void br_model_radiation(const struct br_model *m, const struct br_state *s, double force[3],
                         double torque[3])
 {
-    struct br_beam_view b = br_beam_view(m, s->x, m->force_scale);
+    struct br_beam_view b = br_beam_view(m, s->t, s->x, m->power);
     br_radiation_kernel(&m->el, &b, force, torque);
 }
 
 enum br_status br_model_derivative(const struct br_model *m, double t, const double *x,
                                    double *dxdt)
 {
-    (void)t;
-    if (m->multibody) return br_tree_derivative(m, x, dxdt);
+    if (m->multibody) return br_tree_derivative(m, t, x, dxdt);
     mat3 R = attitude(x);
-    struct br_beam_view b = br_beam_view(m, x, m->force_scale);
+    struct br_beam_view b = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
     br_radiation_kernel(&m->el, &b, fa, ta);
     vec3 F = v3_load(fa), w = v3_load(x + BR_X_RATE), c = m->cm;

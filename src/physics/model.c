@@ -8,8 +8,6 @@
 #include "core/error.h"
 #include "model.h"
 
-#define SPEED_OF_LIGHT 299792458.0
-
 static once_flag gsl_handler_once = ONCE_FLAG_INIT;
 static void gsl_handler_off(void) { gsl_set_error_handler_off(); }
 
@@ -35,16 +33,31 @@ static double lowest_surface_point(const struct br_params *p, double offset)
     return zmin - offset;
 }
 
-/* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim) */
+/* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim); in free flight
+ * the power is given and the thrust's acceleration a0 = F_z / m becomes the pseudo-gravity
+ * -a0 Z of the co-accelerating frame (project docs, frames) */
 static enum br_status trim(struct br_model *m, struct br_error *err)
 {
     struct br_state s;
     br_state_from_initial(m, NULL, &s);
     double f[3], t[3];
-    struct br_beam_view b = br_beam_view(m, s.x, 1.0 / (4.0 * M_PI * SPEED_OF_LIGHT));
+    struct br_beam_view b = br_beam_view_steady(m, s.x, 1.0);
     br_radiation_kernel(&m->el, &b, f, t);
     double weight = -m->mass * m->gravity.z;
-    if (!m->p.power_trim) {
+    if (m->p.frame == BR_FRAME_FREE) {
+        if (m->p.power_trim || !(m->p.power_w > 0))
+            return br_fail(err, BR_ERR_INPUT, "power",
+                           "free flight needs the transmitted power (--set power=MW): there is "
+                           "no weight to trim it to");
+        m->power = m->p.power_w;
+        m->acceleration = m->power * f[2] / m->mass;
+        if (!(m->acceleration > 0) || !isfinite(m->acceleration))
+            return br_fail(err, BR_ERR_CANNOT_LEVITATE, "beam",
+                           "the beam gives no forward thrust at the null state (a0 = %g m/s^2): "
+                           "the vehicle cannot ride it",
+                           m->acceleration);
+        m->gravity = v3(0, 0, -m->acceleration);
+    } else if (!m->p.power_trim) {
         m->power = m->p.power_w;
     } else if (m->gravity.x == 0 && m->gravity.y == 0 && m->gravity.z == 0) {
         m->power = 0.0; /* nothing to hold up */
@@ -54,17 +67,19 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
                        "vehicle cannot be levitated",
                        m->gravity.x, m->gravity.y, m->gravity.z);
     } else if (!(f[2] > 0.0)) {
-        return br_fail(err, BR_ERR_CANNOT_LEVITATE, "ReflectorCM2Source",
+        return br_fail(err, BR_ERR_CANNOT_LEVITATE,
+                       m->beam.type->family == BR_BEAM_POINT ? "ReflectorCM2Source" : "beam",
                        "the beam gives no upward force at the null state: the vehicle cannot "
                        "be levitated");
     } else {
         m->power = weight / f[2];
         if (!isfinite(m->power) || m->power > 1e18)
-            return br_fail(err, BR_ERR_CANNOT_LEVITATE, "ReflectorCM2Source",
+            return br_fail(err, BR_ERR_CANNOT_LEVITATE,
+                           m->beam.type->family == BR_BEAM_POINT ? "ReflectorCM2Source" : "beam",
                            "levitation would need %g W: the vehicle cannot be levitated",
                            m->power);
     }
-    m->force_scale = m->power / (4.0 * M_PI * SPEED_OF_LIGHT);
+    m->force_scale = m->power * m->beam.norm / BR_SPEED_OF_LIGHT;
     return BR_OK;
 }
 
@@ -101,9 +116,17 @@ static enum br_status check_mass(const struct br_model *m, struct br_error *err)
     return BR_OK;
 }
 
-/* the source must see the concave side: below every element at the null state */
+/* a point source must see the concave side: below every element at the null state; free
+ * flight needs a collimated beam */
 static enum br_status check_source(const struct br_model *m, struct br_error *err)
 {
+    if (m->beam.type->family == BR_BEAM_COLLIMATED) return BR_OK;
+    if (m->p.frame == BR_FRAME_FREE)
+        return br_fail(err, BR_ERR_INPUT, "frame",
+                       "free flight needs a collimated beam: a point source's intensity falls "
+                       "off as the vehicle accelerates away from it, so no frame moving with "
+                       "the vehicle sees a steady beam (beam '%s' is a point source)",
+                       m->p.beam);
     double lowest = INFINITY;
     for (int i = 0; i < m->el.n; i++) lowest = fmin(lowest, m->el.pz[i]);
     if (!(m->source.z < lowest))
@@ -126,9 +149,25 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     struct br_model *m = calloc(1, sizeof *m);
     if (!m) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the model");
     m->p = *p;
+    if (p->frame != BR_FRAME_LEVITATION && p->frame != BR_FRAME_FREE) {
+        free(m);
+        return br_fail(err, BR_ERR_INPUT, "frame", "unknown frame %d", (int)p->frame);
+    }
+    s = br_beam_prepare(p, &m->beam, err);
+    if (!s) s = br_optics_prepare(p, &m->optics, err);
+    if (s) {
+        br_beam_free(&m->beam);
+        free(m);
+        return s;
+    }
+    /* a collimated beam has no source distance: the height bound follows the reflector */
+    if (m->beam.type->family == BR_BEAM_COLLIMATED && m->p.bound_height == 0.0)
+        m->p.bound_height = 10.0 * fmax(p->half_span[0], p->half_span[1]);
     br_params_domain_bounds(&m->p);
     s = br_elements_build(p, &m->el, err);
     if (s) {
+        br_beam_free(&m->beam);
+        br_optics_free(&m->optics);
         free(m);
         return s;
     }
@@ -157,6 +196,8 @@ void br_model_free(struct br_model *m)
 {
     if (!m) return;
     br_elements_free(&m->el);
+    br_beam_free(&m->beam);
+    br_optics_free(&m->optics);
     free(m);
 }
 

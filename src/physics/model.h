@@ -3,6 +3,7 @@
 #define BR_MODEL_H
 
 #include "beamrider.h"
+#include "beam.h"
 #include "core/vecmath.h"
 
 /* Reflector elements as structure of arrays, aligned for the force kernel. Positions p and
@@ -14,17 +15,6 @@ struct br_elements {
     double *mx, *my, *mz;
     double *w;
     void *block; /* the one allocation behind the arrays */
-};
-
-/* Where the beam is, seen from the reflector body frame, for one state. */
-struct br_beam_view {
-    vec3 d;          /* R^T (r_O - r_s): source-to-origin vector in frame A */
-    vec3 axis;       /* beam axis +Z_I in frame A */
-    vec3 xref;       /* +X_I in frame A (clock-angle reference) */
-    double half_n[2];  /* n_x / 2, n_y / 2 */
-    double specular;   /* 2 * reflectivity */
-    double absorbed;   /* 1 - reflectivity */
-    double scale;      /* P / (4 pi c), N m^2 per W/m^2 */
 };
 
 /* The articulated vehicle as a table of joints (project docs, equations of motion). Joint j
@@ -73,9 +63,12 @@ struct br_model {
     struct br_tree_body tree[2]; /* body A on frame 0, body B on the last frame */
     int multibody;               /* 1: the tree's equations (joints free, or forced by a test) */
 
-    vec3 source, gravity;
+    struct br_beam beam;
+    struct br_optics optics;
+    vec3 source, gravity;        /* gravity: in free flight the pseudo-gravity -a0 Z */
     double power;                /* W */
-    double force_scale;          /* P / (4 pi c) */
+    double force_scale;          /* P norm / c (cos^n: P / (4 pi c)) */
+    double acceleration;         /* free flight: a0, m/s^2; 0 in levitation */
     int nstate;
 };
 
@@ -90,12 +83,15 @@ void br_shape_eval(const struct br_params *p, double u, double *f, double *df);
 /* normalised radius u of a point in the shape's own coordinates */
 double br_shape_u(const struct br_params *p, double x, double y);
 
-/* radiation force and torque on the elements, frame A, torque about the origin of A
- * (radiation.c; also built without vectorisation for the agreement test) */
+/* radiation force and torque on the elements, frame A, torque about the origin of A: the
+ * beam kind's kernel (beam.c) */
 void br_radiation_kernel(const struct br_elements *el, const struct br_beam_view *b,
                          double f[3], double t[3]);
-/* the beam seen from frame A at state x, with power scale P / (4 pi c) */
-struct br_beam_view br_beam_view(const struct br_model *m, const double *x, double scale);
+/* the beam seen from frame A at time t and state x for transmitted power `power` (W): its
+ * modulation and jitter at t applied; steady: neither */
+struct br_beam_view br_beam_view(const struct br_model *m, double t, const double *x,
+                                 double power);
+struct br_beam_view br_beam_view_steady(const struct br_model *m, const double *x, double power);
 
 /* the bodies from the elements and params; then, once the joints exist, the whole vehicle at
  * the joints' initial values (mass.c) */
@@ -105,14 +101,15 @@ void br_model_vehicle_build(struct br_model *m);
 /* joints and tree bodies from the params and mass properties (multibody.c) */
 void br_model_tree_build(struct br_model *m);
 /* the tree's equations of motion: xdot for the state layout of struct br_state */
-enum br_status br_tree_derivative(const struct br_model *m, const double *x, double *dxdt);
+enum br_status br_tree_derivative(const struct br_model *m, double t, const double *x,
+                                  double *dxdt);
 /* positions, velocities (inertial) and rotations of the tree's bodies at state x */
 void br_tree_bodies(const struct br_model *m, const double *x, vec3 p[2], vec3 v[2], vec3 w[2],
                     mat3 R[2]);
 /* the coordinate and rate of joint j at state x (locked: held values) */
 void br_joint_state(const struct br_model *m, int j, const double *x, double *q, double *u);
 
-/* beam flux bracket and density (beam.c) */
+/* the memo's beam density at s from the source (beams/cosn.c) */
 double br_beam_density(double power, const double n[2], vec3 s);
 
 #endif

@@ -132,7 +132,8 @@ void br_tree_bodies(const struct br_model *m, const double *x, vec3 p[2], vec3 v
     }
 }
 
-enum br_status br_tree_derivative(const struct br_model *m, const double *x, double *dxdt)
+enum br_status br_tree_derivative(const struct br_model *m, double t, const double *x,
+                                  double *dxdt)
 {
     const int nf = m->nfree, nu = 6 + nf;
     struct kin f[BR_JOINT_MAX + 1];
@@ -160,7 +161,7 @@ enum br_status br_tree_derivative(const struct br_model *m, const double *x, dou
         }
     }
     /* radiation on the reflector: force at its CM (frame 0's origin) and torque about it */
-    struct br_beam_view view = br_beam_view(m, x, m->force_scale);
+    struct br_beam_view view = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
     br_radiation_kernel(&m->el, &view, fa, ta);
     vec3 F = m3_mul_v(f[0].R, v3_load(fa)), T = m3_mul_v(f[0].R, v3_load(ta));

@@ -48,7 +48,7 @@ static double element_power(const struct br_model *m, const struct br_beam_view 
  * hit set from the check's count and lowest hit, peeled one element at a time */
 static double fraction_brute(const struct br_model *m, const struct br_state *s)
 {
-    struct br_beam_view b = br_beam_view(m, s->x, 1.0);
+    struct br_beam_view b = br_beam_view(m, s->t, s->x, 1.0);
     const int n = m->el.n;
     const size_t size = sizeof(double) * (size_t)n;
     double total = 0, again = 0;

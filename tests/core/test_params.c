@@ -10,11 +10,13 @@
 /* one field of struct br_params and the value a --set must leave in it */
 struct field {
     size_t offset;
-    char type; /* 'd' double, 'i' int (flags, counts and the two choices, enums of int size) */
-    double value;
+    char type; /* 'd' double, 'i' int (flags, counts and the choices, enums of int size),
+                  's' characters */
+    double value; /* 's': the text set is what is stored */
 };
 #define FD(member) offsetof(struct br_params, member), 'd'
 #define FI(member) offsetof(struct br_params, member), 'i'
+#define FS(member) offsetof(struct br_params, member), 's'
 
 struct expected {
     const char *name, *unit, *text;
@@ -103,16 +105,45 @@ static const struct expected expected[] = {
     {"boundary_x0", "m", "0.375", {{FD(boundary_start[0]), 0.375}}},
     {"boundary_dx", "m", "0.375", {{FD(boundary_increment[0]), 0.375}}},
     {"boundary_dy", "m", "0.375", {{FD(boundary_increment[1]), 0.375}}},
+    {"beam", "", "gaussian", {{FS(beam), 0}}},
+    {"beam_table", "", "profile.txt", {{FS(beam_table), 0}}},
+    {"power_waveform", "", "pulse", {{FI(power_waveform), BR_WAVE_PULSE}}},
+    {"jitter", "", "ou", {{FI(jitter), BR_JITTER_OU}}},
+    {"optics_table", "", "thin-film.txt", {{FS(optics_table), 0}}},
+    {"frame", "", "free", {{FI(frame), BR_FRAME_FREE}}},
+    {"beam_waist", "m", "0.375", {{FD(beam_waist), 0.375}}},
+    {"beam_order", "", "0.375", {{FD(beam_order), 0.375}}},
+    {"beam_radius", "m", "0.375", {{FD(beam_radius), 0.375}}},
+    {"ring_radius", "m", "0.375", {{FD(ring_radius), 0.375}}},
+    {"ring_lobes", "", "7", {{FI(ring_lobes), 7}}},
+    {"beam_divergence", "deg", "0.375", {{FD(beam_divergence_deg), 0.375}}},
+    {"beam_x", "m", "0.375", {{FD(beam_offset[0]), 0.375}}},
+    {"beam_y", "m", "0.375", {{FD(beam_offset[1]), 0.375}}},
+    {"beam_tilt_x", "deg", "0.375", {{FD(beam_tilt_deg[0]), 0.375}}},
+    {"beam_tilt_y", "deg", "0.375", {{FD(beam_tilt_deg[1]), 0.375}}},
+    {"power_mod", "", "0.375", {{FD(power_mod), 0.375}}},
+    {"power_mod_hz", "Hz", "0.375", {{FD(power_mod_hz), 0.375}}},
+    {"pulse_duty", "", "0.375", {{FD(pulse_duty), 0.375}}},
+    {"jitter_rms", "m", "0.375", {{FD(jitter_rms), 0.375}}},
+    {"jitter_hz", "Hz", "0.375", {{FD(jitter_hz), 0.375}}},
+    {"jitter_time", "s", "0.375", {{FD(jitter_time), 0.375}}},
+    {"jitter_seed", "", "7", {{FI(jitter_seed), 7}}},
+    {"diffuse", "", "0.375", {{FD(diffuse), 0.375}}},
+    {"transmittance", "", "0.375", {{FD(transmittance), 0.375}}},
+    {"emissivity_front", "", "0.375", {{FD(emissivity[0]), 0.375}}},
+    {"emissivity_back", "", "0.375", {{FD(emissivity[1]), 0.375}}},
 };
 
 enum { NEXPECTED = sizeof expected / sizeof expected[0] };
 
-static void apply(struct br_params *p, const struct field *f)
+static void apply(struct br_params *p, const struct field *f, const char *text)
 {
     char *base = (char *)p;
     for (int i = 0; i < 3 && f[i].type; i++) {
         if (f[i].type == 'd')
             memcpy(base + f[i].offset, &f[i].value, sizeof(double));
+        else if (f[i].type == 's')
+            memcpy(base + f[i].offset, text, strlen(text) + 1);
         else {
             int v = (int)f[i].value;
             memcpy(base + f[i].offset, &v, sizeof v);
@@ -186,7 +217,7 @@ int main(void)
         struct br_params q, want;
         memcpy(&q, &base, sizeof q);
         memcpy(&want, &base, sizeof want);
-        apply(&want, e->field);
+        apply(&want, e->field, e->text);
         CHECK(memcmp(&want, &base, sizeof want) != 0, "the expected change is a change");
         int ok = br_params_set(&q, e->name, e->text, &err) == BR_OK;
         ok = ok && memcmp(&q, &want, sizeof q) == 0;
@@ -210,9 +241,7 @@ int main(void)
     /* every numeric parameter reads back what was set */
     for (int i = 0; i < br_param_count(); i++) {
         const struct br_param_info *info = br_param_at(i);
-        if (!strcmp(info->name, "quadrature") || !strcmp(info->name, "power") ||
-            !strcmp(info->name, "integrator"))
-            continue;
+        if (info->text || !strcmp(info->name, "power")) continue;
         struct br_params q = br_params_default();
         char text[64];
         br_params_format(&q, info->name, text, sizeof text);

@@ -94,7 +94,7 @@ int main(void)
                                     {0, 0, 0}};
             struct br_state s;
             br_state_from_initial(m, &ic, &s);
-            struct br_beam_view b = br_beam_view(m, s.x, m->force_scale);
+            struct br_beam_view b = br_beam_view(m, s.t, s.x, m->power);
             double fv[3], tv[3], fs[3], ts[3];
             br_radiation_kernel(&m->el, &b, fv, tv);
             br_radiation_kernel_scalar(&m->el, &b, fs, ts);

@@ -11,7 +11,7 @@
 static int brute_force(const struct br_model *m, const struct br_state *s, int *first)
 {
     const struct br_params *p = br_model_params(m);
-    struct br_beam_view b = br_beam_view(m, s->x, 1.0);
+    struct br_beam_view b = br_beam_view(m, s->t, s->x, 1.0);
     double zrim = br_model_surface_height(m, 0.999999 * p->half_span[0], 0);
     const double span = 2 * fmax(p->half_span[0], p->half_span[1]);
     int count = 0;

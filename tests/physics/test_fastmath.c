@@ -10,7 +10,7 @@
 /* the kernel's force element by element with libm's pow, frame A, perfect reflector */
 static void brute_force(const struct br_model *m, const struct br_state *s, double f[3])
 {
-    struct br_beam_view b = br_beam_view(m, s->x, m->force_scale);
+    struct br_beam_view b = br_beam_view(m, s->t, s->x, m->power);
     f[0] = f[1] = f[2] = 0.0;
     for (int i = 0; i < m->el.n; i++) {
         vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
@@ -18,9 +18,9 @@ static void brute_force(const struct br_model *m, const struct br_state *s, doub
         vec3 sv = v3_add(p, b.d);
         double s2 = v3_dot(sv, sv), sa = v3_dot(sv, b.axis), sn = v3_dot(sv, n);
         if (sa <= 0 || sn <= 0) continue;
-        double bracket = pow(sa * sa / s2, b.half_n[0]);
+        double bracket = pow(sa * sa / s2, b.beam->k[0]);
         double g = b.scale * bracket * m->el.w[i] * sn / (s2 * s2);
-        for (int k = 0; k < 3; k++) f[k] += g * b.specular * sn * (&n.x)[k];
+        for (int k = 0; k < 3; k++) f[k] += g * b.optics->specular * sn * (&n.x)[k];
     }
 }
 

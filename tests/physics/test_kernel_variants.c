@@ -62,7 +62,7 @@ static double worst_over_states(const struct br_params *p, int *unlit_seen)
         for (int i = 0; i < 3; i++)
             worst = fmax(worst, fmax(fabs(f[i] - fb[i]) / fs, fabs(t[i] - tb[i]) / ts));
         /* an element facing away at this state: the lit test is exercised */
-        struct br_beam_view b = br_beam_view(m, s.x, 1.0);
+        struct br_beam_view b = br_beam_view(m, s.t, s.x, 1.0);
         for (int i = 0; i < m->el.n; i++) {
             vec3 sv = v3_add(v3(m->el.px[i], m->el.py[i], m->el.pz[i]), b.d);
             if (v3_dot(sv, v3(m->el.nx[i], m->el.ny[i], m->el.nz[i])) <= 0) *unlit_seen = 1;
