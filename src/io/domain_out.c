@@ -113,7 +113,7 @@ void br_domain_key(const struct br_params *p, const char *what, char *key, size_
     h = fnv_doubles(h, p->boundary_increment, 2);
     /* and the parameter table's text, so a parameter added to the table is never missed */
     for (int i = 0; i < br_param_count(); i++) {
-        char value[64];
+        char value[BR_PATH_MAX + 8];
         const char *name = br_param_at(i)->name;
         br_params_format(p, name, value, sizeof value);
         h = fnv(h, name, strlen(name) + 1);

@@ -205,7 +205,7 @@ static void put_entry(FILE *fp, const struct br_run_info *run, char names[][256]
         fputs(", \"parameters\": {", fp);
         for (int i = 0; i < br_param_count(); i++) {
             const struct br_param_info *info = br_param_at(i);
-            char value[64];
+            char value[BR_PATH_MAX + 8];
             br_params_format(run->params, info->name, value, sizeof value);
             fprintf(fp, "%s\"%s\": ", i ? ", " : "", info->name);
             char *end;
