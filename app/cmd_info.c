@@ -47,12 +47,17 @@ static void report(const char *name, const struct br_model *m)
     cli_echo_beam(stdout, m);
     printf("\njoints:\n");
     cli_echo_joints(stdout, m);
-    printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
-           p->power_trim ? "levitation power" : "transmitted power (fixed, not trimmed)",
-           br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
-           p->power_index[0], p->power_index[1]);
-    if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
-        p->source[0] == 0 && p->source[1] == 0) {
+    const char *what = p->power_trim ? "levitation power" : "transmitted power (fixed, not trimmed)";
+    if (br_beam_collimated(p->beam) == 1)
+        printf("\n%s: %.4f MW (collimated %s beam)\n", what, br_model_power(m) * 1e-6, p->beam);
+    else
+        printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n", what,
+               br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
+               p->power_index[0], p->power_index[1]);
+    if (strcmp(p->beam, "cosn") != 0) {
+        printf("hopping frequency estimate: only for the memo's cos^n beam\n");
+    } else if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
+               p->source[0] == 0 && p->source[1] == 0) {
         double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1] +
                         p->gravity[2] * p->gravity[2]);
         double w = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0], g);
