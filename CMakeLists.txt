@@ -36,11 +36,9 @@ if(BR_NATIVE)
   list(APPEND BR_KERNEL_FLAGS -march=native)
 endif()
 
-# one file per beam kind (src/physics/beams), each with its vectorised kernel
-set(BR_BEAM_SOURCES
-  src/physics/beams/cosn.c src/physics/beams/point_gaussian.c src/physics/beams/point_table.c
-  src/physics/beams/gaussian.c src/physics/beams/supergaussian.c src/physics/beams/tophat.c
-  src/physics/beams/ring.c src/physics/beams/donut.c src/physics/beams/table.c)
+# one file per beam kind, each with its vectorised kernel: a new kind is a new file there and
+# an entry in the table of src/physics/beam.c
+file(GLOB BR_BEAM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/physics/beams/*.c)
 
 set(BR_SOURCES
   src/core/status.c src/core/params.c src/core/table.c
