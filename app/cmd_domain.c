@@ -196,8 +196,10 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
         r->c.p.gauss_angular = 24;
         r->c.p.tolerance = 1e-8;
     }
-    br_params_domain_bounds(&r->c.p);
     if ((rc = cli_model(&r->c, m))) return rc;
+    /* the bounds as the model resolved them (they depend on the beam) */
+    r->c.p.bound_radius = br_model_params(*m)->bound_radius;
+    r->c.p.bound_height = br_model_params(*m)->bound_height;
     br_set_threads(r->threads);
     return EXIT_OK;
 }

@@ -211,7 +211,11 @@ static struct br_beam_view view_at(const struct br_model *m, const double *x, do
     anchor.x += bm->offset[0] + jitter[0];
     anchor.y += bm->offset[1] + jitter[1];
     struct br_beam_view v;
-    v.d = m3_tmul_v(R, v3_sub(v3_load(x + BR_X_POS), anchor));
+    vec3 d = v3_sub(v3_load(x + BR_X_POS), anchor);
+    /* a collimated beam is the same all along its axis: the anchor slides to the point of the
+     * axis nearest the reflector, so that the distances from the axis lose no digits */
+    if (bm->type->family == BR_BEAM_COLLIMATED) d = v3_sub(d, v3_scale(bm->axis, v3_dot(d, bm->axis)));
+    v.d = m3_tmul_v(R, d);
     v.axis = m3_tmul_v(R, bm->axis);
     v.xref = m3_tmul_v(R, bm->xref);
     v.yref = m3_tmul_v(R, bm->yref);

@@ -160,9 +160,10 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
         free(m);
         return s;
     }
-    /* a collimated beam has no source distance: the height bound follows the reflector */
+    /* a collimated beam is the same at every height: no height bound unless one is asked for
+     * (1e6 m, the largest an input may give) */
     if (m->beam.type->family == BR_BEAM_COLLIMATED && m->p.bound_height == 0.0)
-        m->p.bound_height = 10.0 * fmax(p->half_span[0], p->half_span[1]);
+        m->p.bound_height = 1e6;
     br_params_domain_bounds(&m->p);
     s = br_elements_build(p, &m->el, err);
     if (s) {
