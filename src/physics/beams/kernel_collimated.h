@@ -12,9 +12,8 @@
  * No fall-off and no log: the cheapest kernels. */
 #include "../fastmath.h"
 #include "../model.h"
+#include "kernel_common.h"
 
-enum { BLOCK = 128 };
-enum { OPT_SPECULAR, OPT_ABSORB, OPT_FULL, OPT_TABLE };
 
 __attribute__((always_inline)) static inline void collimated_kernel(
     const struct br_elements *el, const struct br_beam_view *b, int clock, int optics, double f[3],
@@ -107,24 +106,5 @@ __attribute__((always_inline)) static inline void collimated_kernel(
 static void kernel(const struct br_elements *el, const struct br_beam_view *b, double f[3],
                    double t[3])
 {
-    const struct br_optics *o = b->optics;
-    const int optics = o->table ? OPT_TABLE
-                       : o->normal != 0.0 ? OPT_FULL
-                       : o->absorbed != 0.0 ? OPT_ABSORB
-                                            : OPT_SPECULAR;
-    if (profile_clock(b->beam)) {
-        switch (optics) {
-        case OPT_SPECULAR: collimated_kernel(el, b, 1, OPT_SPECULAR, f, t); break;
-        case OPT_ABSORB: collimated_kernel(el, b, 1, OPT_ABSORB, f, t); break;
-        case OPT_FULL: collimated_kernel(el, b, 1, OPT_FULL, f, t); break;
-        default: collimated_kernel(el, b, 1, OPT_TABLE, f, t); break;
-        }
-    } else {
-        switch (optics) {
-        case OPT_SPECULAR: collimated_kernel(el, b, 0, OPT_SPECULAR, f, t); break;
-        case OPT_ABSORB: collimated_kernel(el, b, 0, OPT_ABSORB, f, t); break;
-        case OPT_FULL: collimated_kernel(el, b, 0, OPT_FULL, f, t); break;
-        default: collimated_kernel(el, b, 0, OPT_TABLE, f, t); break;
-        }
-    }
+    KERNEL_VARIANTS(collimated_kernel, profile_clock(b->beam), el, b, f, t);
 }

@@ -12,17 +12,11 @@
  * With p x n precomputed and p x s = p x d the sums need no cross product per element. */
 #include "../fastmath.h"
 #include "../model.h"
+#include "kernel_common.h"
 
 /* added to cos^2 theta and |s_perp|^2 so that 0 stays finite; changes no normal value */
 #define TINY 0x1p-1000
 
-/* Elements go in blocks through short loops (geometry, the pattern, the sums) instead of one
- * long one: a single loop body's dependency chain is longer than the out-of-order window can
- * hide, the short ones are bound by throughput. */
-enum { BLOCK = 128 };
-
-/* optics variants: specular only; specular and along the light; every term; from a table */
-enum { OPT_SPECULAR, OPT_ABSORB, OPT_FULL, OPT_TABLE };
 
 __attribute__((always_inline)) static inline void point_kernel(const struct br_elements *el,
                                                               const struct br_beam_view *b,
@@ -121,24 +115,5 @@ __attribute__((always_inline)) static inline void point_kernel(const struct br_e
 static void kernel(const struct br_elements *el, const struct br_beam_view *b, double f[3],
                    double t[3])
 {
-    const struct br_optics *o = b->optics;
-    const int optics = o->table ? OPT_TABLE
-                       : o->normal != 0.0 ? OPT_FULL
-                       : o->absorbed != 0.0 ? OPT_ABSORB
-                                            : OPT_SPECULAR;
-    if (pattern_clock(b->beam)) {
-        switch (optics) {
-        case OPT_SPECULAR: point_kernel(el, b, 1, OPT_SPECULAR, f, t); break;
-        case OPT_ABSORB: point_kernel(el, b, 1, OPT_ABSORB, f, t); break;
-        case OPT_FULL: point_kernel(el, b, 1, OPT_FULL, f, t); break;
-        default: point_kernel(el, b, 1, OPT_TABLE, f, t); break;
-        }
-    } else {
-        switch (optics) {
-        case OPT_SPECULAR: point_kernel(el, b, 0, OPT_SPECULAR, f, t); break;
-        case OPT_ABSORB: point_kernel(el, b, 0, OPT_ABSORB, f, t); break;
-        case OPT_FULL: point_kernel(el, b, 0, OPT_FULL, f, t); break;
-        default: point_kernel(el, b, 0, OPT_TABLE, f, t); break;
-        }
-    }
+    KERNEL_VARIANTS(point_kernel, pattern_clock(b->beam), el, b, f, t);
 }
