@@ -39,11 +39,13 @@ endif()
 # one file per beam kind, each with its vectorised kernel: a new kind is a new file there and
 # an entry in the table of src/physics/beam.c
 file(GLOB BR_BEAM_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/physics/beams/*.c)
+# one file per shape kind: likewise, with the table of src/physics/shape.c
+file(GLOB BR_SHAPE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/physics/shapes/*.c)
 
 set(BR_SOURCES
   src/core/status.c src/core/params.c src/core/table.c
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/optics.c
-  ${BR_BEAM_SOURCES}
+  ${BR_BEAM_SOURCES} ${BR_SHAPE_SOURCES}
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)

@@ -94,6 +94,10 @@ static int check_effect(const struct cli_case *c, const char *name)
               !strncmp(name, "power_index", 11)))
         why = "the point source's; this run's beam is collimated (beam_x, beam_y, beam_tilt_x, "
               "beam_tilt_y place its axis)";
+    else if (strcmp(p->shape_kind, "polynomial") &&
+             (!strncmp(name, "shape_c", 7) || !strcmp(name, "height")))
+        why = "the polynomial's coefficients; this run's shape is another kind (shape=polynomial "
+              "selects the memo's)";
     else if (p->frame == BR_FRAME_FREE && !strcmp(name, "gravity"))
         why = "gravity; in free flight the beam's acceleration takes its place (frame=levitation "
               "selects gravity)";
@@ -332,6 +336,15 @@ void cli_help_beams(FILE *fp)
                 br_beam_collimated(br_beam_name(i)) ? "collimated" : "point",
                 br_beam_description(i));
     fprintf(fp, "\nframe=free (free flight) needs a collimated beam and the power (power=MW).\n");
+}
+
+void cli_help_shapes(FILE *fp)
+{
+    fprintf(fp, "Reflector shapes for --set shape=NAME (docs/shapes.md), over the base of semi-axes\n"
+                "a, b (span sets both; every kind but polynomial needs a = b). Concave kinds open\n"
+                "toward the beam like the memo's cone.\n\n");
+    for (int i = 0; i < br_shape_count(); i++)
+        fprintf(fp, "  %-12s %s\n", br_shape_name(i), br_shape_description(i));
 }
 
 int cli_mkdirs(const char *dir)

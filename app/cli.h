@@ -74,6 +74,8 @@ void cli_echo_params(FILE *fp, const struct br_params *p, int all);
 void cli_echo_joints(FILE *fp, const struct br_model *m);
 /* the parameter table as help text */
 void cli_help_params(FILE *fp);
+/* the shape kinds, one line each */
+void cli_help_shapes(FILE *fp);
 /* the beam and frame beyond the memo, one line (nothing for the memo's) */
 void cli_echo_beam(FILE *fp, const struct br_model *m);
 /* the beam kinds, one line each */

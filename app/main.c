@@ -88,6 +88,10 @@ int main(int argc, char **argv)
             cli_help_beams(stdout);
             return EXIT_OK;
         }
+        if (!strcmp(argv[2], "shapes")) {
+            cli_help_shapes(stdout);
+            return EXIT_OK;
+        }
         for (int i = 0; commands[i]; i++) /* help COMMAND = COMMAND --help */
             if (!strcmp(argv[2], commands[i])) {
                 char *args[] = {argv[2], "--help", NULL};
@@ -97,12 +101,13 @@ int main(int argc, char **argv)
         int n = 0;
         topics[n++] = "params";
         topics[n++] = "beams";
+        topics[n++] = "shapes";
         for (int i = 0; commands[i] && n < 32; i++) topics[n++] = commands[i];
         const char *near = cli_nearest(argv[2], topics, n);
         fprintf(stderr, "beamrider: help: no topic '%s'", argv[2]);
         if (near) fprintf(stderr, "; did you mean '%s'?", near);
         fprintf(stderr, " ('beamrider help' lists the commands, 'beamrider help params' the "
-                        "parameters, 'beamrider help beams' the beams)\n");
+                        "parameters, 'beamrider help beams' the beams, 'beamrider help shapes' the shapes)\n");
         return EXIT_BAD_INPUT;
     }
     if (!strcmp(cmd, "--version")) {

@@ -155,6 +155,14 @@ struct br_params {
     char optics_table[BR_PATH_MAX];
     enum br_frame frame;
 
+    /* the reflector's shape kind (br_shape_name lists them; "polynomial" is the memo's, which
+     * reads shape[]) and the other kinds' parameters */
+    char shape_kind[24];
+    double curvature_radius;    /* sphere: radius of curvature R, m */
+    double focal_length;        /* paraboloid: f, m */
+    int convex;                 /* sphere, paraboloid: 1 bulges toward the beam */
+    char profile_table[BR_PATH_MAX]; /* profile: the file of z(r) */
+
     /* numerics */
     enum br_quadrature quadrature;
     int gauss_radial, gauss_angular; /* polar Gauss nodes N_r, N_t */
@@ -215,13 +223,16 @@ struct br_param_info {
     const char *unit;  /* e.g. "m", "deg/s", "" */
     const char *help;  /* one line */
     /* the case files' group that holds it by this name, when the memo's labels do not: the
-     * optional "Beam, Optics and Frame" group of param_inputs; NULL otherwise */
+     * optional "Beam, Optics and Frame" or "Reflector Shape" group of param_inputs; NULL
+     * otherwise */
     const char *case_group;
     int text;          /* 1: a word or a path, not a number (br_params_set_value refuses it) */
 };
 
-/* The group of param_inputs that the memo's program never sees: beam, optics and frame. */
+/* The groups of param_inputs that the memo's program never sees: beam, optics and frame; the
+ * reflector's shape beyond the memo's polynomial. */
 #define BR_BEYOND_GROUP "Beam, Optics and Frame"
+#define BR_SHAPE_GROUP "Reflector Shape"
 
 int br_param_count(void);
 const struct br_param_info *br_param_at(int index);
@@ -292,6 +303,11 @@ double br_model_acceleration(const struct br_model *m);
 /* 1 when the beam varies in time (power modulation or jitter): linearisation and Floquet
  * analysis need a steady beam and refuse such a model. */
 int br_model_time_varying(const struct br_model *m);
+
+/* The shape kinds, by index (0 .. br_shape_count() - 1): name and one line. */
+int br_shape_count(void);
+const char *br_shape_name(int index);
+const char *br_shape_description(int index);
 
 /* The beam kinds, by index (0 .. br_beam_count() - 1): name and one line. */
 int br_beam_count(void);

@@ -68,3 +68,4 @@ if(NOT BR_SANITIZE)
   add_test(NAME newcomer_readme
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_newcomer.sh ${PROJECT_SOURCE_DIR})
 endif()
+br_test(test_shapes physics/test_shapes.c)

@@ -36,6 +36,7 @@ struct br_params br_params_default(void)
     p.reflectivity = 1.0;
     p.power_trim = 1;
     snprintf(p.beam, sizeof p.beam, "cosn");
+    snprintf(p.shape_kind, sizeof p.shape_kind, "polynomial");
     p.beam_order = 2.0;
     p.ring_lobes = 4;
     p.pulse_duty = 0.5;
@@ -297,6 +298,12 @@ static double get_jitter(const struct br_params *p) { return p->jitter; }
 static void set_jitter(struct br_params *p, double v) { p->jitter = (enum br_jitter)v; }
 static double get_frame(const struct br_params *p) { return p->frame; }
 static void set_frame(struct br_params *p, double v) { p->frame = (enum br_frame)v; }
+static double get_curvature_radius(const struct br_params *p) { return p->curvature_radius; }
+static void set_curvature_radius(struct br_params *p, double v) { p->curvature_radius = v; }
+static double get_focal_length(const struct br_params *p) { return p->focal_length; }
+static void set_focal_length(struct br_params *p, double v) { p->focal_length = v; }
+static double get_convex(const struct br_params *p) { return p->convex; }
+static void set_convex(struct br_params *p, double v) { p->convex = (int)v; }
 static double get_quadrature(const struct br_params *p) { return p->quadrature; }
 static void set_quadrature(struct br_params *p, double v) { p->quadrature = (enum br_quadrature)v; }
 static double get_integrator(const struct br_params *p) { return p->integrator; }
@@ -355,6 +362,21 @@ static const struct entry table[] = {
       G, 1},
      CHOICE, get_frame, set_frame, frame_words, 0, 0},
     BEYOND_PARAMS(BEYOND_ROW)
+    {{"shape", "", "reflector shape kind (beamrider help shapes; polynomial: the memo's)",
+      BR_SHAPE_GROUP, 1},
+     TEXT, NULL, NULL, NULL, offsetof(struct br_params, shape_kind),
+     sizeof(((struct br_params *)0)->shape_kind)},
+    {{"curvature_radius", "m", "sphere: radius of curvature R (> the rim radius)", BR_SHAPE_GROUP,
+      0},
+     REAL, get_curvature_radius, set_curvature_radius, NULL, 0, 0},
+    {{"focal_length", "m", "paraboloid: focal length f", BR_SHAPE_GROUP, 0}, REAL,
+     get_focal_length, set_focal_length, NULL, 0, 0},
+    {{"convex", "", "sphere, paraboloid: 1 bulges toward the beam (0: concave, like the cone)",
+      BR_SHAPE_GROUP, 0},
+     FLAG, get_convex, set_convex, NULL, 0, 0},
+    {{"profile_table", "", "profile: file of z(r) (r, z in m)", BR_SHAPE_GROUP, 1}, TEXT, NULL,
+     NULL, NULL, offsetof(struct br_params, profile_table),
+     sizeof(((struct br_params *)0)->profile_table)},
 };
 #undef G
 #undef BEYOND_ROW

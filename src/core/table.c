@@ -22,7 +22,7 @@ static enum br_status fail_at(struct br_error *err, const char *path, int line, 
 }
 
 enum br_status br_table_read(const char *path, const char *field, int columns,
-                             struct br_table *t, struct br_error *err)
+                             int allow_negative, struct br_table *t, struct br_error *err)
 {
     memset(t, 0, sizeof *t);
     t->columns = columns;
@@ -73,7 +73,7 @@ enum br_status br_table_read(const char *path, const char *field, int columns,
             break;
         }
         for (int c = 1; c < columns; c++)
-            if (v[c] < 0) {
+            if (v[c] < 0 && !allow_negative) {
                 snprintf(what, sizeof what, "column %d: a negative value %g", c + 1, v[c]);
                 s = fail_at(err, path, lineno, field, what);
             }

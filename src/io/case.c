@@ -267,12 +267,18 @@ static void clean_label(const char *label, char *out, size_t size)
     while (n > 0 && isspace((unsigned char)out[n - 1])) out[--n] = '\0';
 }
 
-/* the group of parameters by their table names (docs/files.md, beyond the memo) */
+/* the groups of parameters by their table names (docs/files.md, beyond the memo): the group
+ * a parameter's table entry names */
 static int beyond_group(enum file_id file, const char *group)
 {
     char key[128];
-    fold(BR_BEYOND_GROUP, key, sizeof key);
-    return file == INPUTS && strcmp(key, group) == 0;
+    for (int i = 0; file == INPUTS && i < br_param_count(); i++) {
+        const char *g = br_param_at(i)->case_group;
+        if (!g) continue;
+        fold(g, key, sizeof key);
+        if (strcmp(key, group) == 0) return 1;
+    }
+    return 0;
 }
 
 /* a path of a table file relative to the case directory */
@@ -286,21 +292,24 @@ static void resolve_path(const char *dir, struct br_params *p, const char *name)
 }
 
 /* one "name = value" line of that group */
-static enum br_status read_beyond(struct reader *r, const char *label, char *value,
-                                  struct br_params *p, struct br_provenance *pv, int seen[])
+static enum br_status read_beyond(struct reader *r, const char *group, const char *group_text,
+                                  const char *label, char *value, struct br_params *p,
+                                  struct br_provenance *pv, int seen[])
 {
-    char want[128], key[128];
+    char want[128], key[128], g[128];
     fold(label, want, sizeof want);
     int idx = -1;
     for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
         const struct br_param_info *info = br_param_at(i);
+        if (!info->case_group) continue;
         fold(info->name, key, sizeof key);
-        if (info->case_group && strcmp(key, want) == 0) idx = i;
+        fold(info->case_group, g, sizeof g);
+        if (strcmp(key, want) == 0 && strcmp(g, group) == 0) idx = i;
     }
     if (idx < 0)
         return fail_at(r, r->line, label, "unknown label '%s' in group '%s' (its lines are "
                                           "parameter names: beamrider help params)",
-                       label, BR_BEYOND_GROUP);
+                       label, group_text);
     const char *name = br_param_at(idx)->name;
     if (seen[idx]) return fail_at(r, r->line, name, "given twice (first on line %d)", seen[idx]);
     seen[idx] = r->line;
@@ -349,7 +358,9 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     if (!fp) return fail_at(&r, 0, file_names[file], "cannot open: %s", strerror(errno));
     char line[1024], group[128] = "", group_text[128] = "";
     int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
-    int beyond_seen[BEYOND_MAX] = {0}, beyond_header = 0;
+    int beyond_seen[BEYOND_MAX] = {0};
+    char beyond_headers[4][128] = {{0}};
+    int beyond_lines[4] = {0};
     enum br_status s = BR_OK;
     size_t len;
     while (!s && (len = read_line(fp, line, sizeof line)) > 0) {
@@ -392,13 +403,18 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
                     break;
                 }
                 if (beyond_group(file, group)) {
-                    if (beyond_header) {
+                    int k = 0;
+                    while (k < 4 && beyond_lines[k] && strcmp(beyond_headers[k], group)) k++;
+                    if (k < 4 && beyond_lines[k]) {
                         s = fail_at(&r, r.line, group_text,
                                     "group '%s' given twice (first on line %d)", group_text,
-                                    beyond_header);
+                                    beyond_lines[k]);
                         break;
                     }
-                    beyond_header = r.line;
+                    if (k < 4) {
+                        snprintf(beyond_headers[k], sizeof beyond_headers[k], "%s", group);
+                        beyond_lines[k] = r.line;
+                    }
                     continue;
                 }
                 int first = 0;
@@ -446,7 +462,7 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
             break;
         }
         if (beyond_group(file, group)) {
-            s = read_beyond(&r, label, values, p, pv, beyond_seen);
+            s = read_beyond(&r, group, group_text, label, values, p, pv, beyond_seen);
             continue;
         }
         const struct field *f = find_field(file, file == SIM ? NULL : group, label);
@@ -507,6 +523,7 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
     }
     resolve_path(dir, p, "beam_table");
     resolve_path(dir, p, "optics_table");
+    resolve_path(dir, p, "profile_table");
     p->shape_terms = 5;
     for (int k = 5; k < BR_SHAPE_MAX; k++)
         for (int i = 0; i < FIELD_COUNT; i++)
@@ -543,21 +560,23 @@ static int slider_written(const struct br_params *p)
            p->slider_offset != d.slider_offset || p->slider_rate != d.slider_rate;
 }
 
-/* the parameters of the "Beam, Optics and Frame" group that differ from their defaults, as
- * "  name = value" lines after a header; nothing when none differs */
-static void write_beyond(FILE *fp, const struct br_params *p)
+/* the parameters of a group beyond the memo that differ from their defaults, as
+ * "  name = value" lines after its header; nothing when none differs */
+static void write_beyond(FILE *fp, const struct br_params *p, const char *group)
 {
     int header = 0;
     for (int i = 0; i < br_param_count(); i++) {
         const struct br_param_info *info = br_param_at(i);
-        if (!info->case_group || br_params_is_default(p, info->name)) continue;
-        if (!header) fprintf(fp, "\n%s:\n", BR_BEYOND_GROUP);
+        if (!info->case_group || strcmp(info->case_group, group) ||
+            br_params_is_default(p, info->name))
+            continue;
+        if (!header) fprintf(fp, "\n%s:\n", group);
         header = 1;
         char value[BR_PATH_MAX + 8];
         br_params_format(p, info->name, value, sizeof value);
         /* a table path as an absolute one, so that the case reads from anywhere */
         char *real = info->text && value[0] ? realpath(value, NULL) : NULL;
-        if (real && (!strcmp(info->name, "beam_table") || !strcmp(info->name, "optics_table")))
+        if (real && strstr(info->name, "_table"))
             snprintf(value, sizeof value, "%s", real);
         free(real);
         fprintf(fp, "  %s = %s\n", info->name, value);
@@ -587,7 +606,10 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
             }
             write_field(out[file].fp, f, p);
         }
-        if (file == INPUTS) write_beyond(out[file].fp, p);
+        if (file == INPUTS) {
+            write_beyond(out[file].fp, p, BR_SHAPE_GROUP);
+            write_beyond(out[file].fp, p, BR_BEYOND_GROUP);
+        }
     }
     /* the three together: all written out before any is renamed into place */
     for (int file = 0; file < FILE_COUNT; file++) {

@@ -14,12 +14,11 @@
 
 enum { SAMPLES = 12 };
 
-/* surface height in frame A over (x, y), without the rim test; Horner over every slot */
-static inline double surface_z(const struct br_params *p, vec3 off, double x, double y)
+/* surface height in frame A over (x, y), without the rim test */
+static inline double surface_z(const struct br_shape *sh, vec3 off, double x, double y)
 {
-    double ux = (x + off.x) / p->half_span[0], uy = (y + off.y) / p->half_span[1];
-    double u = sqrt(ux * ux + uy * uy), f = 0.0;
-    for (int k = BR_SHAPE_MAX - 1; k >= 0; k--) f = f * u + p->shape[k];
+    double f, df;
+    br_shape_eval(sh, br_shape_u(sh, x + off.x, y + off.y), &f, &df);
     return f - off.z;
 }
 
@@ -59,7 +58,7 @@ static inline double reflected_power(const struct br_beam_view *b, double hx, do
 
 /* does the ray p + t r (t > 0) meet the surface again before it leaves the region? A cone's
  * end point decides exactly; other shapes are sampled */
-static inline int strikes_again(const struct br_params *p, const struct region *g, int cone,
+static inline int strikes_again(const struct br_model *m, const struct region *g, int cone,
                                 double tol, vec3 pe, vec3 r)
 {
     double t = ray_end(g, pe, r);
@@ -67,11 +66,12 @@ static inline int strikes_again(const struct br_params *p, const struct region *
     if (cone) {
         vec3 q = v3_add(pe, v3_scale(r, t));
         double qx = (q.x + g->off.x) * g->ia, qy = (q.y + g->off.y) * g->ib;
-        return q.z - (p->shape[0] + p->shape[1] * sqrt(qx * qx + qy * qy) - g->off.z) >= tol;
+        const double *c = m->p.shape;
+        return q.z - (c[0] + c[1] * sqrt(qx * qx + qy * qy) - g->off.z) >= tol;
     }
     for (int k = 1; k <= SAMPLES; k++) {
         vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
-        if (q.z - surface_z(p, g->off, q.x, q.y) >= tol) return 1;
+        if (q.z - surface_z(&m->shape, g->off, q.x, q.y) >= tol) return 1;
     }
     return 0;
 }
@@ -87,7 +87,7 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
     const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz, *w = m->el.w;
     const int n = m->el.n;
     const double tol = 1e-12 * (p->half_span[0] + p->half_span[1]);
-    int cone = p->shape[1] <= 0.0;
+    int cone = m->shape.type == br_shape_type_find("polynomial") && p->shape[1] <= 0.0;
     for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= p->shape[k] == 0.0;
     int count = 0, lowest = n;
     double total = 0.0, again = 0.0;
@@ -129,7 +129,7 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
             double power = I * cpsi * w[i] * rho_s;
             total += power;
             vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi));
-            int hit = power > 0.0 && strikes_again(p, &g, cone, tol, pe, r);
+            int hit = power > 0.0 && strikes_again(m, &g, cone, tol, pe, r);
             count += hit;
             again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;

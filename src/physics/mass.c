@@ -74,11 +74,24 @@ static struct br_mass_props combine(const struct br_mass_props *a, const struct 
 }
 
 
-void br_model_mass_build(struct br_model *m)
+/* the surface from its exact integrals (dA, z dA, z^2 dA, x^2 dA = y^2 dA) about its own
+ * centre, which is the origin of frame A */
+static struct br_mass_props exact_reflector(const double *mo, double sigma)
+{
+    double A = mo[0], zc = mo[1] / A, zz = mo[2] - A * zc * zc, xx = mo[3];
+    mat3 J = m3_zero();
+    J.m[0][0] = sigma * (xx + zz);
+    J.m[1][1] = sigma * (xx + zz);
+    J.m[2][2] = sigma * 2.0 * xx;
+    return point_body(sigma * A, v3(0, 0, 0), J);
+}
+
+void br_model_mass_build(struct br_model *m, const double *moments)
 {
     const struct br_params *p = &m->p;
     vec3 o = v3(0, 0, 0), h = v3_load(p->r1), ballc = v3_sub(h, v3_load(p->r2));
-    m->body[BR_BODY_REFLECTOR] = reflector(&m->el, p->areal_density_g_m2 * 1e-3);
+    const double sigma = p->areal_density_g_m2 * 1e-3;
+    m->body[BR_BODY_REFLECTOR] = moments ? exact_reflector(moments, sigma) : reflector(&m->el, sigma);
     m->body[BR_BODY_TUBE_A] = tube(p, o, h);
     m->body[BR_BODY_SUBSTRUCTURE_A] =
         combine(&m->body[BR_BODY_REFLECTOR], &m->body[BR_BODY_TUBE_A]);

@@ -22,12 +22,12 @@ static vec3 reflector_centroid(const struct br_elements *el)
     return v3_scale(c, 1.0 / w);
 }
 
-static double lowest_surface_point(const struct br_params *p, double offset)
+static double lowest_surface_point(const struct br_shape *sh, double offset)
 {
     double zmin = INFINITY;
     for (int k = 0; k <= 1000; k++) {
         double f, df;
-        br_shape_eval(p, k / 1000.0, &f, &df);
+        br_shape_eval(sh, k / 1000.0, &f, &df);
         zmin = fmin(zmin, f);
     }
     return zmin - offset;
@@ -165,19 +165,24 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     if (m->beam.type->family == BR_BEAM_COLLIMATED && m->p.bound_height == 0.0)
         m->p.bound_height = 1e6;
     br_params_domain_bounds(&m->p);
-    s = br_elements_build(p, &m->el, err);
+    s = br_shape_prepare(p, &m->shape, err);
+    if (!s) s = br_elements_build(p, &m->shape, &m->el, err);
+    /* the reflector's centre: exact for the kinds that know it, else the elements' (the
+     * memo's) */
+    double moments[4] = {0};
+    if (!s && m->shape.type->exact_mass) s = br_shape_moments(&m->shape, moments, err);
     if (s) {
-        br_beam_free(&m->beam);
-        br_optics_free(&m->optics);
-        free(m);
+        br_model_free(m);
         return s;
     }
-    m->surface_offset = reflector_centroid(&m->el);
+    m->surface_offset = m->shape.type->exact_mass ? v3(0, 0, moments[1] / moments[0])
+                                                  : reflector_centroid(&m->el);
     br_elements_recentre(&m->el, m->surface_offset);
-    m->surface_zmin = lowest_surface_point(p, m->surface_offset.z);
+    m->surface_zmin = lowest_surface_point(&m->shape, m->surface_offset.z);
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
-    br_model_mass_build(m);
+    if (m->shape.type->exact_mass) m->area = moments[0];
+    br_model_mass_build(m, m->shape.type->exact_mass ? moments : NULL);
     br_model_tree_build(m);
     br_model_vehicle_build(m);
     m->source = v3_load(p->source);
@@ -197,6 +202,7 @@ void br_model_free(struct br_model *m)
 {
     if (!m) return;
     br_elements_free(&m->el);
+    br_shape_free(&m->shape);
     br_beam_free(&m->beam);
     br_optics_free(&m->optics);
     free(m);
@@ -221,9 +227,9 @@ void br_model_mass_props(const struct br_model *m, enum br_body b, struct br_mas
 
 double br_model_surface_height(const struct br_model *m, double x, double y)
 {
-    double u = br_shape_u(&m->p, x + m->surface_offset.x, y + m->surface_offset.y);
+    double u = br_shape_u(&m->shape, x + m->surface_offset.x, y + m->surface_offset.y);
     if (u > 1.0 + 1e-12) return NAN;
     double f, df;
-    br_shape_eval(&m->p, u, &f, &df);
+    br_shape_eval(&m->shape, u, &f, &df);
     return f - m->surface_offset.z;
 }

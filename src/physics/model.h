@@ -4,6 +4,7 @@
 
 #include "beamrider.h"
 #include "beam.h"
+#include "shape.h"
 #include "core/vecmath.h"
 
 /* Reflector elements as structure of arrays, aligned for the force kernel. Positions p and
@@ -48,6 +49,7 @@ struct br_tree_body {
 struct br_model {
     struct br_params p;
     struct br_elements el;
+    struct br_shape shape;
     double area;                 /* true area, m^2 */
     vec3 surface_offset;         /* reflector CM in the shape's own coordinates */
     double surface_zmin;         /* lowest surface point, frame A */
@@ -73,15 +75,11 @@ struct br_model {
 };
 
 /* element sets (shape.c) */
-enum br_status br_elements_build(const struct br_params *p, struct br_elements *el,
-                                 struct br_error *err);
+enum br_status br_elements_build(const struct br_params *p, const struct br_shape *sh,
+                                 struct br_elements *el, struct br_error *err);
 void br_elements_free(struct br_elements *el);
 /* move the origin of the element positions to `origin` and fill m = p x n */
 void br_elements_recentre(struct br_elements *el, vec3 origin);
-/* surface height and slope df/du of the shape polynomial */
-void br_shape_eval(const struct br_params *p, double u, double *f, double *df);
-/* normalised radius u of a point in the shape's own coordinates */
-double br_shape_u(const struct br_params *p, double x, double y);
 
 /* radiation force and torque on the elements, frame A, torque about the origin of A: the
  * beam kind's kernel (beam.c) */
@@ -93,9 +91,10 @@ struct br_beam_view br_beam_view(const struct br_model *m, double t, const doubl
                                  double power);
 struct br_beam_view br_beam_view_steady(const struct br_model *m, const double *x, double power);
 
-/* the bodies from the elements and params; then, once the joints exist, the whole vehicle at
+/* the bodies from the elements (or the shape's exact thin-shell integrals over dA, z dA,
+ * z^2 dA, x^2 dA when `moments` is given) and params; then, once the joints exist, the whole vehicle at
  * the joints' initial values (mass.c) */
-void br_model_mass_build(struct br_model *m);
+void br_model_mass_build(struct br_model *m, const double *moments);
 void br_model_vehicle_build(struct br_model *m);
 
 /* joints and tree bodies from the params and mass properties (multibody.c) */

@@ -29,7 +29,7 @@ static enum br_status read_table(const struct br_params *p, struct br_optics *o,
                                  struct br_error *err)
 {
     struct br_table t;
-    enum br_status s = br_table_read(p->optics_table, "optics_table", 4, &t, err);
+    enum br_status s = br_table_read(p->optics_table, "optics_table", 4, 0, &t, err);
     if (s) return s;
     if (t.v[0] < 0 || t.v[(t.rows - 1) * 4] > 90)
         s = br_fail(err, BR_ERR_INPUT, "optics_table",

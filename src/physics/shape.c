@@ -1,27 +1,118 @@
-/* reflector shape and its two element sets (project docs, reflector shape) */
+/* the table of shape kinds, their exact thin-shell integrals and the two element sets
+ * (project docs, reflector shape) */
 #include <gsl/gsl_integration.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/error.h"
 #include "model.h"
 
-void br_shape_eval(const struct br_params *p, double u, double *f, double *df)
+extern const struct br_shape_type br_shape_polynomial, br_shape_sphere, br_shape_paraboloid,
+    br_shape_profile;
+
+/* every shape kind: one entry each */
+static const struct br_shape_type *const kinds[] = {&br_shape_polynomial, &br_shape_sphere,
+                                                    &br_shape_paraboloid, &br_shape_profile};
+enum { KIND_COUNT = sizeof kinds / sizeof kinds[0] };
+
+int br_shape_count(void) { return KIND_COUNT; }
+const char *br_shape_name(int i) { return i >= 0 && i < KIND_COUNT ? kinds[i]->name : NULL; }
+const char *br_shape_description(int i)
 {
-    double v = 0.0, d = 0.0;
-    for (int k = p->shape_terms - 1; k >= 0; k--) {
-        d = d * u + v;
-        v = v * u + p->shape[k];
-    }
-    *f = v;
-    *df = d;
+    return i >= 0 && i < KIND_COUNT ? kinds[i]->description : NULL;
 }
 
-double br_shape_u(const struct br_params *p, double x, double y)
+const struct br_shape_type *br_shape_type_find(const char *name)
 {
-    double ux = x / p->half_span[0], uy = y / p->half_span[1];
-    return sqrt(ux * ux + uy * uy);
+    for (int i = 0; i < KIND_COUNT; i++)
+        if (!strcmp(kinds[i]->name, name)) return kinds[i];
+    return NULL;
+}
+
+enum br_status br_shape_prepare(const struct br_params *p, struct br_shape *s, struct br_error *err)
+{
+    memset(s, 0, sizeof *s);
+    s->type = br_shape_type_find(p->shape_kind);
+    if (!s->type) {
+        char known[200] = "";
+        for (int i = 0; i < KIND_COUNT; i++)
+            snprintf(known + strlen(known), sizeof known - strlen(known), "%s%s", i ? ", " : "",
+                     kinds[i]->name);
+        return br_fail(err, BR_ERR_INPUT, "shape", "unknown shape '%s' (known: %s)",
+                       p->shape_kind, known);
+    }
+    s->a = p->half_span[0];
+    s->b = p->half_span[1];
+    if (s->type->circular && s->a != s->b)
+        return br_fail(err, BR_ERR_INPUT, "Half-Span X,Y",
+                       "a %s needs a circular base (a = b; span sets both), got a = %g m, b = %g m",
+                       s->type->name, s->a, s->b);
+    enum br_status st = s->type->prepare(p, s, err);
+    if (st) br_shape_free(s);
+    return st;
+}
+
+void br_shape_free(struct br_shape *s)
+{
+    if (s->type && s->type->release) s->type->release(s);
+}
+
+/* ---- exact thin-shell integrals ------------------------------------------------------------ */
+
+struct moment_arg {
+    const struct br_shape *s;
+    int power; /* 0: dA, 1: z dA, 2: z^2 dA, 3: x^2 dA */
+};
+
+/* the integrand over u: dA = 2 pi r sqrt(1 + z_r^2) dr with r = a u */
+static double moment_integrand(double u, void *arg)
+{
+    const struct moment_arg *m = arg;
+    double z, dz;
+    br_shape_eval(m->s, u, &z, &dz);
+    const double a = m->s->a, r = a * u, zr = dz / a;
+    double dA = 2.0 * M_PI * r * sqrt(1.0 + zr * zr) * a;
+    switch (m->power) {
+    case 0: return dA;
+    case 1: return z * dA;
+    case 2: return z * z * dA;
+    default: return 0.5 * r * r * dA;
+    }
+}
+
+enum br_status br_shape_moments(const struct br_shape *s, double out[4], struct br_error *err)
+{
+    /* a table's rows are where its spline's pieces meet: each piece integrated on its own */
+    int npts = 2;
+    for (int i = 0; i < s->rows; i++) npts += s->xs[i] > 0 && s->xs[i] < s->a;
+    double *pts = malloc((size_t)npts * sizeof *pts);
+    gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+    if (!ws || !pts) {
+        free(pts);
+        gsl_integration_workspace_free(ws);
+        return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for an integration");
+    }
+    int n = 0;
+    pts[n++] = 0.0;
+    for (int i = 0; i < s->rows; i++)
+        if (s->xs[i] > 0 && s->xs[i] < s->a) pts[n++] = s->xs[i] / s->a;
+    pts[n++] = 1.0;
+    enum br_status st = BR_OK;
+    for (int k = 0; k < 4 && !st; k++) {
+        struct moment_arg arg = {s, k};
+        gsl_function f = {moment_integrand, &arg};
+        double abserr;
+        /* QAGP: its extrapolation copes with a cap's slope growing toward a steep rim */
+        if (gsl_integration_qagp(&f, pts, (size_t)n, 0.0, 1e-12, 1000, ws, &out[k], &abserr) ||
+            !isfinite(out[k]))
+            st = br_fail(err, BR_ERR_INPUT, "shape",
+                         "the %s's area and inertia cannot be integrated", s->type->name);
+    }
+    gsl_integration_workspace_free(ws);
+    free(pts);
+    return st;
 }
 
 enum { ALIGN = 64, ARRAYS = 10 };
@@ -41,11 +132,11 @@ static enum br_status allocate(struct br_elements *el, int n, struct br_error *e
 }
 
 /* one element at (x, y) with projected area dA; the normal comes from the gradient of f(u) */
-static void add(struct br_elements *el, const struct br_params *p, double x, double y, double dA)
+static void add(struct br_elements *el, const struct br_shape *sh, double x, double y, double dA)
 {
-    const double a = p->half_span[0], b = p->half_span[1];
-    double u = br_shape_u(p, x, y), f, df;
-    br_shape_eval(p, u, &f, &df);
+    const double a = sh->a, b = sh->b;
+    double u = br_shape_u(sh, x, y), f, df;
+    br_shape_eval(sh, u, &f, &df);
     double zx = 0.0, zy = 0.0;
     if (u > 0.0) {
         zx = df * x / (a * a * u);
@@ -62,8 +153,8 @@ static void add(struct br_elements *el, const struct br_params *p, double x, dou
     el->w[i] = dA * len; /* true area dA / n_z */
 }
 
-static enum br_status memo_grid(const struct br_params *p, struct br_elements *el,
-                                struct br_error *err)
+static enum br_status memo_grid(const struct br_params *p, const struct br_shape *sh,
+                                struct br_elements *el, struct br_error *err)
 {
     const int nx = p->elements[0], ny = p->elements[1];
     const double a = p->half_span[0], b = p->half_span[1];
@@ -75,13 +166,13 @@ static enum br_status memo_grid(const struct br_params *p, struct br_elements *e
             /* (i - N)/N keeps the centre and the rim nodes exact */
             double x = a * (double)(i - nx) / nx, y = b * (double)(j - ny) / ny;
             double r = (x / a) * (x / a) + (y / b) * (y / b);
-            if (r <= 1.0 + 1e-12) add(el, p, x, y, dA);
+            if (r <= 1.0 + 1e-12) add(el, sh, x, y, dA);
         }
     return BR_OK;
 }
 
-static enum br_status polar_gauss(const struct br_params *p, struct br_elements *el,
-                                  struct br_error *err)
+static enum br_status polar_gauss(const struct br_params *p, const struct br_shape *sh,
+                                  struct br_elements *el, struct br_error *err)
 {
     const int nr = p->gauss_radial, nt = p->gauss_angular;
     const double a = p->half_span[0], b = p->half_span[1];
@@ -98,19 +189,19 @@ static enum br_status polar_gauss(const struct br_params *p, struct br_elements 
         gsl_integration_glfixed_point(0.0, 1.0, (size_t)k, &u, &wu, tab);
         for (int l = 0; l < nt; l++) {
             double t = (l + 0.5) * dt;
-            add(el, p, a * u * cos(t), b * u * sin(t), a * b * u * wu * dt);
+            add(el, sh, a * u * cos(t), b * u * sin(t), a * b * u * wu * dt);
         }
     }
     gsl_integration_glfixed_table_free(tab);
     return BR_OK;
 }
 
-enum br_status br_elements_build(const struct br_params *p, struct br_elements *el,
-                                 struct br_error *err)
+enum br_status br_elements_build(const struct br_params *p, const struct br_shape *sh,
+                                 struct br_elements *el, struct br_error *err)
 {
     memset(el, 0, sizeof *el);
-    enum br_status s = p->quadrature == BR_QUAD_MEMO_GRID ? memo_grid(p, el, err)
-                                                          : polar_gauss(p, el, err);
+    enum br_status s = p->quadrature == BR_QUAD_MEMO_GRID ? memo_grid(p, sh, el, err)
+                                                          : polar_gauss(p, sh, el, err);
     return s;
 }
 

@@ -132,6 +132,11 @@ static const struct expected expected[] = {
     {"transmittance", "", "0.375", {{FD(transmittance), 0.375}}},
     {"emissivity_front", "", "0.375", {{FD(emissivity[0]), 0.375}}},
     {"emissivity_back", "", "0.375", {{FD(emissivity[1]), 0.375}}},
+    {"shape", "", "sphere", {{FS(shape_kind), 0}}},
+    {"curvature_radius", "m", "0.375", {{FD(curvature_radius), 0.375}}},
+    {"focal_length", "m", "0.375", {{FD(focal_length), 0.375}}},
+    {"convex", "", "1", {{FI(convex), 1}}},
+    {"profile_table", "", "cap.txt", {{FS(profile_table), 0}}},
 };
 
 enum { NEXPECTED = sizeof expected / sizeof expected[0] };
@@ -245,7 +250,9 @@ int main(void)
         struct br_params q = br_params_default();
         char text[64];
         br_params_format(&q, info->name, text, sizeof text);
-        const char *value = strstr(info->name, "locked") || strstr(info->name, "stop") ? "0" : "3";
+        const char *value = strstr(info->name, "locked") || strstr(info->name, "stop") ? "0"
+                            : !strcmp(info->name, "convex")                           ? "1"
+                                                                                      : "3";
         CHECK(br_params_set(&q, info->name, value, &err) == BR_OK, info->name);
         br_params_format(&q, info->name, text, sizeof text);
         CHECK(strcmp(text, value) == 0, info->name);

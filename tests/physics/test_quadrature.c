@@ -80,7 +80,7 @@ int main(void)
         double n = sqrt(m->el.nx[i] * m->el.nx[i] + m->el.ny[i] * m->el.ny[i] +
                         m->el.nz[i] * m->el.nz[i]);
         worst_unit = fmax(worst_unit, fabs(n - 1));
-        if (br_shape_u(&p, x + m->surface_offset.x, y + m->surface_offset.y) > 0.999) continue;
+        if (br_shape_u(&m->shape, x + m->surface_offset.x, y + m->surface_offset.y) > 0.999) continue;
         double zx = (br_model_surface_height(m, x + e, y) - br_model_surface_height(m, x - e, y)) / (2 * e);
         double zy = (br_model_surface_height(m, x, y + e) - br_model_surface_height(m, x, y - e)) / (2 * e);
         double len = sqrt(1 + zx * zx + zy * zy);

@@ -17,7 +17,7 @@ static double to_degrees(double theta) { return theta * 180.0 / M_PI; }
 static enum br_status prepare(const struct br_params *p, struct br_beam *b, struct br_error *err)
 {
     struct br_table t;
-    enum br_status s = br_table_read(p->beam_table, "beam_table", 2, &t, err);
+    enum br_status s = br_table_read(p->beam_table, "beam_table", 2, 0, &t, err);
     if (s) return s;
     if (t.v[0] < 0) s = br_fail(err, BR_ERR_INPUT, "beam_table", "angles must be 0 to 180 deg");
     if (!s) s = br_curve_resample(&t, 1, to_degrees, 0.0, M_PI / 2, SAMPLES, 0, &b->curve, err);

@@ -15,7 +15,7 @@ enum { SAMPLES = 4096 };
 static enum br_status prepare(const struct br_params *p, struct br_beam *b, struct br_error *err)
 {
     struct br_table t;
-    enum br_status s = br_table_read(p->beam_table, "beam_table", 2, &t, err);
+    enum br_status s = br_table_read(p->beam_table, "beam_table", 2, 0, &t, err);
     if (s) return s;
     double rho_max = t.v[(t.rows - 1) * 2];
     if (t.v[0] < 0) s = br_fail(err, BR_ERR_INPUT, "beam_table", "radii must be zero or positive");

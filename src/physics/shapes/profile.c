@@ -1,0 +1,62 @@
+/* an axisymmetric surface z(r) from a table file (r in m from the axis, z in m), through GSL's
+ * Steffen spline (no overshoot; its slope gives the normals); the rim radius is the span's
+ * half */
+#include <gsl/gsl_interp.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "../shape.h"
+#include "core/error.h"
+#include "core/table.h"
+
+static enum br_status prepare(const struct br_params *p, struct br_shape *s, struct br_error *err)
+{
+    struct br_table t;
+    enum br_status st = br_table_read(p->profile_table, "profile_table", 2, 1, &t, err);
+    if (st) return st;
+    const int n = t.rows;
+    if (t.v[0] != 0.0 || t.v[(n - 1) * 2] < s->a * (1 - 1e-12)) {
+        br_table_free(&t);
+        return br_fail(err, BR_ERR_INPUT, "profile_table",
+                       "%s: the radii must run from 0 to at least the rim radius a = %g m",
+                       p->profile_table, s->a);
+    }
+    s->xs = malloc(2 * (size_t)n * sizeof(double));
+    gsl_interp *sp = s->xs ? gsl_interp_alloc(n >= 3 ? gsl_interp_steffen : gsl_interp_linear, n)
+                           : NULL;
+    if (!sp) {
+        free(s->xs);
+        s->xs = NULL;
+        br_table_free(&t);
+        return br_fail(err, BR_ERR_NOMEM, "profile_table", "no memory for the profile");
+    }
+    s->ys = s->xs + n;
+    for (int i = 0; i < n; i++) {
+        s->xs[i] = t.v[2 * i];
+        s->ys[i] = t.v[2 * i + 1];
+    }
+    br_table_free(&t);
+    gsl_interp_init(sp, s->xs, s->ys, n);
+    s->spline = sp;
+    s->rows = n;
+    return BR_OK;
+}
+
+static void eval(const struct br_shape *s, double u, double *z, double *dz)
+{
+    double r = fmin(s->a * u, s->xs[s->rows - 1]);
+    *z = gsl_interp_eval(s->spline, s->xs, s->ys, r, NULL);
+    *dz = s->a * gsl_interp_eval_deriv(s->spline, s->xs, s->ys, r, NULL);
+}
+
+static void release(struct br_shape *s)
+{
+    gsl_interp_free(s->spline);
+    free(s->xs);
+    s->spline = NULL;
+    s->xs = s->ys = NULL;
+}
+
+const struct br_shape_type br_shape_profile = {
+    "profile", "surface of revolution z(r) from profile_table (r, z in m)", 1, 1, prepare, eval,
+    release};
