@@ -152,6 +152,7 @@ struct br_params {
      * emissivity is positive; or rho_s, rho_d, tau against the incidence angle from a file */
     double diffuse, transmittance;
     double emissivity[2];       /* front (lit side), back */
+    int bounces;                /* hits traced per specular ray: 1, the memo's single bounce */
     char optics_table[BR_PATH_MAX];
     enum br_frame frame;
 

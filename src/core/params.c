@@ -41,6 +41,7 @@ struct br_params br_params_default(void)
     p.ring_lobes = 4;
     p.pulse_duty = 0.5;
     p.jitter_seed = 1;
+    p.bounces = 1;
     p.quadrature = BR_QUAD_POLAR_GAUSS;
     p.gauss_radial = 8;
     p.gauss_angular = 32;
@@ -243,7 +244,9 @@ struct entry {
     X(REAL, transmittance, "", "transmittance tau", p->transmittance)                          \
     X(REAL, emissivity_front, "", "front (lit side) emissivity: thermal re-emission",          \
       p->emissivity[0])                                                                         \
-    X(REAL, emissivity_back, "", "back emissivity", p->emissivity[1])
+    X(REAL, emissivity_back, "", "back emissivity", p->emissivity[1])                         \
+    X(INTEGER, bounces, "", "hits traced per specular ray (1: the memo's single bounce)",      \
+      p->bounces)
 
 #define ACCESSORS(kind, name, unit, help, lv)                                                  \
     static double get_##name(const struct br_params *p) { return (double)(lv); }              \

@@ -57,9 +57,25 @@ struct br_optics {
     double absorbed; /* alpha + rho_d: the share along the light */
     double normal;   /* (2/3) rho_d + alpha E: the share along the normal beyond specular */
     double emission; /* E = (2/3) (eps_f - eps_b) / (eps_f + eps_b), 0 without emission */
+    double rs0, rd0, tau0; /* the constant fractions rho_s, rho_d, tau (without a table) */
     int table;       /* 1: rho_s, rho_d, tau from the curves below, against cos psi */
     struct br_curve rho_s, rho_d, tau;
 };
+
+/* the fractions at cos psi: reflected specularly, diffusely, transmitted */
+static inline void br_optics_fractions(const struct br_optics *o, double c, double *rs,
+                                       double *rd, double *tau)
+{
+    if (o->table) {
+        *rs = br_curve_at(&o->rho_s, c);
+        *rd = br_curve_at(&o->rho_d, c);
+        *tau = br_curve_at(&o->tau, c);
+    } else {
+        *rs = o->rs0;
+        *rd = o->rd0;
+        *tau = o->tau0;
+    }
+}
 
 /* the optics coefficients at cos psi for a table */
 static inline void br_optics_at(const struct br_optics *o, double c, double *specular,

@@ -76,6 +76,101 @@ static inline int strikes_again(const struct br_model *m, const struct region *g
     return 0;
 }
 
+/* the region of the reflector's rays, frame A */
+static struct region region_of(const struct br_model *m)
+{
+    return (struct region){1.0 / m->shape.a, 1.0 / m->shape.b, m->surface_offset,
+                           m->surface_zmin};
+}
+
+/* a polynomial cone: the end point of a ray decides exactly */
+static int is_cone(const struct br_model *m)
+{
+    int cone = m->shape.type == br_shape_type_find("polynomial") && m->p.shape[1] <= 0.0;
+    for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= m->p.shape[k] == 0.0;
+    return cone;
+}
+
+void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
+                          int len, unsigned char *flag)
+{
+    const struct region g = region_of(m);
+    const double tol = 1e-12 * (m->shape.a + m->shape.b);
+    const double *px = m->el.px + base, *py = m->el.py + base, *pz = m->el.pz + base;
+    const double *nx = m->el.nx + base, *ny = m->el.ny + base, *nz = m->el.nz + base;
+    const int point = b->beam->type->family == BR_BEAM_POINT;
+    const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
+    if (is_cone(m)) {
+        const double c0 = m->p.shape[0], c1 = m->p.shape[1];
+#pragma omp simd
+        for (int i = 0; i < len; i++) {
+            /* the light's direction u: from the source, or along the axis */
+            double ux = ex, uy = ey, uz = ez;
+            double sx = px[i] + b->d.x, sy = py[i] + b->d.y, sz = pz[i] + b->d.z;
+            double inv = 1.0 / sqrt(sx * sx + sy * sy + sz * sz);
+            int lit = point ? (sx * ex + sy * ey + sz * ez > 0.0) : 1;
+            if (point) {
+                ux = sx * inv;
+                uy = sy * inv;
+                uz = sz * inv;
+            }
+            double un = ux * nx[i] + uy * ny[i] + uz * nz[i];
+            double rx = ux - 2 * un * nx[i], ry = uy - 2 * un * ny[i], rz = uz - 2 * un * nz[i];
+            double t = ray_end(&g, v3(px[i], py[i], pz[i]), v3(rx, ry, rz));
+            double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
+            double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
+            flag[i] = (unsigned char)(lit & (un > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol));
+        }
+        return;
+    }
+    for (int i = 0; i < len; i++) {
+        vec3 pe = v3(px[i], py[i], pz[i]), nv = v3(nx[i], ny[i], nz[i]), u;
+        double I = br_beam_incident(b, pe, &u), un = v3_dot(u, nv);
+        flag[i] = I > 0.0 && un > 0.0 &&
+                  strikes_again(m, &g, 0, tol, pe, v3_sub(u, v3_scale(nv, 2.0 * un)));
+    }
+}
+
+int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
+{
+    const struct region g = region_of(m);
+    const double tol = 1e-12 * (m->shape.a + m->shape.b);
+    double t_end = ray_end(&g, o, r);
+    if (!(t_end > 0.0)) return 0;
+    /* g(t) = z_ray - z_surface: negative on the lit side, >= 0 past the surface; the first
+     * sample past it brackets the crossing (a cone's g is convex: its end point decides) */
+    const int samples = is_cone(m) ? 1 : 4 * SAMPLES;
+    double lo = 0.0, hi = -1.0;
+    for (int k = 1; k <= samples; k++) {
+        double t = t_end * k / samples;
+        vec3 p = v3_add(o, v3_scale(r, t));
+        if (p.z - surface_z(&m->shape, g.off, p.x, p.y) >= tol) {
+            hi = t;
+            break;
+        }
+        lo = t;
+    }
+    if (hi < 0.0) return 0;
+    for (int it = 0; it < 60 && hi - lo > 1e-15 * t_end; it++) {
+        double mid = 0.5 * (lo + hi);
+        vec3 p = v3_add(o, v3_scale(r, mid));
+        if (p.z - surface_z(&m->shape, g.off, p.x, p.y) >= 0.0) hi = mid;
+        else lo = mid;
+    }
+    vec3 p = v3_add(o, v3_scale(r, 0.5 * (lo + hi)));
+    /* the normal there, from the slope as the elements' */
+    double x = p.x + g.off.x, y = p.y + g.off.y, u = br_shape_u(&m->shape, x, y), f, df;
+    br_shape_eval(&m->shape, u, &f, &df);
+    double zx = 0.0, zy = 0.0;
+    if (u > 0.0) {
+        zx = df * x / (m->shape.a * m->shape.a * u);
+        zy = df * y / (m->shape.b * m->shape.b * u);
+    }
+    *q = v3(p.x, p.y, f - g.off.z);
+    *n = v3_unit(v3(-zx, -zy, 1.0));
+    return 1;
+}
+
 void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
                              struct br_bounce *out)
 {

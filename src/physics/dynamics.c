@@ -88,7 +88,7 @@ void br_model_radiation(const struct br_model *m, const struct br_state *s, doub
                         double torque[3])
 {
     struct br_beam_view b = br_beam_view(m, s->t, s->x, m->power);
-    br_radiation_kernel(&m->el, &b, force, torque);
+    br_model_forces(m, &b, force, torque, NULL);
 }
 
 enum br_status br_model_derivative(const struct br_model *m, double t, const double *x,
@@ -98,7 +98,7 @@ enum br_status br_model_derivative(const struct br_model *m, double t, const dou
     mat3 R = attitude(x);
     struct br_beam_view b = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
-    br_radiation_kernel(&m->el, &b, fa, ta);
+    br_model_forces(m, &b, fa, ta, NULL);
     vec3 F = v3_load(fa), w = v3_load(x + BR_X_RATE), c = m->cm;
     vec3 Tc = v3_sub(v3_load(ta), v3_cross(c, F));
     vec3 wdot = m3_mul_v(m->inertia_inv, v3_sub(Tc, v3_cross(w, m3_mul_v(m->inertia, w))));

@@ -42,7 +42,7 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
     br_state_from_initial(m, NULL, &s);
     double f[3], t[3];
     struct br_beam_view b = br_beam_view_steady(m, s.x, 1.0);
-    br_radiation_kernel(&m->el, &b, f, t);
+    br_model_forces(m, &b, f, t, NULL);
     double weight = -m->mass * m->gravity.z;
     if (m->p.frame == BR_FRAME_FREE) {
         if (m->p.power_trim || !(m->p.power_w > 0))
@@ -152,6 +152,11 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     if (p->frame != BR_FRAME_LEVITATION && p->frame != BR_FRAME_FREE) {
         free(m);
         return br_fail(err, BR_ERR_INPUT, "frame", "unknown frame %d", (int)p->frame);
+    }
+    if (p->bounces < 1 || p->bounces > 64) {
+        free(m);
+        return br_fail(err, BR_ERR_INPUT, "bounces", "1 (single bounce) to 64 hits, got %d",
+                       p->bounces);
     }
     s = br_beam_prepare(p, &m->beam, err);
     if (!s) s = br_optics_prepare(p, &m->optics, err);

@@ -108,6 +108,26 @@ void br_tree_bodies(const struct br_model *m, const double *x, vec3 p[2], vec3 v
 /* the coordinate and rate of joint j at state x (locked: held values) */
 void br_joint_state(const struct br_model *m, int j, const double *x, double *q, double *u);
 
+/* the rays the reflector reflects onto itself (bounce.c): flags for elements base .. base +
+ * len - 1 whose specular ray strikes the reflector again (exact for cones, sampled otherwise);
+ * the first hit of a ray from a surface point o along r, with the surface normal there (frame
+ * A); 0 when it escapes */
+void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
+                          int len, unsigned char *flag);
+int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n);
+
+/* where the beam's power goes at one evaluation (reflections.c) */
+struct br_power_book {
+    double incident;    /* intercepted by the reflector, W */
+    double absorbed, transmitted, diffuse; /* diffusely reflected light is not traced */
+    double escaped;     /* specular light that leaves the reflector */
+    double remainder;   /* specular light still on the reflector after the last bounce */
+};
+/* radiation force and torque with every bounce the model traces (bounces > 1: the rays that
+ * strike again, up to `bounces` hits each); book may be NULL */
+void br_model_forces(const struct br_model *m, const struct br_beam_view *v, double f[3],
+                     double t[3], struct br_power_book *book);
+
 /* the memo's beam density at s from the source (beams/cosn.c) */
 double br_beam_density(double power, const double n[2], vec3 s);
 

@@ -163,7 +163,7 @@ enum br_status br_tree_derivative(const struct br_model *m, double t, const doub
     /* radiation on the reflector: force at its CM (frame 0's origin) and torque about it */
     struct br_beam_view view = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
-    br_radiation_kernel(&m->el, &view, fa, ta);
+    br_model_forces(m, &view, fa, ta, NULL);
     vec3 F = m3_mul_v(f[0].R, v3_load(fa)), T = m3_mul_v(f[0].R, v3_load(ta));
     for (int r = 0; r < nu; r++)
         rhs[r] += f[0].V[0][r] * F.x + f[0].V[1][r] * F.y + f[0].V[2][r] * F.z +

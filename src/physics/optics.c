@@ -88,6 +88,9 @@ enum br_status br_optics_prepare(const struct br_params *p, struct br_optics *o,
         return s;
     }
     const double alpha = fmax(0.0, 1.0 - rs - rd - tau);
+    o->rs0 = rs;
+    o->rd0 = rd;
+    o->tau0 = tau;
     o->specular = 2.0 * rs;
     o->absorbed = alpha + rd;
     o->normal = (2.0 / 3.0) * rd + alpha * o->emission;

@@ -132,6 +132,7 @@ static const struct expected expected[] = {
     {"transmittance", "", "0.375", {{FD(transmittance), 0.375}}},
     {"emissivity_front", "", "0.375", {{FD(emissivity[0]), 0.375}}},
     {"emissivity_back", "", "0.375", {{FD(emissivity[1]), 0.375}}},
+    {"bounces", "", "7", {{FI(bounces), 7}}},
     {"shape", "", "sphere", {{FS(shape_kind), 0}}},
     {"curvature_radius", "m", "0.375", {{FD(curvature_radius), 0.375}}},
     {"focal_length", "m", "0.375", {{FD(focal_length), 0.375}}},

@@ -1,0 +1,98 @@
+/* multiple reflections (project docs, multiple reflections): the specular light the reflector
+ * sends onto itself, traced hit by hit.
+ *
+ * The kernel applies each element's incident light and lets its specular reflection escape.
+ * With bounces = K > 1, every element whose reflected ray strikes the reflector again (a
+ * conservative test per element, exact for cones) is traced: at each hit the ray of power P
+ * along r meets the surface with normal n (turned to face it), cos psi = r.n, and gives
+ *   dF = (P / c) [(alpha + rho_d) r + (2 rho_s cos psi + (2/3) rho_d + alpha E) n]
+ * at the hit point, then goes on with power rho_s P along r - 2 (r.n) n, up to K hits. Diffusely
+ * reflected and transmitted light is not traced. The back of the film has the front's optics. */
+#include <math.h>
+
+#include "model.h"
+
+enum { TRACE_BLOCK = 256 };
+
+/* one ray of power P from surface point o along r, hits 2 .. K */
+static void trace(const struct br_model *m, vec3 o, vec3 r, double P, vec3 *F, vec3 *T,
+                  struct br_power_book *book)
+{
+    const struct br_optics *op = &m->optics;
+    for (int k = 2; k <= m->p.bounces; k++) {
+        vec3 q, n;
+        if (!br_ray_hit(m, o, r, &q, &n)) {
+            if (book) book->escaped += P;
+            return;
+        }
+        double c = v3_dot(r, n);
+        if (c < 0.0) {
+            n = v3_scale(n, -1.0);
+            c = -c;
+        }
+        double rs, rd, tau;
+        br_optics_fractions(op, c, &rs, &rd, &tau);
+        double alpha = fmax(0.0, 1.0 - rs - rd - tau);
+        double along = (alpha + rd) * P / BR_SPEED_OF_LIGHT;
+        double normal = (2.0 * rs * c + (2.0 / 3.0) * rd + alpha * op->emission) * P /
+                        BR_SPEED_OF_LIGHT;
+        vec3 dF = v3_add(v3_scale(r, along), v3_scale(n, normal));
+        *F = v3_add(*F, dF);
+        *T = v3_add(*T, v3_cross(q, dF));
+        if (book) {
+            book->absorbed += alpha * P;
+            book->transmitted += tau * P;
+            book->diffuse += rd * P;
+        }
+        P *= rs;
+        r = v3_sub(r, v3_scale(n, 2.0 * c));
+        o = q;
+        if (!(P > 0.0)) return;
+    }
+    if (book) {
+        vec3 q, n;
+        if (br_ray_hit(m, o, r, &q, &n)) book->remainder += P;
+        else book->escaped += P;
+    }
+}
+
+void br_model_forces(const struct br_model *m, const struct br_beam_view *v, double f[3],
+                     double t[3], struct br_power_book *book)
+{
+    br_radiation_kernel(&m->el, v, f, t);
+    if (m->p.bounces <= 1 && !book) return;
+    if (book) *book = (struct br_power_book){0};
+    const struct br_elements *el = &m->el;
+    vec3 F = v3(0, 0, 0), T = v3(0, 0, 0);
+    unsigned char flag[TRACE_BLOCK];
+    for (int base = 0; base < el->n; base += TRACE_BLOCK) {
+        const int len = el->n - base < TRACE_BLOCK ? el->n - base : TRACE_BLOCK;
+        br_bounce_candidates(m, v, base, len, flag);
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            if (!flag[j] && !book) continue;
+            vec3 p = v3(el->px[i], el->py[i], el->pz[i]), n = v3(el->nx[i], el->ny[i], el->nz[i]);
+            vec3 u;
+            double I = br_beam_incident(v, p, &u), c = v3_dot(u, n);
+            if (!(I > 0.0) || !(c > 0.0)) continue;
+            double P = I * c * el->w[i], rs, rd, tau;
+            br_optics_fractions(&m->optics, c, &rs, &rd, &tau);
+            if (book) {
+                book->incident += P;
+                book->absorbed += fmax(0.0, 1.0 - rs - rd - tau) * P;
+                book->transmitted += tau * P;
+                book->diffuse += rd * P;
+            }
+            vec3 r = v3_sub(u, v3_scale(n, 2.0 * c));
+            if (flag[j] && m->p.bounces > 1) trace(m, p, r, rs * P, &F, &T, book);
+            else if (book && flag[j]) book->remainder += rs * P;
+            else if (book) book->escaped += rs * P;
+        }
+    }
+    f[0] += F.x;
+    f[1] += F.y;
+    f[2] += F.z;
+    t[0] += T.x;
+    t[1] += T.y;
+    t[2] += T.z;
+}
