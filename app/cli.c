@@ -497,7 +497,7 @@ void cli_progress_end(struct cli_progress *pg)
     pg->shown = 0;
 }
 
-void cli_bounce_report(FILE *fp, const struct br_sim_report *r)
+void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces)
 {
     if (r->bounce_checks == 0) return;
     if (r->bounce_checks_hit == 0) {
@@ -512,15 +512,20 @@ void cli_bounce_report(FILE *fp, const struct br_sim_report *r)
             "at t = %.6g s, element %d)\n",
             most, r->bounce_elements_max, mean, r->bounce_checks, r->bounce_checks_hit,
             r->first_violation_t, r->first_violation_element);
-    if (most < 0.1)
+    if (bounces > 1)
+        fprintf(fp, "multiple reflections: traced - the force includes up to %d hits of every "
+                    "ray that strikes again (bounces = %d)\n",
+                bounces, bounces);
+    else if (most < 0.1)
         fprintf(fp, "multiple reflections: negligible - the single-bounce model treats that power "
                     "as escaping, so the radiation force is off by less than 0.1%%\n");
     else if (most < 1.0)
         fprintf(fp, "multiple reflections: small - the single-bounce model treats that power as "
-                    "escaping, so the radiation force is off by up to about that share\n");
+                    "escaping, so the radiation force is off by up to about that share (--set "
+                    "bounces=2 traces it)\n");
     else
         fprintf(fp, "multiple reflections: SIGNIFICANT - the single-bounce model misses %.3g%% "
-                    "of the reflected power at times; treat these results with care "
+                    "of the reflected power at times; --set bounces=2 (or more) traces it "
                     "(--stop-on-bounce ends a run at the first hit)\n",
                 most);
 }

@@ -125,8 +125,8 @@ void cli_progress_show(struct cli_progress *pg, const char *what, double done, d
 void cli_progress_end(struct cli_progress *pg);
 
 /* the single-bounce measurement of a run in words: the share of the reflected power that
- * strikes the reflector again and whether it matters */
-void cli_bounce_report(FILE *fp, const struct br_sim_report *r);
+ * strikes the reflector again and whether it matters (or that the run traced it: bounces > 1) */
+void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces);
 
 /* the ranges of a 1-D sweep's parameter where no mode grows: \"0.212 to 0.226, ...\" */
 void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char *out,

@@ -93,7 +93,7 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
                "%.3g s (%g of the final time); the motion there is too violent to follow\n",
                r->t_end, r->last_step, BR_MIN_STEP_FRACTION * p->final_time,
                BR_MIN_STEP_FRACTION);
-    cli_bounce_report(stdout, r);
+    cli_bounce_report(stdout, r, p->bounces);
 }
 
 /* rows further apart than half the fastest mode's period cannot show it: say so */
