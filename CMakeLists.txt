@@ -48,12 +48,34 @@ set(BR_SOURCES
   ${BR_BEAM_SOURCES} ${BR_SHAPE_SOURCES}
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
-  src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c)
+  src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
+  src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c)
 
-add_library(beamrider ${BR_SOURCES})
+# the pages' templates (HTML and JavaScript kept as such) compiled in as strings
+set(BR_PAGES animation domain viewer)
+set(BR_PAGE_HEADERS)
+foreach(page ${BR_PAGES})
+  if(page STREQUAL "viewer")
+    set(src ${PROJECT_SOURCE_DIR}/src/io/page/viewer.js)
+  else()
+    set(src ${PROJECT_SOURCE_DIR}/src/io/page/${page}.html)
+  endif()
+  set(out ${CMAKE_CURRENT_BINARY_DIR}/generated/page_${page}.h)
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -DIN=${src} -DOUT=${out} -DNAME=br_page_${page}
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed.cmake
+    DEPENDS ${src} ${PROJECT_SOURCE_DIR}/cmake/embed.cmake VERBATIM)
+  list(APPEND BR_PAGE_HEADERS ${out})
+endforeach()
+# three.js for the animated views: Debian's libjs-three (read when a page is written)
+set(BR_THREE_DIR "/usr/share/javascript/three" CACHE PATH "directory of three.min.js")
+
+add_library(beamrider ${BR_SOURCES} ${BR_PAGE_HEADERS})
 target_include_directories(beamrider
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
-  PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set_source_files_properties(src/io/animation.c PROPERTIES
+  COMPILE_DEFINITIONS "BR_THREE_DIR=\"${BR_THREE_DIR}\"")
 target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
 set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
@@ -61,7 +83,7 @@ set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
   app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c
-  app/cmd_reproduce.c)
+  app/cmd_reproduce.c app/cmd_animate.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)

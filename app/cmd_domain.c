@@ -29,7 +29,8 @@ static const char boundary_help[] =
     "(x, y) offset; a run is bounded when it reaches the final time within bound_radius,\n"
     "bound_height and bound_tilt (defaults for searches: max(a, b), D/2, 45 deg). Writes\n"
     "bnd_data.m (bndry, and bndry_full reflected into all quadrants when the case is\n"
-    "symmetric), boundary.csv and boundary.png. Finished runs go to a checkpoint as they end;\n"
+    "symmetric), boundary.csv, boundary.png and domain.html (every run's start and outcome,\n"
+    "with two runs animated). Finished runs go to a checkpoint as they end;\n"
     "--resume continues an interrupted search without repeating them.\n"
     "\n"
     "options:\n"
@@ -37,6 +38,10 @@ static const char boundary_help[] =
     "  --threads N         threads (1 to 1024; default OMP_NUM_THREADS or every core): while\n"
     "                      one makes the run the search needs, others run ahead on a guess\n"
     "  --no-plot           no boundary.png\n"
+    "  --animate X,Y       animate the run from this start in domain.html (repeatable, up\n"
+    "                      to 16; default: the unbounded start nearest the origin and the\n"
+    "                      bounded start nearest it)\n"
+    "  --no-page           no domain.html\n"
     CLI_CASE_OPTIONS
     "\n"
     "Exit status: 0 done, 1 a file could not be written, 2 bad input, 130 interrupted\n"
@@ -55,7 +60,8 @@ static const char domain_help[] =
     "--rays K the boundary is also found along K rays from the origin of the (x0, y0) plane,\n"
     "bracketed at the grid step and bisected to --ray-tol (default step / 64), so that its\n"
     "resolution is not the grid's. Writes domain.csv, rays.csv (with --rays) and, for two\n"
-    "axes, domain.png. --fast uses\n"
+    "axes, domain.png and domain.html (the map with each start's outcome on hover and chosen\n"
+    "starts' runs animated beside it). --fast uses\n"
     "polar Gauss 6 x 24 and tolerance 1e-8. Points run in parallel on threads (OpenMP) and,\n"
     "under mpirun, on ranks; the results do not depend on how many. Finished points go to a\n"
     "checkpoint as they end; --resume continues an interrupted map.\n"
@@ -69,6 +75,10 @@ static const char domain_help[] =
     "  --resume            continue from the checkpoint of an interrupted map\n"
     "  --threads N         threads (1 to 1024; default OMP_NUM_THREADS or every core)\n"
     "  --no-plot           no domain.png\n"
+    "  --animate X,Y       animate the run from this start in domain.html (repeatable, up\n"
+    "                      to 16; default: the unbounded start nearest the origin and the\n"
+    "                      bounded start nearest it)\n"
+    "  --no-page           no domain.html\n"
     CLI_CASE_OPTIONS
     "\n"
     "Exit status: 0 done, 1 a file could not be written, 2 bad input, 130 interrupted\n"
@@ -92,6 +102,9 @@ struct run {
     const char *out; /* --out */
     struct cli_run rec; /* the output directory, its stage and run.json */
     int quiet, plot, resume, threads, fast;
+    int page;                 /* domain.html */
+    double chosen[16][2];     /* --animate starts */
+    int nchosen;
     const char *cmd; /* "boundary" or "domain", for messages */
     int rank, ranks;
     struct cli_progress progress;
@@ -174,6 +187,18 @@ static int search_option(struct run *r, int opt, const char *arg)
     case 'R': r->resume = 1; return 1;
     case 'j': return cli_parse_count(r->cmd, "--threads", arg, 1, BR_MAX_THREADS, &r->threads) ? -1 : 1;
     case 'F': r->fast = 1; return 1;
+    case 'G': r->page = 0; return 1;
+    case 'W': {
+        char extra;
+        if (r->nchosen == 16 ||
+            sscanf(arg, "%lf,%lf%c", &r->chosen[r->nchosen][0], &r->chosen[r->nchosen][1], &extra) != 2 ||
+            !isfinite(r->chosen[r->nchosen][0]) || !isfinite(r->chosen[r->nchosen][1])) {
+            fprintf(stderr, "beamrider %s: --animate X,Y: two numbers, at most 16 starts\n", r->cmd);
+            return -1;
+        }
+        r->nchosen++;
+        return 1;
+    }
     default: return 0;
     }
 }
@@ -234,6 +259,77 @@ static int finish_checkpoint(struct br_checkpoint *ck, enum br_status st, int rc
     return rc;
 }
 
+/* domain.html; a page that cannot be made (no three.js) is a warning, the results stand */
+static void page_out(struct run *r, const struct br_model *m, struct br_domain_page *pg)
+{
+    struct br_error err = {0};
+    char title[1200];
+    snprintf(title, sizeof title, "%s: %s", cli_case_name(&r->c), r->cmd);
+    pg->title = title;
+    pg->chosen = (const double(*)[2])r->chosen;
+    pg->nchosen = r->nchosen;
+    pg->final_time = br_model_params(m)->final_time;
+    if (br_write_domain_page(r->rec.out, m, pg, &err))
+        fprintf(stderr, "beamrider: warning: no domain.html: %s\n", err.message);
+}
+
+/* the boundary search's page: every run it made (resumed ones too) and the boundary */
+static void write_page(struct run *r, const struct br_model *m,
+                       const struct br_domain_cache *cache, const double *bx, const double *by,
+                       int n)
+{
+    size_t count = br_domain_cache_points(cache, NULL, 0);
+    struct br_domain_point *pts = calloc(count ? count : 1, sizeof *pts);
+    if (!pts) return;
+    br_domain_cache_points(cache, pts, count);
+    const struct br_params *p = br_model_params(m);
+    struct br_domain_page pg = {0};
+    pg.names[0] = "x0";
+    pg.names[1] = "y0";
+    pg.cell[0] = p->boundary_increment[0];
+    pg.cell[1] = p->boundary_increment[1];
+    pg.points = pts;
+    pg.count = (long)count;
+    pg.boundary_x = bx;
+    pg.boundary_y = by;
+    pg.nboundary = n;
+    page_out(r, m, &pg);
+    free(pts);
+}
+
+/* a map's page: its grid, and the boundary along the rays */
+static void write_map_page(struct run *r, const struct br_model *m,
+                           const struct br_sweep_axis *axes, const struct br_domain_point *pts,
+                           int64_t total, const double *rays, int nrays)
+{
+    struct br_domain_page pg = {0};
+    pg.names[0] = axes[0].name;
+    pg.names[1] = axes[1].name;
+    pg.cell[0] = axes[0].step;
+    pg.cell[1] = axes[1].step;
+    pg.points = pts;
+    pg.count = (long)total;
+    double *x = NULL, *y = NULL;
+    int on_plane = !strcmp(axes[0].name, "x0") && !strcmp(axes[1].name, "y0");
+    if (rays && nrays > 0 && on_plane) {
+        x = malloc(sizeof *x * (size_t)(nrays + 1));
+        y = malloc(sizeof *y * (size_t)(nrays + 1));
+        int k = 0;
+        for (int i = 0; x && y && i <= nrays; i++) { /* closed: the first ray again */
+            double a = 2 * M_PI * (i % nrays) / nrays, rr = rays[i % nrays];
+            if (isnan(rr)) continue;
+            x[k] = rr * cos(a);
+            y[k++] = rr * sin(a);
+        }
+        pg.boundary_x = x;
+        pg.boundary_y = y;
+        pg.nboundary = x && y ? k : 0;
+    }
+    page_out(r, m, &pg);
+    free(x);
+    free(y);
+}
+
 int cmd_boundary(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -241,9 +337,11 @@ int cmd_boundary(int argc, char **argv)
         {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},
         {"resume", no_argument, 0, 'R'},     {"threads", required_argument, 0, 'j'},
         {"no-plot", no_argument, 0, 'N'},    {"quiet", no_argument, 0, 'q'},
+        {"animate", required_argument, 0, 'W'}, {"no-page", no_argument, 0, 'G'},
         {"help", no_argument, 0, 'h'},       {0, 0, 0, 0}};
     struct run r = {0};
     r.plot = 1;
+    r.page = 1;
     r.cmd = "boundary";
     int opt;
     optind = 1;
@@ -316,6 +414,7 @@ int cmd_boundary(int argc, char **argv)
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
+        if (r.page && rc != EXIT_FAILURE_IO) write_page(&r, m, cache, bx, by, n);
         char status[64];
         snprintf(status, sizeof status, "%d boundary points from %ld runs", n, hc.runs + loaded);
         rc = cli_run_finish(&r.rec, &r.c, br_model_params(m),
@@ -401,9 +500,11 @@ int cmd_domain(int argc, char **argv)
         {"ray-tol", required_argument, 0, 'T'}, {"resume", no_argument, 0, 'R'},
         {"threads", required_argument, 0, 'j'}, {"fast", no_argument, 0, 'F'},
         {"no-plot", no_argument, 0, 'N'},       {"quiet", no_argument, 0, 'q'},
+        {"animate", required_argument, 0, 'W'}, {"no-page", no_argument, 0, 'G'},
         {"help", no_argument, 0, 'h'},          {0, 0, 0, 0}};
     struct run r = {0};
     r.plot = 1;
+    r.page = 1;
     r.ranks = 1;
     r.cmd = "domain";
     struct br_sweep_axis axes[3];
@@ -554,6 +655,8 @@ setup_done:;
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
+        if (r.page && naxes == 2 && rc != EXIT_FAILURE_IO)
+            write_map_page(&r, m, axes, pts, total, rays, nrays);
         int64_t nb = 0;
         for (int64_t i = 0; i < total; i++) nb += pts[i].status == BR_OK;
         char status[96];

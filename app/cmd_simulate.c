@@ -3,6 +3,7 @@
 #include <math.h>
 #include <signal.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "commands.h"
@@ -33,6 +34,9 @@ static const char help[] =
     "                     select anyway) instead of polar Gauss and the adaptive integrator\n"
     "  --stop-on-bounce   stop when a reflected ray meets the reflector again (status 3)\n"
     "  --no-plot          skip the figure\n"
+    "  --animate          also the animated 3-D view: animation.html (one page that works\n"
+    "                     offline) and animation.mp4 when ffmpeg is installed\n"
+    "                     (see 'beamrider animate --help')\n"
     "  --quiet            no echo of inputs, no progress\n"
     "\n"
     "The single-bounce check runs every bounce_check_dt (default: each output time) and its\n"
@@ -123,12 +127,13 @@ int cmd_simulate(int argc, char **argv)
         {"out", required_argument, 0, 'o'},   {"set", required_argument, 0, 's'},
         {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},  {"quiet", no_argument, 0, 'q'},
         {"no-plot", no_argument, 0, 'P'},     {"stop-on-bounce", no_argument, 0, 'B'},
-        {"help", no_argument, 0, 'h'},        {0, 0, 0, 0}};
+        {"animate", no_argument, 0, 'A'},     {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
     struct cli_case c = {0};
     struct cli_run run = {0};
     struct sink sink = {0};
     const char *out = NULL;
-    int quiet = 0, plot = 1, stop_bounce = 0, opt;
+    int quiet = 0, plot = 1, stop_bounce = 0, animate = 0, movie = 0, opt;
     optind = 1;
     while ((opt = getopt_long(argc, argv, "o:s:c:qh", opts, NULL)) != -1) {
         int used = cli_common_option(&c, opt, optarg);
@@ -139,6 +144,7 @@ int cmd_simulate(int argc, char **argv)
         case 'q': quiet = 1; break;
         case 'P': plot = 0; break;
         case 'B': stop_bounce = 1; break;
+        case 'A': animate = 1; break;
         case 'h': fputs(help, stdout); return EXIT_OK;
         default: fputs(help, stderr); return EXIT_BAD_INPUT;
         }
@@ -213,8 +219,27 @@ int cmd_simulate(int argc, char **argv)
              status);
     if (plot && br_plot_simulation(run.out, m, report.t_end, title, &err))
         fprintf(stderr, "beamrider: warning: no figure: %s\n", err.message);
+    if (animate) {
+        struct br_animation_options ao = {cli_case_name(&c), status, 0, NULL};
+        if (br_write_animation(run.out, run.out, m, &ao, &err))
+            fprintf(stderr, "beamrider: warning: no animation.html: %s\n", err.message);
+        enum br_status ms = br_write_animation_movie(run.out, run.out, m, &ao, 250, &err);
+        movie = ms == BR_OK;
+        if (ms == BR_ERR_UNSUPPORTED)
+            fprintf(stderr, "beamrider simulate: note: no animation.mp4: %s\n", err.message);
+        else if (ms)
+            fprintf(stderr, "beamrider: warning: no animation.mp4: %s\n", err.message);
+    }
     rc = cli_exit_code(report.status);
     rc = cli_run_finish(&run, &c, br_model_params(m), status, rc);
+    if (rc != EXIT_FAILURE_IO) {
+        /* an animation left in the directory showed the run this one replaced */
+        char path[1200];
+        snprintf(path, sizeof path, "%s/animation.html", run.dir);
+        if (!animate) unlink(path);
+        snprintf(path, sizeof path, "%s/animation.mp4", run.dir);
+        if (!movie) unlink(path);
+    }
     if (rc != EXIT_FAILURE_IO && (!quiet || report.status)) summary(m, &report, wall, run.dir);
 restore:
     sigaction(SIGINT, &old_int, NULL);

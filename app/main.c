@@ -29,6 +29,8 @@ static const char usage[] =
     "  domain [CASE_DIR]     a complete basin map over initial offsets, rays bisected;\n"
     "                        parallel (OpenMP, mpirun) and resumable\n"
     "  overlay --out DIR LABEL=DIR...  boundaries of several searches on one figure\n"
+    "  animate RUN_DIR       an animated 3-D view of a simulate run: animation.html (one\n"
+    "                        offline page) and animation.mp4\n"
     "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1, 2 or 3)\n"
     "  reproduce [--quick]   the memo's studies as figures and one report\n"
     "  help [params]         this text, or the parameter table that --set takes\n"
@@ -46,7 +48,7 @@ static const char usage[] =
 
 static const char *const commands[] = {"simulate", "info",     "init",    "linearize",
                                        "floquet",  "sweep",    "memo",    "boundary",
-                                       "domain",   "overlay",  "reproduce", NULL};
+                                       "domain",   "overlay",  "reproduce", "animate", NULL};
 
 /* run the command argv[0]; -1 when there is no such command */
 static int dispatch(int argc, char **argv)
@@ -63,6 +65,7 @@ static int dispatch(int argc, char **argv)
     if (!strcmp(cmd, "domain")) return cmd_domain(argc, argv);
     if (!strcmp(cmd, "overlay")) return cmd_overlay(argc, argv);
     if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc, argv);
+    if (!strcmp(cmd, "animate")) return cmd_animate(argc, argv);
     return -1;
 }
 

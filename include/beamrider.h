@@ -795,6 +795,128 @@ void br_stage_free(struct br_output_stage *st);
  * (name.tmpXXXXXX, name.png.tmp). */
 void br_output_dir_clean(const char *dir);
 
+/* ---- drawing the vehicle ------------------------------------------------------------------ */
+
+/* What a picture of the vehicle needs, taken from the model's own geometry so that a viewer
+ * only moves it: the reflector surface as a triangle mesh, the mast's tubes, the ball and the
+ * joints, each carried by one of the vehicle's frames, and the beam. A frame is a rigid frame
+ * of the articulated vehicle (frame 0 is body A's, the reflector's, with its origin at the
+ * reflector CM; each joint makes one more); br_state_frame_poses gives every frame's pose at a
+ * state. Coordinates of a part are in the axes of its frame, relative to its origin, m. */
+enum br_part_kind {
+    BR_PART_SURFACE, /* the reflector: the drawing's mesh */
+    BR_PART_TUBE,    /* a tube from a to b */
+    BR_PART_BALL,    /* a ball centred at a */
+    BR_PART_HINGE,   /* a revolute joint at a about the axis b */
+    BR_PART_SLIDER   /* a sliding joint at a along the axis b */
+};
+
+struct br_drawing_part {
+    enum br_part_kind kind;
+    const char *name;  /* "reflector", "tube A", "ball", "hinge 1", "slider", ... */
+    int frame;         /* the frame that carries the part */
+    double a[3], b[3]; /* see the kinds */
+    double radius;     /* tube and ball radius; for joints the tube radius, a size to draw at */
+    int locked;        /* joints: 1 when the joint holds its initial value */
+};
+
+struct br_drawing {
+    int frames;                    /* frames of the vehicle, each posed by br_state_frame_poses */
+    int nparts;
+    struct br_drawing_part *parts;
+    int surface_frame;             /* the frame that carries the mesh (0) */
+    int nvertices;
+    double *vertices;              /* x y z of each vertex, frame A, m */
+    double *normals;               /* the surface's unit normal at each vertex (towards +z_A) */
+    int ntriangles;
+    int *triangles;                /* three vertex indices each, counter-clockwise seen from -z_A */
+    int nrim;
+    int *rim;                      /* the vertices of the rim in order around it */
+    double beam_axis[3];           /* the beam's axis, inertial (unit) */
+    double beam_origin[3];         /* where the beam comes from: a point source's position, or
+                                    * where a collimated beam's axis crosses the source's plane */
+    double span;                   /* largest extent of the vehicle, m (to size a view) */
+};
+
+/* Tessellate the model's surface with `rings` rings of `segments` vertices about the apex (each
+ * vertex on the model's own shape), and list the vehicle's parts. At least 1 ring and 3
+ * segments; br_drawing_free releases it. */
+enum br_status br_model_drawing(const struct br_model *m, int rings, int segments,
+                                struct br_drawing **out, struct br_error *err);
+void br_drawing_free(struct br_drawing *d);
+
+/* The poses of the vehicle's frames at state s: origin (inertial, m) and attitude (quaternion,
+ * scalar last, frame to inertial) of frames 0 .. max - 1. Returns the number of frames. */
+int br_state_frame_poses(const struct br_model *m, const struct br_state *s, double (*pos)[3],
+                         double (*quat)[4], int max);
+
+/* The state that the recorded rows describe: reflector CM (inertial, m), attitude (scalar
+ * last), hinge angles (rad) and slider offset (m); rates zero. Locked joints keep their held
+ * values. */
+void br_state_from_pose(const struct br_model *m, double t, const double pos[3],
+                        const double quat[4], const double hinge[2], double slider,
+                        struct br_state *s);
+
+/* The beam's ray that reaches the inertial point `target` at time t: where it starts and its
+ * unit direction. A point source's from the source (moved by the beam's offset and jitter)
+ * towards the point; a collimated beam's along its axis from the plane of the source (or,
+ * for a point not beyond that plane, from twice the reflector's larger semi-axis upstream). */
+void br_model_beam_ray(const struct br_model *m, double t, const double target[3],
+                       double origin[3], double dir[3]);
+
+/* ---- the animated view ------------------------------------------------------------------- */
+
+/* Options of the animated view of a run. */
+struct br_animation_options {
+    const char *title;      /* the case ("fig18"); NULL: the directory's name */
+    const char *outcome;    /* "bounded for the whole 100 s", "fell over at t = 12 s", ... */
+    int max_frames;         /* the most frames shown (rows beyond are decimated); 0: 2000 */
+    const char *three_dir;  /* where three.min.js is; NULL: BR_THREE_DIR */
+};
+
+/* animation.html in `out_dir`: one self-contained page (three.js inlined, nothing fetched)
+ * that plays the run of run_dir/simulation.csv in 3-D - the vehicle drawn from br_model_drawing and
+ * moved by br_state_frame_poses, the beam, the reflector CM's trail, a time slider, play,
+ * pause and speed, an orbiting camera, the title, outcome and time. Written atomically. */
+enum br_status br_write_animation(const char *run_dir, const char *out_dir,
+                                  const struct br_model *m,
+                                  const struct br_animation_options *opt, struct br_error *err);
+
+/* animation.mp4 in `out_dir` for slides: `frames` gnuplot pictures of the run of
+ * run_dir/simulation.csv joined by ffmpeg. BR_ERR_UNSUPPORTED when ffmpeg is not installed
+ * (nothing written). */
+enum br_status br_write_animation_movie(const char *run_dir, const char *out_dir,
+                                        const struct br_model *m,
+                                        const struct br_animation_options *opt, int frames,
+                                        struct br_error *err);
+
+/* The results a cache holds (every run of a search, resumed ones too): up to `max` into `out`
+ * (may be NULL) in no particular order; returns how many it holds. */
+size_t br_domain_cache_points(const struct br_domain_cache *c, struct br_domain_point *out,
+                              size_t max);
+
+/* domain.html in `dir`: the basin map of two initial-state parameters as one self-contained
+ * page - every run's outcome on hover - with the runs from the points in `chosen` animated
+ * beside it (each simulated again here, from the model with the axes set to the point). */
+struct br_domain_page {
+    const char *title;           /* the case and what the search was */
+    const char *names[2];        /* the two axes' parameters ("x0", "y0") */
+    double cell[2];              /* the grid's steps along them (0: unknown) */
+    const struct br_domain_point *points;
+    long count;
+    double final_time;           /* s: a bounded run's t_end */
+    const double *boundary_x, *boundary_y; /* a boundary curve (may be NULL) */
+    int nboundary;
+    const double (*chosen)[2];   /* points to animate; none given: one on each side of the
+                                  * boundary, the unbounded start nearest the origin and the
+                                  * bounded one nearest it */
+    int nchosen;
+    int max_frames;              /* per animated run; 0: 600 */
+    const char *three_dir;       /* NULL: as br_write_animation */
+};
+enum br_status br_write_domain_page(const char *dir, const struct br_model *m,
+                                    const struct br_domain_page *page, struct br_error *err);
+
 #ifdef __cplusplus
 }
 #endif

@@ -10,6 +10,10 @@ packages=(
   gnuplot-nox                       # figures
   libopenmpi-dev openmpi-bin        # parallel runs on a cluster
   clang libclang-rt-14-dev libomp-14-dev  # fuzzing (tests/fuzz): libFuzzer, clang's OpenMP
+  libjs-three                       # three.js, inlined into the animated 3-D view (animation.html)
+  ffmpeg                            # animation.mp4 from gnuplot frames (optional)
+  chromium                          # headless browser for the animation page tests
+  python3                           # the page tests' screenshot checks
 )
 
 missing=()

@@ -27,6 +27,7 @@ br_test(test_bounce_shapes physics/test_bounce_shapes.c)
 br_test(test_hinge physics/test_hinge.c)
 br_test(test_slider_independent physics/test_slider_independent.c)
 br_test(test_slider_mast physics/test_slider_mast.c)
+br_test(test_drawing physics/test_drawing.c)
 br_test(test_integrator analysis/test_integrator.c)
 br_test(test_rk8pd analysis/test_rk8pd.c)
 br_test(test_stability analysis/test_stability.c)
@@ -56,6 +57,10 @@ add_test(NAME domain_checkpoints
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_checkpoint.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_limits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_limits.sh $<TARGET_FILE:beamrider-cli>)
+# the animated pages in headless Chromium (skipped when it is not installed)
+add_test(NAME animation_browser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/test_animation.sh $<TARGET_FILE:beamrider-cli>)
+set_tests_properties(animation_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
 
 # the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
 # 100 s runs take a minute there; its code runs under them in domain_maps)

@@ -615,3 +615,15 @@ enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, 
     if (!status && cancelled(hooks)) status = BR_INTERRUPTED;
     return status;
 }
+
+size_t br_domain_cache_points(const struct br_domain_cache *c, struct br_domain_point *out,
+                              size_t max)
+{
+    size_t n = 0;
+    for (size_t i = 0; c && i < c->size; i++)
+        if (c->full[i]) {
+            if (n < max && out) out[n] = c->slot[i];
+            n++;
+        }
+    return n;
+}

@@ -35,4 +35,30 @@ int br_format_g(char *buf, double x, int prec);
 /* the shortest decimal text that reads back as exactly x */
 void br_format_exact(double x, char *buf, size_t size);
 
+/* a run's rows as the animated views need them */
+struct br_track_row {
+    double t, pos[3], quat[4], hinge[2], slider, flux, tilt_deg;
+};
+struct br_track {
+    long n, cap;
+    struct br_track_row *row;
+};
+/* read dir/simulation.csv (columns found by name) */
+enum br_status br_track_read_csv(const char *dir, struct br_track *tr, struct br_error *err);
+/* append a row; -1 without memory */
+int br_track_push(struct br_track *tr, const struct br_track_row *r);
+/* an observer's sample callback that appends to the track ctx */
+int br_track_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
+void br_track_free(struct br_track *tr);
+/* one run as the pages' JSON: decimated to max_frames, poses of every frame, the drawing */
+enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struct br_track *tr,
+                                 const char *title, const char *outcome, int max_frames,
+                                 struct br_error *err);
+/* a page from its template: @@THREE@@ and @@ORBIT@@ become three.js and its orbit controls
+ * (from three_dir, NULL: $BEAMRIDER_THREE_DIR or BR_THREE_DIR), @@VIEWER@@ the run viewer,
+ * @@DATA@@ what `data` writes */
+enum br_status br_page_write(FILE *fp, const char *page, const char *three_dir,
+                             enum br_status (*data)(void *ctx, FILE *fp, struct br_error *err),
+                             void *ctx, struct br_error *err);
+
 #endif

@@ -105,6 +105,8 @@ enum br_status br_tree_derivative(const struct br_model *m, double t, const doub
 /* positions, velocities (inertial) and rotations of the tree's bodies at state x */
 void br_tree_bodies(const struct br_model *m, const double *x, vec3 p[2], vec3 v[2], vec3 w[2],
                     mat3 R[2]);
+/* origin (inertial) and rotation of every frame of the tree, njoint + 1 of them, at state x */
+void br_tree_frames(const struct br_model *m, const double *x, vec3 *pos, mat3 *R);
 /* the coordinate and rate of joint j at state x (locked: held values) */
 void br_joint_state(const struct br_model *m, int j, const double *x, double *q, double *u);
 

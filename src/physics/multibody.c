@@ -107,6 +107,16 @@ static void frames(const struct br_model *m, const double *x, struct kin *f)
     }
 }
 
+void br_tree_frames(const struct br_model *m, const double *x, vec3 *pos, mat3 *R)
+{
+    struct kin f[BR_JOINT_MAX + 1];
+    frames(m, x, f);
+    for (int j = 0; j <= m->njoint; j++) {
+        pos[j] = f[j].x;
+        R[j] = f[j].R;
+    }
+}
+
 /* a body's CM point on its frame */
 static void body_point(const struct br_model *m, const struct kin *f, int b, struct kin *out)
 {

@@ -1,0 +1,245 @@
+/* beamrider animate: the animated 3-D view of a finished simulate run */
+#include <getopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "commands.h"
+
+static const char help[] =
+    "usage: beamrider animate RUN_DIR [--frames N] [--movie | --no-movie] [--quiet]\n"
+    "\n"
+    "Writes, into RUN_DIR (the output directory of a 'beamrider simulate' run):\n"
+    "  animation.html  one self-contained page (three.js inlined; works offline from a file):\n"
+    "                  the vehicle as the model draws it - reflector surface, mast, ball,\n"
+    "                  hinge and slider - moving as the run went, the beam's source, axis\n"
+    "                  and rays, the reflector CM's trail, a time slider, play/pause, speed,\n"
+    "                  an orbiting camera (drag, scroll), the title, outcome and time\n"
+    "  animation.mp4   the same run for slides, from gnuplot frames joined by ffmpeg (skipped\n"
+    "                  with a note when ffmpeg is not installed)\n"
+    "The model is rebuilt from the run's record (run.json: its command line and parameters);\n"
+    "a case whose files changed since the run is refused.\n"
+    "\n"
+    "options:\n"
+    "  --frames N         the most frames the page shows (default 2000); longer runs are\n"
+    "                     decimated, as the page says\n"
+    "  --movie-frames N   frames of the movie (default 250, 10 s at 25 frames/s)\n"
+    "  --no-movie         the page only\n"
+    "  --quiet, -q        no summary\n"
+    "\n"
+    "'beamrider simulate --animate' writes the same files with the run.\n"
+    "Exit status: 0 done, 1 a file could not be written (or three.js is not installed),\n"
+    "2 bad usage or no simulate run in RUN_DIR.\n";
+
+/* a JSON string at s (after its opening quote) into out; returns the text after it */
+static const char *json_string(const char *s, char *out, size_t size)
+{
+    size_t k = 0;
+    while (*s && *s != '"') {
+        char c = *s++;
+        if (c == '\\' && *s) {
+            c = *s++;
+            if (c == 'u' && strlen(s) >= 4) {
+                char hex[5] = {s[0], s[1], s[2], s[3], 0};
+                c = (char)strtol(hex, NULL, 16);
+                s += 4;
+            } else if (c == 'n') c = '\n';
+        }
+        if (k + 1 < size) out[k++] = c;
+    }
+    out[k] = '\0';
+    return *s ? s + 1 : s;
+}
+
+/* the run record's entry for `command`: its line (caller frees), or NULL */
+static char *record_entry(const char *dir, const char *command)
+{
+    char path[1100], key[80];
+    snprintf(path, sizeof path, "%s/run.json", dir);
+    snprintf(key, sizeof key, "{\"command\": \"%s\"", command);
+    FILE *fp = fopen(path, "r");
+    if (!fp) return NULL;
+    char *line = NULL, *found = NULL;
+    size_t cap = 0;
+    while (!found && getline(&line, &cap, fp) > 0)
+        if (strstr(line, key)) found = strdup(line);
+    free(line);
+    fclose(fp);
+    return found;
+}
+
+/* the value text of "name": in the entry, or NULL */
+static const char *entry_field(const char *entry, const char *name)
+{
+    char key[80];
+    snprintf(key, sizeof key, "\"%s\": ", name);
+    const char *at = strstr(entry, key);
+    return at ? at + strlen(key) : NULL;
+}
+
+enum { MAX_ARGS = 512 };
+
+/* the recorded command line, without "beamrider" */
+static int entry_argv(const char *entry, char **argv, int max)
+{
+    const char *s = entry_field(entry, "argv");
+    if (!s || *s != '[') return -1;
+    s++;
+    int n = 0;
+    while (*s == '"' || *s == ',' || *s == ' ') {
+        if (*s != '"') {
+            s++;
+            continue;
+        }
+        char buf[4096];
+        s = json_string(s + 1, buf, sizeof buf);
+        if (n < max) argv[n++] = strdup(buf);
+    }
+    return n;
+}
+
+/* rebuild the case of a simulate command line: its CASE_DIR, --case, --set, --memo-numerics
+ * and --stop-on-bounce */
+static int recorded_case(int argc, char **argv, const char *run_dir, struct cli_case *c,
+                         int *stop_bounce)
+{
+    static const struct option opts[] = {
+        {"out", required_argument, 0, 'o'},  {"set", required_argument, 0, 's'},
+        {"case", required_argument, 0, 'c'}, {"memo-numerics", no_argument, 0, 'M'},
+        {"quiet", no_argument, 0, 'q'},      {"no-plot", no_argument, 0, 'P'},
+        {"stop-on-bounce", no_argument, 0, 'B'}, {"animate", no_argument, 0, 'A'},
+        {0, 0, 0, 0}};
+    int opt;
+    optind = 1;
+    opterr = 0;
+    while ((opt = getopt_long(argc, argv, "o:s:c:q", opts, NULL)) != -1) {
+        if (cli_common_option(c, opt, optarg) < 0) return -1;
+        if (opt == 'B') *stop_bounce = 1;
+    }
+    opterr = 1;
+    if (optind < argc) {
+        c->dir = argv[optind];
+        /* a relative case directory was relative to where the run was started: the run's own
+         * directory is the case directory unless --out said otherwise */
+        char path[1100];
+        snprintf(path, sizeof path, "%s/param_inputs", c->dir);
+        if (access(path, R_OK) != 0) c->dir = run_dir;
+    }
+    return 0;
+}
+
+/* the rebuilt parameters against the recorded ones: the name of the first that differs */
+static const char *changed_param(const char *entry, const struct br_params *p, char *was,
+                                 size_t size)
+{
+    const char *params = entry_field(entry, "parameters");
+    if (!params) return NULL;
+    for (int i = 0; i < br_param_count(); i++) {
+        const struct br_param_info *info = br_param_at(i);
+        char key[80], now[64];
+        snprintf(key, sizeof key, "\"%s\": ", info->name);
+        const char *at = strstr(params, key);
+        if (!at) continue;
+        at += strlen(key);
+        if (*at == '"') json_string(at + 1, was, size);
+        else snprintf(was, size, "%.*s", (int)strcspn(at, ",}"), at);
+        br_params_format(p, info->name, now, sizeof now);
+        if (strcmp(was, now)) return info->name;
+    }
+    return NULL;
+}
+
+int cmd_animate(int argc, char **argv)
+{
+    static const struct option opts[] = {
+        {"frames", required_argument, 0, 'f'}, {"movie-frames", required_argument, 0, 'm'},
+        {"no-movie", no_argument, 0, 'N'},     {"movie", no_argument, 0, 'V'},
+        {"quiet", no_argument, 0, 'q'},        {"help", no_argument, 0, 'h'},
+        {0, 0, 0, 0}};
+    int frames = 0, movie_frames = 250, movie = 1, quiet = 0, opt;
+    optind = 1;
+    while ((opt = getopt_long(argc, argv, "qh", opts, NULL)) != -1) {
+        switch (opt) {
+        case 'f':
+            if (cli_parse_count("animate", "--frames", optarg, 2, 100000, &frames)) return EXIT_BAD_INPUT;
+            break;
+        case 'm':
+            if (cli_parse_count("animate", "--movie-frames", optarg, 2, 10000, &movie_frames))
+                return EXIT_BAD_INPUT;
+            break;
+        case 'N': movie = 0; break;
+        case 'V': movie = 1; break;
+        case 'q': quiet = 1; break;
+        case 'h': fputs(help, stdout); return EXIT_OK;
+        default: fputs(help, stderr); return EXIT_BAD_INPUT;
+        }
+    }
+    if (optind + 1 != argc) {
+        fprintf(stderr, "beamrider animate: give one RUN_DIR (the output directory of a "
+                        "simulate run)\n");
+        return EXIT_BAD_INPUT;
+    }
+    const char *run_dir = argv[optind];
+    char *entry = record_entry(run_dir, "simulate");
+    if (!entry) {
+        fprintf(stderr, "beamrider animate: %s/run.json records no simulate run: run 'beamrider "
+                        "simulate --out %s' first\n", run_dir, run_dir);
+        return EXIT_BAD_INPUT;
+    }
+    char *rargv[MAX_ARGS];
+    int rargc = entry_argv(entry, rargv, MAX_ARGS);
+    struct cli_case c = {0};
+    struct cli_run run = {0};
+    struct br_model *m = NULL;
+    int stop_bounce = 0, rc = EXIT_BAD_INPUT;
+    if (rargc < 2 || strcmp(rargv[1], "simulate")) {
+        fprintf(stderr, "beamrider animate: %s/run.json: the simulate entry has no command "
+                        "line\n", run_dir);
+        goto done;
+    }
+    if (recorded_case(rargc - 1, rargv + 1, run_dir, &c, &stop_bounce)) goto done;
+    if ((rc = cli_load(&c))) goto done;
+    if (stop_bounce) c.p.stop_on_multiple_reflection = 1;
+    if ((rc = cli_model(&c, &m))) goto done;
+    char was[256];
+    const char *changed = changed_param(entry, br_model_params(m), was, sizeof was);
+    if (changed) {
+        char now[64];
+        br_params_format(br_model_params(m), changed, now, sizeof now);
+        fprintf(stderr, "beamrider animate: the case changed since the run: %s was %s, is %s; "
+                        "run simulate again\n", changed, was, now);
+        rc = EXIT_BAD_INPUT;
+        goto done;
+    }
+    char status[256] = "", title[1200];
+    const char *st = entry_field(entry, "status");
+    if (st && *st == '"') json_string(st + 1, status, sizeof status);
+    snprintf(title, sizeof title, "%s", cli_case_name(&c));
+
+    cli_run_init(&run, "animate", argc, argv, &c, run_dir);
+    rc = EXIT_FAILURE_IO;
+    if (cli_run_start(&run)) goto done;
+    struct br_error err = {0};
+    struct br_animation_options ao = {title, status, frames, NULL};
+    if (br_write_animation(run_dir, run.out, m, &ao, &err)) {
+        cli_report(&err);
+        goto done;
+    }
+    if (movie) {
+        enum br_status ms = br_write_animation_movie(run_dir, run.out, m, &ao, movie_frames, &err);
+        if (ms == BR_ERR_UNSUPPORTED)
+            fprintf(stderr, "beamrider animate: note: no animation.mp4: %s\n", err.message);
+        else if (ms)
+            fprintf(stderr, "beamrider: warning: no animation.mp4: %s\n", err.message);
+    }
+    rc = cli_run_finish(&run, &c, br_model_params(m), "written", EXIT_OK);
+    if (!rc && !quiet) printf("animate: %s/animation.html (open it in a browser)\n", run.dir);
+done:
+    rc = cli_run_finish(&run, &c, NULL, NULL, rc);
+    br_model_free(m);
+    cli_case_free(&c);
+    for (int i = 0; i < rargc; i++) free(rargv[i]);
+    free(entry);
+    return rc;
+}
