@@ -35,14 +35,23 @@ static const struct br_drawing_part *part(const struct br_drawing *d, const char
     return NULL;
 }
 
-static void mesh_on_surface(void)
+/* the mesh on the surface of each kind: the memo's polynomial over an elliptical base (both
+ * semi-axes used), a spherical cap and a paraboloid */
+static void mesh_on_surface(const char *shape, const char *name, const char *value)
 {
     struct br_params p;
     br_params_case("p-star", &p, NULL);
-    p.half_span[1] = 0.08; /* an elliptical base, so that both semi-axes are used */
+    struct br_error err;
+    if (strcmp(shape, "polynomial")) {
+        if (br_params_set(&p, "shape", shape, &err) || br_params_set(&p, name, value, &err)) {
+            printf("FAIL: shape %s: %s\n", shape, err.message);
+            check_failed++;
+            return;
+        }
+    } else
+        p.half_span[1] = 0.08;
     struct br_model *m = test_model(&p);
     struct br_drawing *d;
-    struct br_error err;
     CHECK(br_model_drawing(m, 64, 256, &d, &err) == BR_OK, "a fine mesh is made");
     double worst = 0;
     for (int i = 0; i < d->nvertices; i++) {
@@ -64,7 +73,8 @@ static void mesh_on_surface(void)
     }
     CHECK(worst >= 0, "every triangle faces +z_A");
     /* chords of 256 segments lose 1 - sin(x)/x ~ (2 pi / 256)^2 / 6 = 1e-4 of the area; the
-     * model's 8 x 32 Gauss elements integrate the cone to about 1e-4 as well */
+     * model's area (its 8 x 32 Gauss elements for the cone, exact for the other kinds) is as
+     * close */
     CHECK_REL(area, br_model_area(m), 5e-4, "the mesh's area is the model's surface area");
     /* the rim: on the edge of the base, u = 1 */
     double rim = 0;
@@ -205,7 +215,9 @@ static void collimated_ray(void)
 
 int main(void)
 {
-    mesh_on_surface();
+    mesh_on_surface("polynomial", NULL, NULL);
+    mesh_on_surface("sphere", "curvature_radius", "0.3");
+    mesh_on_surface("paraboloid", "focal_length", "0.1");
     joined_and_weighed("damped34-released", 0.0);  /* hinge away from the ball */
     joined_and_weighed("damped34-released", 0.02); /* and with the slider out */
     joined_and_weighed("fig18", 0.015);            /* hinge at the ball: slider on A's mast */
