@@ -91,6 +91,25 @@ static int is_cone(const struct br_model *m)
     return cone;
 }
 
+/* A cone z = c0 + c1 u (c1 < 0): a ray from a point on it meets it again where
+ * (z - c0)^2 = c1^2 u^2, a quadratic A t^2 + B t + C = 0 with C = 0 up to rounding (the start is
+ * on the surface), so the other root is -B/A + C/B; a hit when that root is ahead, inside the
+ * rim and on the cone's own nappe (z <= c0). Shape coordinates; returns t, or -1 */
+static inline double cone_hit(double c0, double c1, double ia, double ib, double ox, double oy,
+                              double oz, double rx, double ry, double rz, double tmin)
+{
+    const double k = c1 * c1, dz0 = oz - c0;
+    double A = rz * rz - k * (rx * rx * ia * ia + ry * ry * ib * ib);
+    double B = 2.0 * (dz0 * rz - k * (ox * rx * ia * ia + oy * ry * ib * ib));
+    double C = dz0 * dz0 - k * (ox * ox * ia * ia + oy * oy * ib * ib);
+    /* (the tiny terms keep 0/0 away from a ray along the cone's generator, which never hits) */
+    double t = -B / (A + copysign(1e-300, A)) + C / (B + copysign(1e-300, B));
+    double qx = (ox + t * rx) * ia, qy = (oy + t * ry) * ib, dz = dz0 + t * rz;
+    double hit = (double)((t > tmin) & (qx * qx + qy * qy <= 1.0) & (dz <= 0.0) &
+                          (fabs(A) > 1e-300));
+    return hit * t + hit - 1.0;
+}
+
 void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
                           int len, unsigned char *flag)
 {
@@ -102,24 +121,20 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
     const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
     if (is_cone(m)) {
         const double c0 = m->p.shape[0], c1 = m->p.shape[1];
+        const double fp = point ? 1.0 : 0.0, fc = 1.0 - fp;
 #pragma omp simd
         for (int i = 0; i < len; i++) {
-            /* the light's direction u: from the source, or along the axis */
-            double ux = ex, uy = ey, uz = ez;
+            /* the light's direction u: from the source, or along the axis (blended, so that
+             * the loop has no branch and vectorises) */
             double sx = px[i] + b->d.x, sy = py[i] + b->d.y, sz = pz[i] + b->d.z;
-            double inv = 1.0 / sqrt(sx * sx + sy * sy + sz * sz);
-            int lit = point ? (sx * ex + sy * ey + sz * ez > 0.0) : 1;
-            if (point) {
-                ux = sx * inv;
-                uy = sy * inv;
-                uz = sz * inv;
-            }
+            double inv = fp / sqrt(sx * sx + sy * sy + sz * sz);
+            double ux = sx * inv + fc * ex, uy = sy * inv + fc * ey, uz = sz * inv + fc * ez;
+            int lit = !point | (sx * ex + sy * ey + sz * ez > 0.0);
             double un = ux * nx[i] + uy * ny[i] + uz * nz[i];
             double rx = ux - 2 * un * nx[i], ry = uy - 2 * un * ny[i], rz = uz - 2 * un * nz[i];
-            double t = ray_end(&g, v3(px[i], py[i], pz[i]), v3(rx, ry, rz));
-            double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
-            double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
-            flag[i] = (unsigned char)(lit & (un > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol));
+            double t = cone_hit(c0, c1, g.ia, g.ib, px[i] + g.off.x, py[i] + g.off.y,
+                                pz[i] + g.off.z, rx, ry, rz, tol);
+            flag[i] = (unsigned char)(lit & (un > 0.0) & (t > 0.0));
         }
         return;
     }
@@ -131,15 +146,37 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
     }
 }
 
+/* the surface normal at a point of frame A, from the slope as the elements' */
+static vec3 surface_normal(const struct br_model *m, vec3 p)
+{
+    double x = p.x + m->surface_offset.x, y = p.y + m->surface_offset.y;
+    double u = br_shape_u(&m->shape, x, y), f, df, zx = 0.0, zy = 0.0;
+    br_shape_eval(&m->shape, u, &f, &df);
+    if (u > 0.0) {
+        zx = df * x / (m->shape.a * m->shape.a * u);
+        zy = df * y / (m->shape.b * m->shape.b * u);
+    }
+    return v3_unit(v3(-zx, -zy, 1.0));
+}
+
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
 {
     const struct region g = region_of(m);
     const double tol = 1e-12 * (m->shape.a + m->shape.b);
+    if (is_cone(m)) {
+        vec3 O = v3_add(o, g.off);
+        double t = cone_hit(m->p.shape[0], m->p.shape[1], g.ia, g.ib, O.x, O.y, O.z, r.x, r.y,
+                            r.z, tol);
+        if (!(t > 0.0)) return 0;
+        *q = v3_add(o, v3_scale(r, t));
+        *n = surface_normal(m, *q);
+        return 1;
+    }
     double t_end = ray_end(&g, o, r);
     if (!(t_end > 0.0)) return 0;
     /* g(t) = z_ray - z_surface: negative on the lit side, >= 0 past the surface; the first
-     * sample past it brackets the crossing (a cone's g is convex: its end point decides) */
-    const int samples = is_cone(m) ? 1 : 4 * SAMPLES;
+     * sample past it brackets the crossing */
+    const int samples = 4 * SAMPLES;
     double lo = 0.0, hi = -1.0;
     for (int k = 1; k <= samples; k++) {
         double t = t_end * k / samples;
@@ -158,16 +195,10 @@ int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
         else lo = mid;
     }
     vec3 p = v3_add(o, v3_scale(r, 0.5 * (lo + hi)));
-    /* the normal there, from the slope as the elements' */
-    double x = p.x + g.off.x, y = p.y + g.off.y, u = br_shape_u(&m->shape, x, y), f, df;
-    br_shape_eval(&m->shape, u, &f, &df);
-    double zx = 0.0, zy = 0.0;
-    if (u > 0.0) {
-        zx = df * x / (m->shape.a * m->shape.a * u);
-        zy = df * y / (m->shape.b * m->shape.b * u);
-    }
+    double f, df;
+    br_shape_eval(&m->shape, br_shape_u(&m->shape, p.x + g.off.x, p.y + g.off.y), &f, &df);
     *q = v3(p.x, p.y, f - g.off.z);
-    *n = v3_unit(v3(-zx, -zy, 1.0));
+    *n = surface_normal(m, *q);
     return 1;
 }
 
