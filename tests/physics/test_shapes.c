@@ -174,8 +174,49 @@ static void cap_torque_about_centre(void)
     CHECK_NEAR(worst, 0, 1e-13, "specular cap: no torque about its centre of curvature");
 }
 
+/* a cap of half-angle beta in a uniform beam along its axis: with chi the polar angle of a
+ * surface point (its normal's angle from the axis, so cos psi = cos chi) and dA = 2 pi R^2 sin chi
+ * dchi, the axial force is specular (2I/c) int cos^3 chi dA = pi R^2 I (1 - cos^4 beta)/c,
+ * absorbing (I/c) int cos chi dA = pi R^2 I sin^2 beta / c, Lambertian (I/c) int cos chi (1 +
+ * (2/3) cos chi) dA = 2 pi R^2 I [sin^2 beta / 2 + (2/9)(1 - cos^3 beta)] / c: for a hemisphere
+ * pi R^2 I / c, pi R^2 I / c and (13/9) pi R^2 I / c */
+static void cap_forces(void)
+{
+    const double R = 0.2, beta = M_PI / 3, a = R * sin(beta), P = 1e6, Rb = 10.0;
+    const double I = P / (M_PI * Rb * Rb), c = 299792458.0, cb = cos(beta), sb = sin(beta);
+    const struct { double rs, rd; double want; const char *what; } optics[] = {
+        {1, 0, M_PI * R * R * I * (1 - pow(cb, 4)) / c, "specular cap: pi R^2 I (1 - cos^4 b)/c"},
+        {0, 0, M_PI * R * R * I * sb * sb / c, "absorbing cap: pi R^2 I sin^2 b / c"},
+        {0, 1, 2 * M_PI * R * R * I * (sb * sb / 2 + 2.0 / 9 * (1 - pow(cb, 3))) / c,
+         "Lambertian cap: 2 pi R^2 I (sin^2 b / 2 + 2/9 (1 - cos^3 b)) / c"}};
+    for (int convex = 0; convex <= 1; convex++)
+        for (int k = 0; k < 3; k++) {
+            struct br_params p = br_params_default();
+            p.half_span[0] = p.half_span[1] = a;
+            br_params_set(&p, "shape", "sphere", NULL);
+            p.curvature_radius = R;
+            p.convex = convex;
+            br_params_set(&p, "beam", "tophat", NULL);
+            p.beam_radius = Rb;
+            br_params_set(&p, "power", "1", NULL);
+            p.reflectivity = optics[k].rs;
+            p.diffuse = optics[k].rd;
+            p.gauss_radial = 16; /* the integrands are smooth in u: Gauss converges spectrally */
+            struct br_model *m = build(&p);
+            CHECK(m != NULL, "cap in a uniform beam");
+            if (!m) continue;
+            struct br_state s;
+            br_state_from_initial(m, NULL, &s);
+            double f[3], t[3];
+            br_model_radiation(m, &s, f, t);
+            CHECK_REL(f[2], optics[k].want, 1e-10, optics[k].what);
+            br_model_free(m);
+        }
+}
+
 int main(void)
 {
+    cap_forces();
     exact_caps();
     exact_paraboloid();
     profile_matches_cap();
