@@ -4,7 +4,7 @@ target_include_directories(radiation_scalar PRIVATE ${PROJECT_SOURCE_DIR}/includ
 target_compile_definitions(radiation_scalar PRIVATE BR_KERNEL_SCALAR_NAME=br_radiation_kernel_scalar)
 target_compile_options(radiation_scalar PRIVATE -O2 -fno-tree-vectorize -fno-openmp-simd -ffp-contract=off -Wno-unknown-pragmas -Wno-unused-function)
 
-add_executable(bench_kernel bench_kernel.c $<TARGET_OBJECTS:radiation_scalar>)
+add_executable(bench_kernel bench_kernel.c bench_peak.c $<TARGET_OBJECTS:radiation_scalar>)
 target_include_directories(bench_kernel PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_kernel PRIVATE beamrider)
 
@@ -13,3 +13,11 @@ target_link_libraries(bench_fig18 PRIVATE beamrider)
 
 add_executable(bench_sweep bench_sweep.c)
 target_link_libraries(bench_sweep PRIVATE beamrider)
+
+# every beam kind x optics against its operation-count bound, and the memo's kernel against the
+# one before beams became types; the peak loops and that kernel built with the kernels' flags
+add_executable(bench_beams bench_beams.c bench_peak.c bench_prerefactor.c)
+target_include_directories(bench_beams PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_beams PRIVATE beamrider)
+set_source_files_properties(bench_peak.c bench_prerefactor.c
+  PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")

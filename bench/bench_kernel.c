@@ -2,19 +2,13 @@
  * usage: bench_kernel [elements_per_half_span=25] [calls=20000] */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "bench_peak.h"
+#include "bench_util.h"
 #include "physics/model.h"
 
 void br_radiation_kernel_scalar(const struct br_elements *el, const struct br_beam_view *b,
                                 double f[3], double t[3]);
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
 
 typedef void kernel_fn(const struct br_elements *, const struct br_beam_view *, double *,
                        double *);
@@ -27,31 +21,17 @@ static double time_kernel(kernel_fn *fn, const struct br_model *m, int calls, do
     struct br_beam_view b = br_beam_view(m, s.t, s.x, m->power);
     double best = 1e30;
     for (int rep = 0; rep < 5; rep++) {
-        double t0 = now();
+        double t0 = bench_now();
         for (int c = 0; c < calls; c++) {
             double f[3], t[3];
             b.d.x += 1e-12; /* keep the calls from being folded */
             fn(&m->el, &b, f, t);
             *sink += f[2] + t[0];
         }
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         if (dt < best) best = dt;
     }
     return best * 1e9 / ((double)calls * m->el.n);
-}
-
-/* the core clock from a chain of dependent integer adds (one per cycle), GHz */
-static double clock_ghz(void)
-{
-    long n = 400000000, x = 0;
-    double t0 = now();
-#if defined(__x86_64__)
-    __asm__ volatile("1: add $1, %0\n add $1, %0\n add $1, %0\n add $1, %0\n sub $4, %1\n jnz 1b"
-                     : "+r"(x), "+r"(n));
-#else
-    for (long i = 0; i < n; i++) __asm__ volatile("" : "+r"(x) : "r"(i));
-#endif
-    return 4e8 / (now() - t0) * 1e-9;
 }
 
 int main(int argc, char **argv)
@@ -74,9 +54,9 @@ int main(int argc, char **argv)
     struct br_model *m2;
     br_model_create(&p, &m2, &err);
     double split = time_kernel(br_radiation_kernel, m2, calls, &sink);
-    double ghz = clock_ghz();
-    /* the bound (bench/README.md): 55 multiply-class vector ops per 8 elements on 2 FMA pipes */
-    double bound = 55.0 / 2.0 / 8.0 / ghz;
+    double ghz = bench_clock_ghz();
+    /* the bound (bench/README.md): 80 operations per element at the measured FMA rate */
+    double bound = 80.0 / bench_peak_measure().fma_per_ns;
     printf("kernel, %5d elements: vectorised %.3f ns/element (%.1f cycles at %.2f GHz; bound "
            "%.2f ns, %.2fx it), scalar %.3f ns (%.1fx slower), n_x != n_y %.3f ns%s\n",
            m->el.n, vec, vec * ghz, ghz, bound, vec / bound, sca, sca / vec, split,

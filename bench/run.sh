@@ -5,7 +5,7 @@
 set -euo pipefail
 build=${1:-build}
 br="$build/beamrider"
-cmake --build "$build" --target bench_kernel bench_fig18 bench_sweep beamrider-cli > /dev/null
+cmake --build "$build" --target bench_kernel bench_beams bench_fig18 bench_sweep beamrider-cli > /dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > "$work/last.txt" 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
@@ -15,6 +15,9 @@ echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ */
 echo
 echo "== radiation force kernel: scaling with element count (memo grid N per half-span) =="
 for n in 10 25 50 100; do "$build/bench/bench_kernel" "$n" $((20000 * 625 / (n * n) + 200)); done
+echo
+echo "== every beam kind x optics against its operation-count bound; the memo's kernel before and after beams became types =="
+"$build/bench/bench_beams"
 echo
 echo "== the Figure-18 run, 100 s =="
 "$build/bench/bench_fig18" 5
