@@ -18,8 +18,9 @@ static const char help[] =
     "Regenerates the memo's studies in its order - reflector shapes, the stability sweeps, the\n"
     "domain-of-stability boundaries, the time simulations (Figure 18, the damped 34 cm case,\n"
     "the sliding joint) and a convergence study of the two quadratures - as PNG figures and one\n"
-    "report, DIR/report.md (default DIR: ./reproduce), which ends with a table of every number\n"
-    "the memo prints beside beamrider's. Each study states its parameters and what it found;\n"
+    "report, DIR/report.md (default DIR: ./reproduce), with a table of every number the memo\n"
+    "prints beside beamrider's; then, beyond the memo, the cone as a light sail on a collimated\n"
+    "Gaussian beam against the beam's width. Each study states its parameters and what it found;\n"
     "each figure names the command that makes it alone, with the same numbers. The full run\n"
     "takes about 4 minutes of CPU time (longer on a busy machine); --quick makes a coarser\n"
     "version (coarser sweep and boundary steps, 30 s boundary runs, a 600 s released run) in\n"
@@ -989,6 +990,130 @@ static void memo_table(struct study *s)
           "come from the studies above.\n\n");
 }
 
+/* ---- beyond the memo: a light sail on a Gaussian beam ---------------------------------------- */
+
+/* whether a run from (r, 0) on the x axis stays bounded to the final time */
+static int bounded_from(const struct br_model *m, const struct br_params *p, double r)
+{
+    struct br_initial at = p->initial;
+    at.position[0] = r;
+    at.position[1] = 0.0;
+    struct br_state st;
+    br_state_from_initial(m, &at, &st);
+    struct br_sim_report rep;
+    struct br_error err = {0};
+    return br_simulate(m, &st, NULL, &rep, &err) == BR_OK && rep.status == BR_OK;
+}
+
+/* the basin's edge on the x axis: stepped out in w / 4 to the first start that does not stay
+ * bounded, then bisected `halvings` times; NAN when even the axis is not bounded */
+static double basin_edge(const struct br_model *m, const struct br_params *p, int halvings)
+{
+    const double step = 0.25 * p->beam_waist, limit = br_model_params(m)->bound_radius;
+    if (!bounded_from(m, p, 0.0)) return NAN;
+    double lo = 0.0, hi = limit;
+    for (double r = step; r < limit; r += step) {
+        if (stop_requested) return NAN;
+        if (!bounded_from(m, p, r)) {
+            hi = r;
+            break;
+        }
+        lo = r;
+    }
+    for (int k = 0; k < halvings && !stop_requested; k++) {
+        double mid = 0.5 * (lo + hi);
+        if (bounded_from(m, p, mid)) lo = mid;
+        else hi = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+static void laser(struct study *s)
+{
+    if (stopping(s)) return;
+    struct br_params base;
+    br_params_case("laser-gaussian", &base, NULL);
+    const double a = base.half_span[0];
+    md(s, "## 7. Beyond the memo: a light sail on a Gaussian beam\n\nThe built-in case "
+          "`laser-gaussian`: P*'s cone (22 cm, 6 cm high) and mast in free flight, pushed along a "
+          "collimated Gaussian beam of %.0f MW and studied in the frame that moves with its "
+          "acceleration a0 (no gravity; the pseudo-gravity -a0 Z). Here the beam's waist w (the "
+          "1/e^2 radius) is swept against the reflector's radius a = %.0f cm. The verdict is the "
+          "linearisation's; a0 and the mode frequencies follow from it; the basin is the "
+          "largest start off the axis (along x, at rest) from which a %.0f s run stays on the "
+          "beam, found by stepping out in w/4 and bisecting (polar Gauss 6 x 24, rk8pd at 1e-8, "
+          "as `domain --fast`).\n\n",
+       base.power_w * 1e-6, 100 * a, base.final_time);
+    const char *step = s->quick ? "0.0275" : "0.011";
+    const char *args[] = {"sweep",  "--case", "laser-gaussian", "--param", "beam_waist",
+                          "--from", "0.055",  "--to",           "0.44",    "--step",
+                          step};
+    const int nargs = 11;
+    char reason[600];
+    int rc = run(s, "laser-widths", args, nargs, reason, sizeof reason);
+    if (rc == EXIT_INTERRUPTED) {
+        md(s, "Not run: interrupted.\n\n");
+        return;
+    }
+    if (rc != EXIT_OK) {
+        md(s, "FAILED: %s\n\n", reason);
+        s->failures++;
+    } else {
+        md(s, "![laser-widths](laser-widths/sweep.png)\n\n");
+    }
+    md(s, "| w/a | w (m) | a0 (m/s^2) | verdict | largest Re (1/s) | pendulum 1 (rad/s) | "
+          "pendulum 2 (rad/s) | basin (m) | basin / a |\n|---|---|---|---|---|---|---|---|---|\n");
+    static const double full[] = {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0}, quick[] = {0.5, 1.0, 2.0, 4.0};
+    const double *ratios = s->quick ? quick : full;
+    const int nw = s->quick ? 4 : 7, halvings = s->quick ? 4 : 8;
+    for (int i = 0; i < nw && !stopping(s); i++) {
+        struct br_params p = base;
+        p.beam_waist = ratios[i] * a;
+        struct br_model *m = NULL, *fast = NULL;
+        struct br_error err = {0};
+        struct br_stability st;
+        struct br_params pf = p;
+        pf.gauss_radial = 6;
+        pf.gauss_angular = 24;
+        pf.tolerance = 1e-8;
+        int bad = br_model_create(&p, &m, &err) != BR_OK;
+        if (!bad) {
+            struct br_state at;
+            br_state_from_initial(m, &p.linearization, &at);
+            bad = br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err) != BR_OK;
+        }
+        if (!bad) bad = br_model_create(&pf, &fast, &err) != BR_OK;
+        if (bad) {
+            md(s, "| %.2f | %.4f | FAILED: %s | | | | | | |\n", ratios[i], p.beam_waist,
+               err.message);
+            s->failures++;
+            br_model_free(m);
+            br_model_free(fast);
+            continue;
+        }
+        double w[2] = {0, 0};
+        for (int k = 0; k < st.n; k++) {
+            double f = st.mode[k].im;
+            if (f <= 0 || st.mode[k].kind != BR_MODE_PENDULUM) continue;
+            if (w[0] == 0 || f < w[0]) w[0] = f;
+            if (f > w[1]) w[1] = f;
+        }
+        double edge = basin_edge(fast, &pf, halvings);
+        md(s, "| %.2f | %.4f | %.4f | %s | %.2e | %.4f | %.4f | %.4f | %.2f |\n", ratios[i],
+           p.beam_waist, br_model_acceleration(m), br_verdict_name(st.verdict), st.max_growth,
+           w[0], w[1], edge, edge / a);
+        br_model_free(m);
+        br_model_free(fast);
+    }
+    md(s, "\nThe largest real part is that of the non-structural modes (the free drift along the "
+          "beam, which nothing restores in free flight, is a structural zero). The basin is "
+          "resolved to w/4 / 2^%d.\n\n", halvings);
+    alone(s, args, nargs, "laser-widths");
+    md(s, "Each width alone: `beamrider linearize --case laser-gaussian --set beam_waist=W`, and "
+          "its basin: `beamrider domain --case laser-gaussian --fast --set beam_waist=W --rays "
+          "8`\n\n");
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1067,13 +1192,14 @@ int cmd_reproduce(int argc, char **argv)
     double t0 = cli_now();
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
-           "the same numbers. Section 6 sets every number the memo prints beside beamrider's.\n\n",
+           "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
+           "section 7 goes beyond the memo, to a light sail on a laser beam.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
-    static const char *const names[] = {"shapes", "sweeps", "boundaries", "simulations",
-                                        "convergence", "memo numbers"};
-    void (*studies[])(struct study *) = {shapes, sweeps, boundaries, simulations, convergence,
-                                         memo_table};
-    for (int k = 0; k < 6 && !stopping(&s); k++) {
+    static const char *const names[] = {"shapes",      "sweeps",       "boundaries", "simulations",
+                                        "convergence", "memo numbers", "laser sail"};
+    void (*studies[])(struct study *) = {shapes,      sweeps,     boundaries, simulations,
+                                         convergence, memo_table, laser};
+    for (int k = 0; k < 7 && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);

@@ -27,7 +27,7 @@ static const char help[] =
     "  --out DIR          output directory (default: CASE_DIR, or\n"
     "                     ./beamrider-out/simulate-CASE for a built-in case)\n"
     "  --case NAME        built-in case: fig18 (default), p-star, damped34,\n"
-    "                     damped34-released, damped34-slider\n"
+    "                     damped34-released, damped34-slider, laser-gaussian\n"
     "  --set NAME=VALUE   change one parameter (see 'beamrider help params')\n"
     "  --memo-numerics    the memo's element grid and fixed-step RK4 (what its case files\n"
     "                     select anyway) instead of polar Gauss and the adaptive integrator\n"

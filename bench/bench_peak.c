@@ -9,21 +9,21 @@
 
 enum { LEN = 256, ROUNDS = 16 };
 
-extern double bench_peak_data[], bench_peak_out[];
-double bench_peak_data[LEN] __attribute__((aligned(64)));
-double bench_peak_out[LEN] __attribute__((aligned(64)));
+extern double peak_in[], peak_out[];
+double peak_in[LEN] __attribute__((aligned(64)));
+double peak_out[LEN] __attribute__((aligned(64)));
 
 /* each element: 8 chains x ROUNDS operations of one kind */
 #define CHAINS(op)                                                                              \
-    _Pragma("omp simd aligned(bench_peak_data, bench_peak_out : 64)") for (int i = 0; i < LEN; i++)                   \
+    _Pragma("omp simd aligned(peak_in, peak_out : 64)") for (int i = 0; i < LEN; i++)           \
     {                                                                                           \
-        double y0 = bench_peak_data[i], y1 = y0 + 0.1, y2 = y0 + 0.2, y3 = y0 + 0.3, y4 = y0 + 0.4,        \
+        double y0 = peak_in[i], y1 = y0 + 0.1, y2 = y0 + 0.2, y3 = y0 + 0.3, y4 = y0 + 0.4,     \
                y5 = y0 + 0.5, y6 = y0 + 0.6, y7 = y0 + 0.7;                                     \
         for (int k = 0; k < ROUNDS; k++) {                                                      \
             y0 = op(y0); y1 = op(y1); y2 = op(y2); y3 = op(y3);                                 \
             y4 = op(y4); y5 = op(y5); y6 = op(y6); y7 = op(y7);                                 \
         }                                                                                       \
-        bench_peak_out[i] = ((y0 + y1) + (y2 + y3)) + ((y4 + y5) + (y6 + y7));                             \
+        peak_out[i] = ((y0 + y1) + (y2 + y3)) + ((y4 + y5) + (y6 + y7));                       \
     }
 
 #define FMA_OP(y) ((y) * 0.999999 + 1e-7)
@@ -38,7 +38,7 @@ static double rate(void (*loop)(void), int calls)
 {
     double best = 1e30;
     for (int rep = 0; rep < 5; rep++) {
-        for (int i = 0; i < LEN; i++) bench_peak_data[i] = 1.0 + 1e-3 * i;
+        for (int i = 0; i < LEN; i++) peak_in[i] = 1.0 + 1e-3 * i;
         double t0 = bench_now();
         for (int c = 0; c < calls; c++) {
             loop();

@@ -186,8 +186,8 @@ struct br_params br_params_default(void);
  * fixed-step RK4 at the case's step. Reading the memo's files selects them. */
 void br_params_use_memo_numerics(struct br_params *p);
 
-/* Fill `p` with a named built-in case: "fig18", "p-star", "damped34", "damped34-released" or
- * "damped34-slider" (br_case_names lists them). */
+/* Fill `p` with a named built-in case: "fig18", "p-star", "damped34", "damped34-released",
+ * "damped34-slider" or "laser-gaussian" (br_case_names lists them). */
 enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err);
 
 /* The names of the built-in cases, NULL-terminated, and a one-line description of each. */

@@ -40,6 +40,7 @@ br_test(test_format io/test_format.c)
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 br_test(test_gnuplot_quote io/test_gnuplot_quote.c)
+br_test(test_laser physics/test_laser.c)
 
 add_test(NAME malformed_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/run_malformed.sh $<TARGET_FILE:beamrider-cli>
@@ -56,6 +57,9 @@ add_test(NAME domain_checkpoints
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_checkpoint.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME domain_limits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/analysis/test_limits.sh $<TARGET_FILE:beamrider-cli>)
+add_test(NAME cli_laser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_laser.sh $<TARGET_FILE:beamrider-cli>
+          ${PROJECT_SOURCE_DIR}/examples)
 
 # the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
 # 100 s runs take a minute there; its code runs under them in domain_maps)

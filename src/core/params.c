@@ -63,8 +63,9 @@ void br_params_use_memo_numerics(struct br_params *p)
     p->integrator = BR_INTEGRATOR_RK4;
 }
 
-const char *const br_case_names[] = {"fig18", "p-star", "damped34", "damped34-released",
-                                     "damped34-slider", NULL};
+const char *const br_case_names[] = {"fig18",           "p-star",         "damped34",
+                                     "damped34-released", "damped34-slider", "laser-gaussian",
+                                     NULL};
 
 const char *br_case_description(const char *name)
 {
@@ -80,6 +81,9 @@ const char *br_case_description(const char *name)
     if (!strcmp(name, "damped34-slider"))
         return "the 34 cm case released, plus a 1 Hz / 0.2 sliding joint along the mast that "
                "damps the hopping mode, started 3 mm high (completely damped)";
+    if (!strcmp(name, "laser-gaussian"))
+        return "P*'s cone and mast in free flight on a 2 MW collimated Gaussian beam of waist "
+               "w = a = 11 cm (a0 = 1.26 m/s^2), started 2 cm, 1 cm off the axis";
     return NULL;
 }
 
@@ -87,6 +91,19 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
 {
     *p = br_params_default();
     if (!strcmp(name, "p-star")) return BR_OK;
+    if (!strcmp(name, "laser-gaussian")) {
+        /* a light sail: the memo's P* vehicle, no gravity, pushed along a collimated Gaussian
+         * beam whose 1/e^2 radius is the reflector's radius (86 % of the power on the sail).
+         * The power is given, not trimmed; the run follows the co-accelerating frame, with
+         * the model's free-flight bounds (docs/laser.md) */
+        snprintf(p->beam, sizeof p->beam, "gaussian");
+        p->beam_waist = p->half_span[0];
+        p->frame = BR_FRAME_FREE;
+        p->power_trim = 0;
+        p->power_w = 2.0e6;
+        p->gravity[2] = 0.0;
+        return BR_OK;
+    }
     /* the memo's Figure-18 offset, used by its damped runs too */
     p->initial.position[0] = 0.04;
     p->initial.position[1] = 0.02;
@@ -114,14 +131,16 @@ enum br_status br_params_case(const char *name, struct br_params *p, struct br_e
     }
     return br_fail(err, BR_ERR_INPUT, "case",
                    "unknown case '%s' (known: fig18, p-star, damped34, damped34-released, "
-                   "damped34-slider)",
+                   "damped34-slider, laser-gaussian)",
                    name);
 }
 
 void br_params_domain_bounds(struct br_params *p)
 {
-    if (p->bound_radius == 0.0) p->bound_radius = fmax(p->half_span[0], p->half_span[1]);
-    if (p->bound_height == 0.0)
+    /* (in free flight the model sets both bounds, from the beam's reach and a0) */
+    if (p->bound_radius == 0.0 && p->frame != BR_FRAME_FREE)
+        p->bound_radius = fmax(p->half_span[0], p->half_span[1]);
+    if (p->bound_height == 0.0 && p->frame != BR_FRAME_FREE)
         p->bound_height = 0.5 * hypot(hypot(p->source[0], p->source[1]), p->source[2]);
 }
 
@@ -186,9 +205,11 @@ struct entry {
       p->tolerance)                                                                             \
     X(INTEGER, max_steps, "", "the most steps a run may take (0: no budget below 1e9)",         \
       p->max_steps)                                                                             \
-    X(REAL, bound_radius, "m", "stop when the reflector CM is this far off the axis (0: max(a, b))", \
+    X(REAL, bound_radius, "m", "stop when the reflector CM is this far off the axis (0: max(a, b); " \
+      "free flight: max(a, b) + the beam's reach)",                                            \
       p->bound_radius)                                                                          \
-    X(REAL, bound_height, "m", "stop when the reflector CM moves this far vertically (0: D / 2)",\
+    X(REAL, bound_height, "m", "stop when the reflector CM moves this far vertically (0: D / 2; " \
+      "free flight: a0 T^2 / 4)",                                                              \
       p->bound_height)                                                                          \
     X(REAL, bound_tilt, "deg", "stop when the reflector axis tilts this far (fell over)",       \
       p->bound_tilt_deg)                                                                        \

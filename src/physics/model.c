@@ -33,6 +33,28 @@ static double lowest_surface_point(const struct br_params *p, double offset)
     return zmin - offset;
 }
 
+/* the largest distance from a collimated beam's axis at which its intensity is 1e-4 of its peak
+ * or more (for a Gaussian 2.15 w), from its profile on 8 rays, 2 % apart in radius from a
+ * thousandth of the reflector's radius out */
+static double beam_reach(const struct br_model *m)
+{
+    const struct br_beam *b = &m->beam;
+    const double start = 1e-3 * fmax(m->p.half_span[0], m->p.half_span[1]);
+    double peak = 0.0, reach = 0.0;
+    for (int pass = 0; pass < 2; pass++) {
+        for (int j = 0; j < 8; j++) {
+            double cj = cos(j * M_PI / 4), sj = sin(j * M_PI / 4);
+            for (int k = -1; k <= 1000; k++) {
+                double r = k < 0 ? 0.0 : start * pow(1.02, k);
+                double I = b->type->profile(b, r * cj, r * sj);
+                if (pass == 0) peak = fmax(peak, I);
+                else if (I >= 1e-4 * peak) reach = fmax(reach, r);
+            }
+        }
+    }
+    return reach;
+}
+
 /* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim); in free flight
  * the power is given and the thrust's acceleration a0 = F_z / m becomes the pseudo-gravity
  * -a0 Z of the co-accelerating frame (project docs, frames) */
@@ -160,8 +182,10 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
         free(m);
         return s;
     }
-    /* a collimated beam has no source distance: the height bound follows the reflector */
-    if (m->beam.type->family == BR_BEAM_COLLIMATED && m->p.bound_height == 0.0)
+    /* a collimated beam has no source distance: the height bound follows the reflector (in
+     * free flight it follows a0, once the trim has it) */
+    if (m->beam.type->family == BR_BEAM_COLLIMATED && p->frame != BR_FRAME_FREE &&
+        m->p.bound_height == 0.0)
         m->p.bound_height = 10.0 * fmax(p->half_span[0], p->half_span[1]);
     br_params_domain_bounds(&m->p);
     s = br_elements_build(p, &m->el, err);
@@ -188,6 +212,15 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
         br_model_free(m);
         return s;
     }
+    /* free flight (docs/laser.md): the sail has left the beam when it lies wholly beyond the
+     * beam's reach. Nothing holds its height, and a vehicle that has lost the beam falls
+     * behind the co-accelerating frame by a0 t^2 / 2: the height bound is half of that at the
+     * final time, so that a run ending beyond it has had on average less than half of the null
+     * state's push */
+    if (p->frame == BR_FRAME_FREE && m->p.bound_radius == 0.0)
+        m->p.bound_radius = fmax(p->half_span[0], p->half_span[1]) + beam_reach(m);
+    if (p->frame == BR_FRAME_FREE && m->p.bound_height == 0.0)
+        m->p.bound_height = 0.25 * m->acceleration * p->final_time * p->final_time;
     *out = m;
     return BR_OK;
 }

@@ -20,6 +20,11 @@ check "! grep -q FAILED '$r'" "no study failed"
 check "grep -q 'the memo reports: 0.211 to 0.227 m and 0.283 to 0.285 m' '$r'" "the memo's span ranges beside ours"
 check "grep -q '| memo grid N = 25 (1961) | 309.64 | 1.1646 | 3.1848 | 6.4548 |' '$r' || grep -q '| memo grid N = 25 (1961) | 309.64 | 1.1646 | 3.1848 | 6.4547 |' '$r'" "convergence table: the memo grid's 34 cm eigenvalues"
 check "grep -q 'took' '$r'" "the run reports its time"
+# beyond the memo: the light sail against the beam's width, a verdict for each width
+check "grep -q '## 7. Beyond the memo: a light sail on a Gaussian beam' '$r'" "section: the light sail"
+check "grep -q '(laser-widths/sweep.png)' '$r'" "the light sail's sweep figure"
+check "[ \$(grep -c '^| [0-9.]* | [0-9.]* | [0-9.]* | neutrally stable | ' '$r') -eq 4 ]" "the cone is neutrally stable at w/a = 0.5, 1, 2, 4 (quick)"
+check "grep -q '^| 1.00 | 0.1100 | 1.2579 | neutrally stable | ' '$r'" "w = a: a0 = 1.2579 m/s^2, the closed form's"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
 # grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit
