@@ -17,16 +17,16 @@
  * add, subtract, multiply, FMA, compare, select, min/max and vector integer operation is one;
  * divisions and square roots are counted apart, for the divider */
 enum {
-    OPS_EXP = 27,   /* fm_exp: clamp 2, reduction 4, powers 3, polynomial 11, 2^k 3, ends 4 */
-    OPS_LOG = 22,   /* fm_log: 5 integer, exponent 1, f 2, powers 3, polynomial 6, sum 5 */
-    OPS_CURVE = 12, /* br_curve_at: index 2, range 2, floor 2, clamp 2, fraction 2, lerp 2 */
-    POINT_GEOMETRY = 21,     /* s 3, |s|^2 3, s.e 3, s.n 3, lit 3, cos^2 2, amplitude 4 */
-    POINT_CLOCK = 6,         /* s.x_ref 3, its square 1, |s_perp|^2 2 (and a division) */
+    OPS_EXP = 27,        /* fm_exp: clamp 2, reduction 4, powers 3, polynomial 11, 2^k 3, ends 4 */
+    OPS_LOG = 22,        /* fm_log: 5 integer, exponent 1, f 2, powers 3, polynomial 6, sum 5 */
+    OPS_CURVE = 17,      /* br_curve_at: u 2, inside 3, clamp 2, index 5, fraction 1, lerp 3 */
+    POINT_GEOMETRY = 21, /* s 3, |s|^2 3, s.e 3, s.n 3, lit 3, cos^2 2, amplitude 4 */
+    POINT_CLOCK = 6,     /* s.x_ref 3, its square 1, |s_perp|^2 2 (and a division) */
     COLLIMATED_GEOMETRY = 17, /* q 3, q.e 3, e.n 3, rho^2 4 and its clamp 1, amplitude 3 */
-    COLLIMATED_CLOCK = 6,    /* transverse x, y 3 each */
-    SUMS_SPECULAR = 9,       /* g 1, specular share 2, six sums */
-    SUMS_ABSORBED = 5,       /* share along the light 1, four sums */
-    OPTICS_TABLE = 3 * OPS_CURVE + 7, /* rho_s, rho_d, tau and the shares from them */
+    COLLIMATED_CLOCK = 6,     /* transverse x, y 3 each */
+    SUMS_SPECULAR = 9,        /* g 1, specular share 2, six sums */
+    SUMS_ABSORBED = 5,        /* share along the light 1, four sums */
+    OPTICS_TABLE = OPS_CURVE - 3 + 3 * 3 + 7, /* one grid for rho_s, rho_d, tau; the shares */
 };
 
 struct count {
@@ -37,9 +37,9 @@ struct kind {
     const char *label;
     const char *set[6]; /* name=value pairs, NULL-ended */
     int point;
-    int clock;          /* the pattern or profile depends on the clock angle */
+    int clock; /* the pattern or profile depends on the clock angle */
     struct count profile;
-    const char *note;   /* what the bound leaves out */
+    const char *note; /* what the bound leaves out */
 };
 
 struct optics {
@@ -68,7 +68,7 @@ static const struct kind kinds[] = {
      1,
      0,
      {1 + OPS_CURVE, 0, 1},
-     "libm acos and the table lookup, scalar"},
+     "libm acos, scalar, not counted; the pattern's gathers"},
     {"gaussian", {"beam=gaussian", "beam_waist=0.11", NULL}, 0, 0, {1 + OPS_EXP, 0, 0}, ""},
     {"supergaussian",
      {"beam=supergaussian", "beam_waist=0.11", "beam_order=4", NULL},
@@ -84,8 +84,7 @@ static const struct kind kinds[] = {
      {4 * (6 + OPS_EXP), 0, 0},
      ""},
     {"donut", {"beam=donut", "beam_waist=0.11", NULL}, 0, 0, {3 + OPS_EXP, 0, 0}, ""},
-    {"table", {"beam=table", beam_table, NULL}, 0, 0, {OPS_CURVE, 0, 1},
-     "the table lookup, scalar"},
+    {"table", {"beam=table", beam_table, NULL}, 0, 0, {OPS_CURVE, 0, 1}, "the profile's gathers"},
 };
 enum { KINDS = sizeof kinds / sizeof kinds[0] };
 
@@ -153,8 +152,7 @@ static struct br_model *model(int s, int k, int o)
     struct br_model *m;
     struct br_error err;
     if (br_model_create(&p, &m, &err)) {
-        fprintf(stderr, "bench_beams: %s x %s: %s\n", kinds[k].label, optics[o].label,
-                err.message);
+        fprintf(stderr, "bench_beams: %s x %s: %s\n", kinds[k].label, optics[o].label, err.message);
         exit(1);
     }
     return m;
@@ -197,8 +195,13 @@ static void prerefactor(int s, int k, int o, double evaluations, double *sink)
 {
     struct br_model *m = model(s, k, o);
     struct br_beam_view v = view_of(m);
-    struct prerefactor_view old = {v.d, v.axis, v.xref, {m->beam.k[0], m->beam.k[1]},
-                                   m->optics.specular, m->optics.absorbed, v.scale};
+    struct prerefactor_view old = {v.d,
+                                   v.axis,
+                                   v.xref,
+                                   {m->beam.k[0], m->beam.k[1]},
+                                   m->optics.specular,
+                                   m->optics.absorbed,
+                                   v.scale};
     double fn[3], tn[3], fo[3], to[3];
     br_radiation_kernel(&m->el, &v, fn, tn);
     br_prerefactor_kernel(&m->el, &old, fo, to);
@@ -224,8 +227,8 @@ static void prerefactor(int s, int k, int o, double evaluations, double *sink)
     }
     double per = 1e9 / ((double)calls * m->el.n);
     printf("  %-16s %-10s %-21s %5d  today %6.3f ns  before %6.3f ns  today/before %.3f  %s\n",
-           kinds[k].label, optics[o].label, sets[s].label, m->el.n, best_new * per,
-           best_old * per, best_new / best_old, same ? "bit-identical" : "DIFFERENT RESULTS");
+           kinds[k].label, optics[o].label, sets[s].label, m->el.n, best_new * per, best_old * per,
+           best_new / best_old, same ? "bit-identical" : "DIFFERENT RESULTS");
     br_model_free(m);
 }
 
@@ -254,38 +257,43 @@ int main(int argc, char **argv)
     strcpy(optics_path, optics_table);
     snprintf(optics_table, sizeof optics_table, "optics_table=%s", optics_path);
 
-    /* the peak is measured before each element set and at the end, and the best taken: a
-     * moment when others use the core would make every bound too loose */
+    /* the peak and the clock are measured before each element set and at the end, and the best
+     * taken; every variant is timed in two passes, and the faster kept: a moment when others use
+     * the core would make a bound too loose or a kernel slow */
     double ghz = bench_clock_ghz();
     struct bench_peak peak = bench_peak_measure();
     static double ns[SETS][KINDS][OPTICS], ops[SETS][KINDS][OPTICS], div[SETS][KINDS][OPTICS],
         roots[SETS][KINDS][OPTICS];
     double sink = 0.0;
-    for (int s = 0; s < SETS; s++) {
-        struct bench_peak again = bench_peak_measure();
-        if (again.fma_per_ns > peak.fma_per_ns) peak.fma_per_ns = again.fma_per_ns;
-        if (again.div_per_ns > peak.div_per_ns) peak.div_per_ns = again.div_per_ns;
-        if (again.sqrt_per_ns > peak.sqrt_per_ns) peak.sqrt_per_ns = again.sqrt_per_ns;
-        for (int k = 0; k < KINDS; k++) {
-            if (only && strcmp(only, kinds[k].label)) continue;
-            for (int o = 0; o < OPTICS; o++) {
-                struct br_model *m = model(s, k, o);
-                struct br_beam_view v = view_of(m);
-                int calls = (int)(evaluations / m->el.n) + 1;
-                ns[s][k][o] = time_kernel(m, &v, calls, &sink);
-                struct count g = {kinds[k].point ? POINT_GEOMETRY : COLLIMATED_GEOMETRY, 0, 0};
-                if (kinds[k].clock) {
-                    g.ops += kinds[k].point ? POINT_CLOCK : COLLIMATED_CLOCK;
-                    g.div += kinds[k].point;
+    for (int pass = 0; pass < 2; pass++)
+        for (int s = 0; s < SETS; s++) {
+            double g = bench_clock_ghz();
+            if (g > ghz) ghz = g;
+            struct bench_peak again = bench_peak_measure();
+            if (again.fma_per_ns > peak.fma_per_ns) peak.fma_per_ns = again.fma_per_ns;
+            if (again.div_per_ns > peak.div_per_ns) peak.div_per_ns = again.div_per_ns;
+            if (again.sqrt_per_ns > peak.sqrt_per_ns) peak.sqrt_per_ns = again.sqrt_per_ns;
+            for (int k = 0; k < KINDS; k++) {
+                if (only && strcmp(only, kinds[k].label)) continue;
+                for (int o = 0; o < OPTICS; o++) {
+                    struct br_model *m = model(s, k, o);
+                    struct br_beam_view v = view_of(m);
+                    int calls = (int)(evaluations / m->el.n) + 1;
+                    double t = time_kernel(m, &v, calls, &sink);
+                    if (pass == 0 || t < ns[s][k][o]) ns[s][k][o] = t;
+                    struct count g = {kinds[k].point ? POINT_GEOMETRY : COLLIMATED_GEOMETRY, 0, 0};
+                    if (kinds[k].clock) {
+                        g.ops += kinds[k].point ? POINT_CLOCK : COLLIMATED_CLOCK;
+                        g.div += kinds[k].point;
+                    }
+                    struct count oc = optics_count(kinds[k].point, o), pc = kinds[k].profile;
+                    ops[s][k][o] = g.ops + pc.ops + oc.ops;
+                    div[s][k][o] = g.div + pc.div + oc.div;
+                    roots[s][k][o] = g.sqrt + pc.sqrt + oc.sqrt;
+                    br_model_free(m);
                 }
-                struct count oc = optics_count(kinds[k].point, o), pc = kinds[k].profile;
-                ops[s][k][o] = g.ops + pc.ops + oc.ops;
-                div[s][k][o] = g.div + pc.div + oc.div;
-                roots[s][k][o] = g.sqrt + pc.sqrt + oc.sqrt;
-                br_model_free(m);
             }
         }
-    }
     struct bench_peak again = bench_peak_measure();
     if (again.fma_per_ns > peak.fma_per_ns) peak.fma_per_ns = again.fma_per_ns;
     if (again.div_per_ns > peak.div_per_ns) peak.div_per_ns = again.div_per_ns;
@@ -293,10 +301,11 @@ int main(int argc, char **argv)
     double ghz_end = bench_clock_ghz();
     if (ghz_end > ghz) ghz = ghz_end;
 
-    printf("machine: %.2f GHz (dependent adds); measured with the kernels' flags: %.1f FMA/ns "
-           "(%.1f per cycle: vector width x FMA units), %.2f divisions/ns, %.2f square roots/ns"
-           "\n",
-           ghz, peak.fma_per_ns, peak.fma_per_ns / ghz, peak.div_per_ns, peak.sqrt_per_ns);
+    printf(
+        "machine: %.2f GHz (dependent multiplies); measured with the kernels' flags: %.1f FMA/ns "
+        "(%.1f per cycle: vector width x FMA units), %.2f divisions/ns, %.2f square roots/ns"
+        "\n",
+        ghz, peak.fma_per_ns, peak.fma_per_ns / ghz, peak.div_per_ns, peak.sqrt_per_ns);
     printf("bound = max(ops / FMA rate, divisions / division rate + roots / root rate); "
            "ratio = measured / bound\n\n");
     int within = 0, total = 0;
@@ -306,14 +315,15 @@ int main(int argc, char **argv)
                "bound", "ratio", "1.5x", "left out of the bound");
         double fastest[OPTICS];
         int fastest_kind[OPTICS];
-        for (int o = 0; o < OPTICS; o++) fastest[o] = 1e30, fastest_kind[o] = 0;
+        for (int o = 0; o < OPTICS; o++)
+            fastest[o] = 1e30, fastest_kind[o] = 0;
         for (int k = 0; k < KINDS; k++) {
             if (only && strcmp(only, kinds[k].label)) continue;
             for (int o = 0; o < OPTICS; o++) {
                 double t = ns[s][k][o];
-                double bound = fmax(ops[s][k][o] / peak.fma_per_ns,
-                                    div[s][k][o] / peak.div_per_ns +
-                                        roots[s][k][o] / peak.sqrt_per_ns);
+                double bound =
+                    fmax(ops[s][k][o] / peak.fma_per_ns,
+                         div[s][k][o] / peak.div_per_ns + roots[s][k][o] / peak.sqrt_per_ns);
                 int ok = t <= 1.5 * bound;
                 within += ok;
                 total++;
@@ -321,10 +331,9 @@ int main(int argc, char **argv)
                 char note[160];
                 snprintf(note, sizeof note, "%s%s%s", kinds[k].note,
                          o == TABLE && *kinds[k].note ? "; " : "",
-                         o == TABLE ? "the optics table, scalar" : "");
+                         o == TABLE ? "the optics' gathers" : "");
                 printf("  %-16s %-10s %5.0f %9.3f %9.3f %6.2f %5s  %s\n", kinds[k].label,
-                       optics[o].label, ops[s][k][o], t, bound, t / bound, ok ? "yes" : "no",
-                       note);
+                       optics[o].label, ops[s][k][o], t, bound, t / bound, ok ? "yes" : "no", note);
             }
         }
         printf("  fastest:");

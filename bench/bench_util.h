@@ -11,24 +11,26 @@ static inline double bench_now(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-/* the core clock from a chain of dependent register-to-register adds (one per cycle), the best
- * of three, GHz. An add of an immediate would not do: recent Intel cores fold chains of those
- * in the renamer and run them faster than one per cycle */
+/* the core clock from a chain of dependent 64-bit multiplies (3 cycles each on x86-64 cores
+ * since Nehalem and Zen), the best of nine, GHz. A chain of adds would not do: recent Intel
+ * cores fold chains of immediate adds in the renamer, and their register adds measured
+ * unsteadily (2.7 to 3.4 GHz on one machine where the multiplies gave 3.1 to 3.4) */
 static inline double bench_clock_ghz(void)
 {
     double best = 0.0;
-    for (int rep = 0; rep < 3; rep++) {
-        long n = 200000000, x = 0, one = 1;
+    for (int rep = 0; rep < 9; rep++) {
+        long n = 20000000, x = 1, one = 1;
         double t0 = bench_now();
 #if defined(__x86_64__)
-        __asm__ volatile("1: add %2, %0\n add %2, %0\n add %2, %0\n add %2, %0\n sub $4, %1\n"
-                         " jnz 1b"
+        __asm__ volatile("1: imul %2, %0\n imul %2, %0\n imul %2, %0\n imul %2, %0\n"
+                         " sub $4, %1\n jnz 1b"
                          : "+r"(x), "+r"(n)
                          : "r"(one));
+        double ghz = 3.0 * 2e7 / (bench_now() - t0) * 1e-9;
 #else
         for (long i = 0; i < n; i++) __asm__ volatile("" : "+r"(x) : "r"(i));
+        double ghz = 2e7 / (bench_now() - t0) * 1e-9;
 #endif
-        double ghz = 2e8 / (bench_now() - t0) * 1e-9;
         if (ghz > best) best = ghz;
     }
     return best;

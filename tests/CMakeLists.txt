@@ -41,6 +41,7 @@ br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 br_test(test_gnuplot_quote io/test_gnuplot_quote.c)
 br_test(test_laser physics/test_laser.c)
+br_test(test_curve physics/test_curve.c)
 
 add_test(NAME malformed_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/run_malformed.sh $<TARGET_FILE:beamrider-cli>

@@ -7,6 +7,9 @@
 #ifndef BR_BEAM_H
 #define BR_BEAM_H
 
+#include <stdint.h>
+#include <string.h>
+
 #include "beamrider.h"
 #include "core/vecmath.h"
 
@@ -19,15 +22,35 @@ struct br_curve {
     double *y;      /* n + 1 samples */
 };
 
-/* value of the curve at x */
+/* where x falls on the curve's grid: interval k and fraction f, and 1 inside [x0, x0 + n dx]
+ * or 0 outside. Selects instead of branches, and k from the bits of a shifted double instead
+ * of a conversion (which may trap, so GCC will not vectorise it): loops of lookups vectorise,
+ * with gathers. k is the nearest integer to u - 1/2: floor(u) except at an odd integer u,
+ * where the interval below is taken with f = 1 (the same value to rounding) */
+static inline double br_curve_where(const struct br_curve *c, double x, int64_t *k, double *f)
+{
+    const double shifter = 0x1.8p52; /* adding it rounds to an integer, kept in the low bits */
+    const double n = c->n;
+    double u = (x - c->x0) * c->inv_dx;
+    double inside = (u >= 0.0) & (u <= n) ? 1.0 : 0.0; /* NaN: outside */
+    double uc = u > 0.0 ? (u < n ? u : n) : 0.0;
+    double kd = ((uc - 0.5) + shifter) - shifter;
+    kd = kd < n - 1.0 ? kd : n - 1.0;
+    uint64_t tb, sb;
+    double t = kd + shifter, sh = shifter;
+    memcpy(&tb, &t, sizeof tb);
+    memcpy(&sb, &sh, sizeof sb);
+    *k = (int64_t)(tb - sb);
+    *f = uc - kd;
+    return inside;
+}
+
+/* value of the curve at x, linear between samples, 0 outside */
 static inline double br_curve_at(const struct br_curve *c, double x)
 {
-    double u = (x - c->x0) * c->inv_dx;
-    if (!(u >= 0.0) || u > c->n) return 0.0;
-    int k = (int)u;
-    if (k >= c->n) k = c->n - 1;
-    double f = u - k;
-    return c->y[k] + f * (c->y[k + 1] - c->y[k]);
+    int64_t k;
+    double f, inside = br_curve_where(c, x, &k, &f);
+    return inside * (c->y[k] + f * (c->y[k + 1] - c->y[k]));
 }
 
 /* a beam kind's prepared constants */
@@ -61,12 +84,16 @@ struct br_optics {
     struct br_curve rho_s, rho_d, tau;
 };
 
-/* the optics coefficients at cos psi for a table */
+/* the optics coefficients at cos psi for a table (its three curves share one grid) */
 static inline void br_optics_at(const struct br_optics *o, double c, double *specular,
                                 double *absorbed, double *normal)
 {
-    double rs = br_curve_at(&o->rho_s, c), rd = br_curve_at(&o->rho_d, c);
-    double alpha = 1.0 - rs - rd - br_curve_at(&o->tau, c);
+    int64_t k;
+    double f, inside = br_curve_where(&o->rho_s, c, &k, &f);
+    const double *ys = o->rho_s.y, *yd = o->rho_d.y, *yt = o->tau.y;
+    double rs = inside * (ys[k] + f * (ys[k + 1] - ys[k]));
+    double rd = inside * (yd[k] + f * (yd[k + 1] - yd[k]));
+    double alpha = 1.0 - rs - rd - inside * (yt[k] + f * (yt[k + 1] - yt[k]));
     *specular = 2.0 * rs;
     *absorbed = alpha + rd;
     *normal = (2.0 / 3.0) * rd + alpha * o->emission;

@@ -85,7 +85,8 @@ int main(void)
 {
     radial_bound();
     const double widths[] = {0.5, 1.0, 2.0, 4.0};
-    for (int i = 0; i < 4; i++) thrust_closed_form(widths[i]);
+    for (int i = 0; i < 4; i++)
+        thrust_closed_form(widths[i]);
     height_bound_without_light();
     return check_summary();
 }

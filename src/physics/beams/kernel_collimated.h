@@ -57,6 +57,8 @@ __attribute__((always_inline)) static inline void collimated_kernel(
         }
         profile_block(b->beam, clock, len, r2, clock ? tx : NULL, clock ? ty : NULL);
         if (optics == OPT_TABLE) {
+#pragma omp simd aligned(px, py, pz, nx, ny, nz, mx, my, mz : 64) \
+    reduction(+ : fnx, fny, fnz, tnx, tny, tnz, ga, gpx, gpy, gpz)
             for (int i = 0; i < len; i++) {
                 double g = amp[i] * r2[i], cs, ca, cn;
                 br_optics_at(o, cpv[i], &cs, &ca, &cn);

@@ -70,6 +70,8 @@ __attribute__((always_inline)) static inline void point_kernel(const struct br_e
         }
         pattern_block(b->beam, clock, len, c2, clock ? phi : NULL);
         if (optics == OPT_TABLE) {
+#pragma omp simd aligned(px, py, pz, nx, ny, nz, mx, my, mz : 64) \
+    reduction(+ : fnx, fny, fnz, tnx, tny, tnz, ga, gpx, gpy, gpz)
             for (int i = 0; i < len; i++) {
                 double g = amp[i] * c2[i], cs, ca, cn;
                 br_optics_at(o, snv[i] / slen[i], &cs, &ca, &cn);

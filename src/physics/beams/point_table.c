@@ -51,7 +51,11 @@ static inline void pattern_block(const struct br_beam *b, int clock, int len, do
                                  const double *phi)
 {
     (void)clock, (void)phi;
-    for (int i = 0; i < len; i++) c2[i] = br_curve_at(&b->curve, acos(fmin(1.0, sqrt(c2[i]))));
+    /* theta from libm's acos, which does not vectorise; the lookups do */
+    for (int i = 0; i < len; i++) c2[i] = acos(fmin(1.0, sqrt(c2[i])));
+    const struct br_curve *c = &b->curve;
+#pragma omp simd aligned(c2 : 64)
+    for (int i = 0; i < len; i++) c2[i] = br_curve_at(c, c2[i]);
 }
 
 #include "kernel_point.h"

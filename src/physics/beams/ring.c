@@ -44,20 +44,28 @@ static double profile(const struct br_beam *b, double x, double y)
 
 static inline int profile_clock(const struct br_beam *b) { return (void)b, 1; }
 
-/* one pass over the block per lobe: K exponentials per element */
+/* one pass over the block per lobe: K exponentials per element. The lobes' centres come
+ * first, in a loop of their own: with the library calls inside the lobe loop GCC 12 left the
+ * passes after the second unvectorised (bench_beams: four lobes cost 5.6 times one) */
 static inline void profile_block(const struct br_beam *b, int clock, int len, double *r2,
                                  const double *tx, const double *ty)
 {
     (void)clock;
     const int K = (int)b->k[2];
     const double k = b->k[0];
+    double cx[MAX_LOBES], cy[MAX_LOBES];
+    for (int j = 0; j < K; j++) {
+        const double a = 2.0 * M_PI * j / K;
+        cx[j] = b->k[1] * cos(a);
+        cy[j] = b->k[1] * sin(a);
+    }
 #pragma omp simd aligned(r2 : 64)
     for (int i = 0; i < len; i++) r2[i] = 0.0;
     for (int j = 0; j < K; j++) {
-        const double a = 2.0 * M_PI * j / K, cx = b->k[1] * cos(a), cy = b->k[1] * sin(a);
+        const double x0 = cx[j], y0 = cy[j];
 #pragma omp simd aligned(r2, tx, ty : 64)
         for (int i = 0; i < len; i++) {
-            double ux = tx[i] - cx, uy = ty[i] - cy;
+            double ux = tx[i] - x0, uy = ty[i] - y0;
             r2[i] += fm_exp(k * (ux * ux + uy * uy));
         }
     }

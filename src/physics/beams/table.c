@@ -48,7 +48,9 @@ static inline void profile_block(const struct br_beam *b, int clock, int len, do
                                  const double *tx, const double *ty)
 {
     (void)clock, (void)tx, (void)ty;
-    for (int i = 0; i < len; i++) r2[i] = br_curve_at(&b->curve, sqrt(r2[i]));
+    const struct br_curve *c = &b->curve;
+#pragma omp simd aligned(r2 : 64)
+    for (int i = 0; i < len; i++) r2[i] = br_curve_at(c, sqrt(r2[i]));
 }
 
 #include "kernel_collimated.h"
