@@ -41,6 +41,8 @@ br_test(test_format io/test_format.c)
 br_test(test_case_files io/test_case_files.c)
 target_compile_definitions(test_case_files PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/io/data")
 br_test(test_gnuplot_quote io/test_gnuplot_quote.c)
+br_test(test_laser physics/test_laser.c)
+br_test(test_curve physics/test_curve.c)
 
 add_test(NAME malformed_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/run_malformed.sh $<TARGET_FILE:beamrider-cli>
@@ -61,6 +63,9 @@ add_test(NAME domain_limits
 add_test(NAME animation_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/test_animation.sh $<TARGET_FILE:beamrider-cli>)
 set_tests_properties(animation_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME cli_laser
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_laser.sh $<TARGET_FILE:beamrider-cli>
+          ${PROJECT_SOURCE_DIR}/examples)
 
 # the slow end-to-end paths run once, not again under the sanitizers (the boundary search's
 # 100 s runs take a minute there; its code runs under them in domain_maps)
