@@ -32,7 +32,7 @@ static inline double br_curve_where(const struct br_curve *c, double x, int64_t 
     const double shifter = 0x1.8p52; /* adding it rounds to an integer, kept in the low bits */
     const double n = c->n;
     double u = (x - c->x0) * c->inv_dx;
-    double inside = (u >= 0.0) & (u <= n) ? 1.0 : 0.0; /* NaN: outside */
+    double inside = ((u >= 0.0) & (u <= n)) ? 1.0 : 0.0; /* NaN: outside */
     double uc = u > 0.0 ? (u < n ? u : n) : 0.0;
     double kd = ((uc - 0.5) + shifter) - shifter;
     kd = kd < n - 1.0 ? kd : n - 1.0;

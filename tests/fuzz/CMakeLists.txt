@@ -11,7 +11,7 @@ target_compile_options(beamrider PRIVATE ${BR_FUZZ_FLAGS})
 target_link_options(beamrider INTERFACE -fsanitize=address,undefined)
 # clang 14 crashes instrumenting the alignment assumptions of the kernels' omp simd loops, and
 # the instrumented loops do not vectorise (not a defect in a fuzz build)
-set_property(SOURCE ${PROJECT_SOURCE_DIR}/src/physics/radiation.c
+set_property(SOURCE ${BR_BEAM_SOURCES}
   ${PROJECT_SOURCE_DIR}/src/physics/bounce.c DIRECTORY ${PROJECT_SOURCE_DIR}
   APPEND PROPERTY COMPILE_OPTIONS -fno-sanitize=alignment -Wno-pass-failed)
 
