@@ -68,3 +68,8 @@ if(NOT BR_SANITIZE)
   add_test(NAME newcomer_readme
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_newcomer.sh ${PROJECT_SOURCE_DIR})
 endif()
+
+# beams and optics beyond the memo: closed forms, profiles, kernels, time variation, frames
+br_test(test_optics_laws physics/test_optics_laws.c)
+br_test(test_beam_profiles physics/test_beam_profiles.c)
+target_compile_definitions(test_beam_profiles PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/data")
