@@ -57,6 +57,7 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
                            "the vehicle cannot ride it",
                            m->acceleration);
         m->gravity = v3(0, 0, -m->acceleration);
+        br_model_slider_preload(m); /* the slider carries body B's weight under -a0 Z */
     } else if (!m->p.power_trim) {
         m->power = m->p.power_w;
     } else if (m->gravity.x == 0 && m->gravity.y == 0 && m->gravity.z == 0) {
@@ -176,11 +177,11 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     m->surface_zmin = lowest_surface_point(p, m->surface_offset.z);
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
+    m->source = v3_load(p->source);
+    m->gravity = v3_load(p->gravity);
     br_model_mass_build(m);
     br_model_tree_build(m);
     br_model_vehicle_build(m);
-    m->source = v3_load(p->source);
-    m->gravity = v3_load(p->gravity);
     s = check_mass(m, err);
     if (!s) s = check_source(m, err);
     if (!s) s = trim(m, err);

@@ -100,6 +100,9 @@ void br_model_vehicle_build(struct br_model *m);
 
 /* joints and tree bodies from the params and mass properties (multibody.c) */
 void br_model_tree_build(struct br_model *m);
+/* the slider's preload: body B's weight along the mast under the model's gravity (set again in
+ * free flight once the trim knows the pseudo-gravity) */
+void br_model_slider_preload(struct br_model *m);
 /* the tree's equations of motion: xdot for the state layout of struct br_state */
 enum br_status br_tree_derivative(const struct br_model *m, double t, const double *x,
                                   double *dxdt);

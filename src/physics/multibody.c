@@ -217,6 +217,12 @@ static vec3 mast_axis(const struct br_params *p)
     return v3(0, 0, -1);
 }
 
+void br_model_slider_preload(struct br_model *m)
+{
+    struct br_joint *j = &m->joint[m->slider_joint];
+    j->preload = -m->tree[1].mass * v3_dot(m->gravity, j->axis);
+}
+
 void br_model_tree_build(struct br_model *m)
 {
     const struct br_params *p = &m->p;
@@ -256,9 +262,9 @@ void br_model_tree_build(struct br_model *m)
     double ks = B->mass * pow(2 * M_PI * p->slider_freq_hz, 2);
     m->joint[sl] = (struct br_joint){"slider", BR_JOINT_PRISMATIC, sl, slider_first ? h : zero,
                                      axis, p->slider_locked, p->slider_offset, p->slider_rate, ks,
-                                     2 * p->slider_damping_ratio * sqrt(ks * B->mass),
-                                     -B->mass * v3_dot(v3_load(p->gravity), axis), -1};
+                                     2 * p->slider_damping_ratio * sqrt(ks * B->mass), 0.0, -1};
     m->tree[1] = (struct br_tree_body){3, B->mass, v3_sub(v3_load(B->cm), h), inertia_of(B)};
+    br_model_slider_preload(m);
     m->nfree = 0;
     for (int j = 0; j < m->njoint; j++)
         if (!m->joint[j].locked) m->joint[j].free_index = m->nfree++;
