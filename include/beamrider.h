@@ -713,7 +713,8 @@ struct br_provenance;
 
 struct br_provenance *br_provenance_create(void);
 void br_provenance_free(struct br_provenance *pv);
-/* Fill err->file and err->line from where err->field was read (if known). */
+/* Fill err->file and err->line from where err->field was read (if known), unless the error
+ * already names a file and line of its own (a row of a table file). */
 void br_provenance_locate(const struct br_provenance *pv, struct br_error *err);
 
 /* Read param_inputs, param_sim and param_ic from `dir` (rules in docs/files.md). Quadrature is

@@ -151,6 +151,7 @@ void br_provenance_free(struct br_provenance *pv) { free(pv); }
 void br_provenance_locate(const struct br_provenance *pv, struct br_error *err)
 {
     if (!pv || !err) return;
+    if (err->file[0] && err->line > 0) return; /* it names its own place: a table file's row */
     char want[160], key[160];
     fold(err->field, want, sizeof want);
     for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
