@@ -77,3 +77,5 @@ br_test(test_beam_kernels physics/test_beam_kernels.c)
 target_compile_definitions(test_beam_kernels PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/data")
 br_test(test_beam_time physics/test_beam_time.c)
 br_test(test_free_flight physics/test_free_flight.c)
+add_test(NAME cli_beam_inputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_beam_inputs.sh $<TARGET_FILE:beamrider-cli>)

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Beams, optics and frames from the command line and the case files: impossible inputs are
+# refused with status 2, the field named (a table's file and line), nothing written; a case
+# with a "Beam, Optics and Frame" group reads back as the parameters that wrote it.
+set -u
+br=$1
+. "$(dirname "$0")/../check.sh"
+cd "$work" || exit 1
+
+printf '# rho I\n0 1\n0.2 0.5\n0.1 0.2\n' > decreasing.tab
+printf '0 1\n0.1 -0.5\n0.2 0\n' > negative.tab
+printf '0 1\n0.1 0.6\n0.2 0.1\n0.3 0\n' > good.tab
+
+# refused: status 2, stderr names `want`, no output directory (neither --out nor the default)
+refused() { # want, then the --set arguments
+  local want=$1; shift
+  local cmd
+  for cmd in simulate info linearize; do
+    local out=()
+    [ "$cmd" = info ] || out=(--quiet --out out)
+    "$br" $cmd "$@" "${out[@]}" > stdout.txt 2> stderr.txt
+    local rc=$?
+    check "[ $rc -eq 2 ] && grep -qF -- \"$want\" stderr.txt && [ ! -e out ] && [ ! -e beamrider-out ]" \
+      "$cmd $*: status 2 (got $rc), names '$want', writes nothing"
+  done
+}
+refused "reflectivity: reflectivity + diffuse + transmittance = 1.1 exceeds 1" \
+  --set reflectivity=0.6 --set diffuse=0.3 --set transmittance=0.2
+refused "beam_waist:" --set beam=gaussian --set beam_waist=-0.1
+refused "beam_waist:" --set beam=donut --set beam_waist=0
+refused "ring_lobes:" --set beam=ring --set ring_lobes=0 --set beam_waist=0.05
+refused "frame: free flight needs a collimated beam" --set frame=free --set power=2
+refused "power: free flight needs the transmitted power" --set frame=free --set beam=gaussian \
+  --set beam_waist=0.15
+refused "decreasing.tab:4: beam_table: the first column must increase strictly" \
+  --set beam=table --set beam_table=decreasing.tab
+refused "negative.tab:2: beam_table: column 2: a negative value" \
+  --set beam=point-table --set beam_table=negative.tab
+refused "missing.tab: beam_table: cannot open" --set beam=table --set beam_table=missing.tab
+refused "decreasing.tab:2: optics_table: expected 4 columns" --set optics_table=decreasing.tab
+refused "beam: unknown beam 'laser'" --set beam=laser
+refused "emissivity_back:" --set emissivity_back=1.5
+refused "power_mod:" --set beam=gaussian --set beam_waist=0.15 --set power_mod=1.2
+refused "beam_tilt_x:" --set beam=gaussian --set beam_waist=0.15 --set beam_tilt_x=89.5
+
+# a case written with the group reads back as what wrote it: info on the case directory and on
+# the built-in case with the same --set (and the case's numerics) print the same, line for line
+sets=(--set beam=supergaussian --set beam_waist=0.2 --set beam_order=4 --set beam_x=0.01
+      --set beam_tilt_y=-2 --set reflectivity=0.8 --set diffuse=0.1 --set transmittance=0.05
+      --set emissivity_front=0.3 --set emissivity_back=0.6 --set frame=free --set power=2
+      --set jitter=ou --set jitter_rms=0.002 --set jitter_time=0.5 --set jitter_seed=9)
+"$br" init c1 --case p-star "${sets[@]}" > /dev/null 2>&1
+check "[ $? -eq 0 ] && grep -q '^Beam, Optics and Frame:' c1/param_inputs" \
+  "init writes the group into param_inputs"
+check "grep -q '^  beam = supergaussian$' c1/param_inputs && grep -q '^  frame = free$' c1/param_inputs && grep -q '^  jitter_seed = 9$' c1/param_inputs" \
+  "the group holds name = value lines"
+check "! grep -q 'ring_lobes' c1/param_inputs" "the group holds only what differs from the defaults"
+"$br" info c1 | tail -n +2 > from_case.txt
+"$br" info --case p-star --memo-numerics "${sets[@]}" | tail -n +2 > from_set.txt
+check "[ -s from_case.txt ] && diff from_case.txt from_set.txt > /dev/null" \
+  "info of the case equals info of the built-in case with the same --set"
+check "grep -q 'free flight: a0 = ' from_case.txt" "the case reads back as free flight"
+# and the run record holds the same parameters
+"$br" simulate c1 --quiet --no-plot --set final_time=0.5 --out run_case > /dev/null 2>&1
+"$br" simulate --case p-star --memo-numerics "${sets[@]}" --quiet --no-plot --set final_time=0.5 \
+  --out run_set > /dev/null 2>&1
+strip() { python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(json.dumps([e["parameters"] for e in r["runs"]] if "runs" in r else r.get("parameters"), sort_keys=True))' "$1" 2> /dev/null; }
+check "[ -n \"\$(strip run_case/run.json)\" ] && [ \"\$(strip run_case/run.json)\" = \"\$(strip run_set/run.json)\" ]" \
+  "simulate's run record: the same parameters from the case and from --set"
+check "cmp -s run_case/pos_data run_set/pos_data" "the same run from the case and from --set"
+
+# a table path: written absolute by init (the case reads from anywhere), relative paths in a
+# hand-written case read from the case directory
+"$br" init c2 --case p-star --set beam=table --set beam_table=good.tab > /dev/null 2>&1
+check "grep -q \"^  beam_table = $work/good.tab\$\" c2/param_inputs" "init writes the table path absolute"
+mkdir -p elsewhere
+(cd elsewhere && "$br" info ../c2 > /dev/null 2>&1)
+check "[ $? -eq 0 ]" "the case reads from another directory"
+cp good.tab c2/profile.tab
+sed -i "s|^  beam_table = .*|  beam_table = profile.tab|" c2/param_inputs
+(cd elsewhere && "$br" info ../c2 > info_rel.txt 2>&1)
+check "[ $? -eq 0 ]" "a relative table path reads from the case directory"
+cp decreasing.tab c2/profile.tab
+(cd elsewhere && "$br" simulate ../c2 --quiet --out out > ../stdout.txt 2> ../stderr.txt)
+rc=$?
+check "[ $rc -eq 2 ] && grep -qF 'c2/profile.tab:4: beam_table: the first column must increase' stderr.txt && [ ! -e elsewhere/out ]" \
+  "a bad table named by a case: status 2, the table's file and line"
+
+# bad lines of the group name the case file and line
+cp -r c1 c3
+line=$(grep -n '^  beam_waist = ' c3/param_inputs | cut -d: -f1)
+sed -i 's/^  beam_waist = .*/  beam_waist = -1/' c3/param_inputs
+"$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
+check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam_waist:\" stderr.txt && [ ! -e out ]" \
+  "a negative waist in the group: param_inputs:$line named"
+sed -i 's/^  beam_waist = .*/  beam_wiast = 0.2/' c3/param_inputs
+"$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
+check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam_wiast: unknown label\" stderr.txt && [ ! -e out ]" \
+  "an unknown name in the group: param_inputs:$line named"
+sed -i 's/^  beam_wiast = .*/  beam = gaussian/' c3/param_inputs
+"$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
+check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam: given twice\" stderr.txt && [ ! -e out ]" \
+  "a name given twice in the group: param_inputs:$line named"
+
+check_summary
