@@ -11,7 +11,10 @@ printf '# rho I\n0 1\n0.2 0.5\n0.1 0.2\n' > decreasing.tab
 printf '0 1\n0.1 -0.5\n0.2 0\n' > negative.tab
 printf '0 1\n0.1 0.6\n0.2 0.1\n0.3 0\n' > good.tab
 
-# refused: status 2, stderr names `want`, no output directory (neither --out nor the default)
+# nothing written: neither the --out directory nor the default one
+nothing_written() { [ ! -e out ] && [ ! -e beamrider-out ] && [ ! -e elsewhere/out ]; }
+
+# refused: status 2, stderr names `want`, nothing written
 refused() { # want, then the --set arguments
   local want=$1; shift
   local cmd
@@ -20,7 +23,7 @@ refused() { # want, then the --set arguments
     [ "$cmd" = info ] || out=(--quiet --out out)
     "$br" $cmd "$@" "${out[@]}" > stdout.txt 2> stderr.txt
     local rc=$?
-    check "[ $rc -eq 2 ] && grep -qF -- \"$want\" stderr.txt && [ ! -e out ] && [ ! -e beamrider-out ]" \
+    check "[ $rc -eq 2 ] && grep -qF -- \"$want\" stderr.txt && nothing_written" \
       "$cmd $*: status 2 (got $rc), names '$want', writes nothing"
   done
 }
@@ -52,8 +55,9 @@ sets=(--set beam=supergaussian --set beam_waist=0.2 --set beam_order=4 --set bea
 "$br" init c1 --case p-star "${sets[@]}" > /dev/null 2>&1
 check "[ $? -eq 0 ] && grep -q '^Beam, Optics and Frame:' c1/param_inputs" \
   "init writes the group into param_inputs"
-check "grep -q '^  beam = supergaussian$' c1/param_inputs && grep -q '^  frame = free$' c1/param_inputs && grep -q '^  jitter_seed = 9$' c1/param_inputs" \
-  "the group holds name = value lines"
+for line in 'beam = supergaussian' 'frame = free' 'jitter_seed = 9' 'beam_tilt_y = -2'; do
+  check "grep -qx '  $line' c1/param_inputs" "the group holds the line '$line'"
+done
 check "! grep -q 'ring_lobes' c1/param_inputs" "the group holds only what differs from the defaults"
 "$br" info c1 | tail -n +2 > from_case.txt
 "$br" info --case p-star --memo-numerics "${sets[@]}" | tail -n +2 > from_set.txt
@@ -64,15 +68,21 @@ check "grep -q 'free flight: a0 = ' from_case.txt" "the case reads back as free 
 "$br" simulate c1 --quiet --no-plot --set final_time=0.5 --out run_case > /dev/null 2>&1
 "$br" simulate --case p-star --memo-numerics "${sets[@]}" --quiet --no-plot --set final_time=0.5 \
   --out run_set > /dev/null 2>&1
-strip() { python3 -c 'import json,sys; r=json.load(open(sys.argv[1])); print(json.dumps([e["parameters"] for e in r["runs"]] if "runs" in r else r.get("parameters"), sort_keys=True))' "$1" 2> /dev/null; }
-check "[ -n \"\$(strip run_case/run.json)\" ] && [ \"\$(strip run_case/run.json)\" = \"\$(strip run_set/run.json)\" ]" \
+params_of() { # the parameters of a run record's runs, as sorted JSON
+  python3 -c 'import json, sys
+runs = json.load(open(sys.argv[1]))["runs"]
+print(json.dumps([r["parameters"] for r in runs], sort_keys=True))' "$1" 2> /dev/null
+}
+check "[ -n \"\$(params_of run_case/run.json)\" ] &&
+       [ \"\$(params_of run_case/run.json)\" = \"\$(params_of run_set/run.json)\" ]" \
   "simulate's run record: the same parameters from the case and from --set"
 check "cmp -s run_case/pos_data run_set/pos_data" "the same run from the case and from --set"
 
 # a table path: written absolute by init (the case reads from anywhere), relative paths in a
 # hand-written case read from the case directory
 "$br" init c2 --case p-star --set beam=table --set beam_table=good.tab > /dev/null 2>&1
-check "grep -q \"^  beam_table = $work/good.tab\$\" c2/param_inputs" "init writes the table path absolute"
+check "grep -qx '  beam_table = $work/good.tab' c2/param_inputs" \
+  "init writes the table path absolute"
 mkdir -p elsewhere
 (cd elsewhere && "$br" info ../c2 > /dev/null 2>&1)
 check "[ $? -eq 0 ]" "the case reads from another directory"
@@ -83,7 +93,8 @@ check "[ $? -eq 0 ]" "a relative table path reads from the case directory"
 cp decreasing.tab c2/profile.tab
 (cd elsewhere && "$br" simulate ../c2 --quiet --out out > ../stdout.txt 2> ../stderr.txt)
 rc=$?
-check "[ $rc -eq 2 ] && grep -qF 'c2/profile.tab:4: beam_table: the first column must increase' stderr.txt && [ ! -e elsewhere/out ]" \
+check "[ $rc -eq 2 ] && nothing_written &&
+       grep -qF 'c2/profile.tab:4: beam_table: the first column must increase' stderr.txt" \
   "a bad table named by a case: status 2, the table's file and line"
 
 # bad lines of the group name the case file and line
@@ -91,15 +102,18 @@ cp -r c1 c3
 line=$(grep -n '^  beam_waist = ' c3/param_inputs | cut -d: -f1)
 sed -i 's/^  beam_waist = .*/  beam_waist = -1/' c3/param_inputs
 "$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
-check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam_waist:\" stderr.txt && [ ! -e out ]" \
+check "[ $? -eq 2 ] && nothing_written &&
+       grep -qF 'c3/param_inputs:$line: beam_waist:' stderr.txt" \
   "a negative waist in the group: param_inputs:$line named"
 sed -i 's/^  beam_waist = .*/  beam_wiast = 0.2/' c3/param_inputs
 "$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
-check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam_wiast: unknown label\" stderr.txt && [ ! -e out ]" \
+check "[ $? -eq 2 ] && nothing_written &&
+       grep -qF 'c3/param_inputs:$line: beam_wiast: unknown label' stderr.txt" \
   "an unknown name in the group: param_inputs:$line named"
 sed -i 's/^  beam_wiast = .*/  beam = gaussian/' c3/param_inputs
 "$br" simulate c3 --quiet --out out > stdout.txt 2> stderr.txt
-check "[ $? -eq 2 ] && grep -qF \"c3/param_inputs:$line: beam: given twice\" stderr.txt && [ ! -e out ]" \
+check "[ $? -eq 2 ] && nothing_written &&
+       grep -qF 'c3/param_inputs:$line: beam: given twice' stderr.txt" \
   "a name given twice in the group: param_inputs:$line named"
 
 check_summary

@@ -166,8 +166,8 @@ static void optics_curves(void)
     FILE *fp = fopen(DATA_DIR "/optics.tab", "r");
     char line[256];
     while (fp && n < 16 && fgets(line, sizeof line, fp))
-        if (line[0] != '#' &&
-            sscanf(line, "%lf %lf %lf %lf", &rows[n][0], &rows[n][1], &rows[n][2], &rows[n][3]) == 4)
+        if (line[0] != '#' && sscanf(line, "%lf %lf %lf %lf", &rows[n][0], &rows[n][1], &rows[n][2],
+                                     &rows[n][3]) == 4)
             n++;
     if (fp) fclose(fp);
     CHECK(n == 6, "the optics table file reads as six rows");

@@ -37,10 +37,12 @@ static struct frame3 beam_frame(const struct br_params *p)
     double e[3] = {tan(p->beam_tilt_deg[0] * deg), tan(p->beam_tilt_deg[1] * deg), 1};
     double ne = sqrt(e[0] * e[0] + e[1] * e[1] + 1);
     struct frame3 f;
-    for (int i = 0; i < 3; i++) f.e[i] = e[i] / ne;
+    for (int i = 0; i < 3; i++)
+        f.e[i] = e[i] / ne;
     double x[3] = {1 - f.e[0] * f.e[0], -f.e[0] * f.e[1], -f.e[0] * f.e[2]};
     double nx = sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
-    for (int i = 0; i < 3; i++) f.x[i] = x[i] / nx;
+    for (int i = 0; i < 3; i++)
+        f.x[i] = x[i] / nx;
     f.y[0] = f.e[1] * f.x[2] - f.e[2] * f.x[1];
     f.y[1] = f.e[2] * f.x[0] - f.e[0] * f.x[2];
     f.y[2] = f.e[0] * f.x[1] - f.e[1] * f.x[0];
@@ -57,7 +59,8 @@ static struct rule gauss(int n)
 {
     struct rule r = {n, {0}, {0}};
     gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc((size_t)n);
-    for (int i = 0; i < n; i++) gsl_integration_glfixed_point(0, 1, (size_t)i, &r.x[i], &r.w[i], t);
+    for (int i = 0; i < n; i++)
+        gsl_integration_glfixed_point(0, 1, (size_t)i, &r.x[i], &r.w[i], t);
     gsl_integration_glfixed_table_free(t);
     return r;
 }
@@ -173,8 +176,8 @@ static void collimated_power(void)
      * spline passes through them, the linear reading between samples is exact there to
      * (0.27 / 4096)^2 times its curvature) */
     double r0[3] = {-0.05, 0, 0}, r9[3] = {-0.05 + 0.09, 0, 0};
-    CHECK_REL(br_model_intensity(m, 0, r9, NULL) / br_model_intensity(m, 0, r0, NULL),
-              1.0 / 0.35, 1e-5, "table profile: the rows' ratio (linear reading of the spline)");
+    CHECK_REL(br_model_intensity(m, 0, r9, NULL) / br_model_intensity(m, 0, r0, NULL), 1.0 / 0.35,
+              1e-5, "table profile: the rows' ratio (linear reading of the spline)");
     br_model_free(m);
 
     /* a tilted Gaussian: the flux through a horizontal plane is I (u.Z), and the beam does
@@ -210,7 +213,8 @@ static void point_power(void)
     struct br_model *m = test_model(&p);
     double got = hemisphere_power(m, &p, 1.0, 40, 8, 64, 1);
     double want = P * 0.25 * (1 / 3.5 + 1 / 2.8);
-    printf("%-34s power / P = %.6f (memo convention), off by %.1e\n", "cosn 2.5 x 1.8", got / P, got / want - 1);
+    printf("%-34s power / P = %.6f (memo convention), off by %.1e\n", "cosn 2.5 x 1.8", got / P,
+           got / want - 1);
     CHECK_REL(got, want, power_tol, "cosn keeps the memo's 1/(4 pi): P (1/(nx+1) + 1/(ny+1)) / 4");
     br_model_free(m);
 
@@ -294,7 +298,8 @@ static void transverse(const double r[3], const double o[3], const double e[3], 
 {
     double s[3] = {r[0] - o[0], r[1] - o[1], r[2] - o[2]};
     double along = s[0] * e[0] + s[1] * e[1] + s[2] * e[2];
-    for (int i = 0; i < 3; i++) out[i] = s[i] - along * e[i];
+    for (int i = 0; i < 3; i++)
+        out[i] = s[i] - along * e[i];
 }
 
 static double dot(const double a[3], const double b[3])
@@ -307,8 +312,7 @@ static double dot(const double a[3], const double b[3])
 static void formulas(void)
 {
     const double w = 0.07, rho0 = 0.09;
-    const char *kinds[] = {"gaussian", "ring", "ring", "supergaussian", "cosn",
-                           "point-gaussian"};
+    const char *kinds[] = {"gaussian", "ring", "ring", "supergaussian", "cosn", "point-gaussian"};
     for (int kk = 0; kk < 6; kk++) {
         struct br_params p = beam(kinds[kk]);
         p.beam_waist = w;
@@ -326,8 +330,7 @@ static void formulas(void)
         const struct frame3 f = beam_frame(&p);
         const int point = !br_beam_collimated(kinds[kk]);
         const double o[3] = {p.beam_offset[0] + (point ? p.source[0] : 0),
-                             p.beam_offset[1] + (point ? p.source[1] : 0),
-                             point ? p.source[2] : 0};
+                             p.beam_offset[1] + (point ? p.source[1] : 0), point ? p.source[2] : 0};
         double worst = 0;
         for (int k = 0; k < 50; k++) {
             double r[3] = {0.04 + 0.1 * sin(1.3 * k), -0.03 + 0.1 * cos(2.1 * k),
@@ -362,16 +365,16 @@ static void formulas(void)
                         double a = i * h, wgt = i == 0 || i == 20000 ? 1 : i % 2 ? 4 : 2;
                         sum += wgt * exp(-2 * a * a / (th0 * th0)) * sin(a) * h / 3;
                     }
-                    want = P / (2 * M_PI * sum) * exp(-2 * theta * theta / (th0 * th0)) /
-                           (len * len);
+                    want =
+                        P / (2 * M_PI * sum) * exp(-2 * theta * theta / (th0 * th0)) / (len * len);
                 }
             }
             double got = br_model_intensity(m, 0, r, NULL);
             double scale = point ? want : 2 * P / (M_PI * w * w);
             worst = fmax(worst, fabs(got - want) / scale);
         }
-        printf("%-16s (K = %d) offset, tilted: worst |I - formula| %.2e\n", kinds[kk],
-               p.ring_lobes, worst);
+        printf("%-16s (K = %d) offset, tilted: worst |I - formula| %.2e\n", kinds[kk], p.ring_lobes,
+               worst);
         /* the point-gaussian's G0 from Simpson's rule in the test (h^4 / 180 of the fourth
          * derivative: 1e-16) */
         CHECK_NEAR(worst, 0, 1e-13, "intensity off an offset, tilted axis");

@@ -28,7 +28,8 @@ static void force_at(const struct br_model *m, double t, double f[3], double acc
     br_model_radiation(m, &s, f, tq);
     br_model_derivative(m, t, s.x, dx);
     const struct br_params *p = br_model_params(m);
-    for (int i = 0; i < 3; i++) acc[i] = dx[BR_X_VEL + i] - p->gravity[i];
+    for (int i = 0; i < 3; i++)
+        acc[i] = dx[BR_X_VEL + i] - p->gravity[i];
 }
 
 static void modulation(void)
@@ -53,12 +54,13 @@ static void modulation(void)
             double t = 0.0137 + 0.0411 * k, f[3], a[3];
             force_at(m, t, f, a);
             double phase = hz * t - floor(hz * t);
-            double want = wave ? (phase < 0.25 ? 1 + depth : 1 - depth)
-                               : 1 + depth * sin(2 * M_PI * hz * t);
+            double want =
+                wave ? (phase < 0.25 ? 1 + depth : 1 - depth) : 1 + depth * sin(2 * M_PI * hz * t);
             /* the factor multiplies the force's scale: a few roundings */
             for (int i = 0; i < 3; i++) {
                 CHECK_NEAR(f[i], want * f0[i], 1e-14 * fabs(f0[2]),
-                           wave ? "pulsed power: F(t) = (1 +- m) F0" : "F(t) = (1 + m sin 2 pi f t) F0");
+                           wave ? "pulsed power: F(t) = (1 +- m) F0"
+                                : "F(t) = (1 + m sin 2 pi f t) F0");
                 CHECK_NEAR(a[i], want * a0[i], 1e-14 * fabs(a0[2]),
                            "the derivative's radiation acceleration scales the same");
             }
@@ -84,7 +86,8 @@ static void sine_jitter(void)
         double t = 0.093 * k, shift = sqrt(2) * 0.01 * sin(2 * M_PI * 0.7 * t);
         double r[3] = {0.05 * cos(k), 0.04 * sin(2.0 * k), 0.1};
         double moved[3] = {r[0] - shift, r[1], r[2]};
-        double I = br_model_intensity(m, t, r, NULL), I0 = br_model_intensity(steady, 0, moved, NULL);
+        double I = br_model_intensity(m, t, r, NULL),
+               I0 = br_model_intensity(steady, 0, moved, NULL);
         worst = fmax(worst, fabs(I - I0) / I0);
     }
     /* the same exponential of arguments a rounding apart */
@@ -202,8 +205,8 @@ static void ou_reproducible(void)
         const double *ra = a.v + (size_t)k * a.width, *rb = b.v + (size_t)k * b.width;
         const double *rc = c.v + (size_t)k * c.width;
         same &= memcmp(ra, rb, a.width * sizeof(double)) == 0;
-        apart = fmax(apart, hypot(ra[1 + BR_X_POS] - rc[1 + BR_X_POS],
-                                  ra[2 + BR_X_POS] - rc[2 + BR_X_POS]));
+        apart = fmax(
+            apart, hypot(ra[1 + BR_X_POS] - rc[1 + BR_X_POS], ra[2 + BR_X_POS] - rc[2 + BR_X_POS]));
     }
     printf("OU jitter: seeds 7 and 8 end up to %.3g m apart laterally\n", apart);
     CHECK(same, "the same seed: every row bit for bit the same");

@@ -57,8 +57,7 @@ static void run(const struct br_model *m, struct rows *r)
           "the 20-s run ends bounded");
 }
 
-static void compare(enum br_integrator_kind integrator, const char *name, double power,
-                    int joints)
+static void compare(enum br_integrator_kind integrator, const char *name, double power, int joints)
 {
     struct br_params pf = base();
     /* joints: the hinge's two axes and the slider along the mast free (springs, dashpots, the
@@ -103,10 +102,12 @@ static void compare(enum br_integrator_kind integrator, const char *name, double
         bitwise &= memcmp(rf->v[k], rl->v[k], sizeof rf->v[k]) == 0;
         for (int i = 0; i < 2; i++) {
             swing = fmax(swing, fabs(rl->v[k][1 + BR_X_POS + i]));
-            worst_pos = fmax(worst_pos, fabs(rf->v[k][1 + BR_X_POS + i] - rl->v[k][1 + BR_X_POS + i]));
+            worst_pos =
+                fmax(worst_pos, fabs(rf->v[k][1 + BR_X_POS + i] - rl->v[k][1 + BR_X_POS + i]));
         }
         for (int i = 0; i < 4; i++)
-            worst_att = fmax(worst_att, fabs(rf->v[k][1 + BR_X_QUAT + i] - rl->v[k][1 + BR_X_QUAT + i]));
+            worst_att =
+                fmax(worst_att, fabs(rf->v[k][1 + BR_X_QUAT + i] - rl->v[k][1 + BR_X_QUAT + i]));
     }
     printf("%s: 20 s, %s; lateral %.2e m of a %.3g m swing, attitude %.2e\n", name,
            bitwise ? "every row bit for bit the same" : "rows differ", worst_pos, swing, worst_att);

@@ -24,7 +24,8 @@ static struct br_params disc(double refl, double diffuse, double tau)
 {
     struct br_params p = br_params_default();
     p.shape_terms = 1;
-    for (int k = 0; k < BR_SHAPE_MAX; k++) p.shape[k] = 0.0;
+    for (int k = 0; k < BR_SHAPE_MAX; k++)
+        p.shape[k] = 0.0;
     p.half_span[0] = p.half_span[1] = a_disc;
     p.quadrature = BR_QUAD_POLAR_GAUSS;
     snprintf(p.beam, sizeof p.beam, "tophat");
@@ -134,7 +135,9 @@ static void flat_disc(void)
     /* thermal re-emission of a black disc (alpha = 1): the front face (lit, upstream) emits
      * against the light, its recoil pushes along n; E = (2/3)(eps_f - eps_b)/(eps_f + eps_b)
      * adds alpha E IA cos psi / c along n */
-    const struct { double ef, eb; } em[] = {{0.3, 0.6}, {0.9, 0.1}, {0.5, 0.5}, {0.05, 0.0}};
+    const struct {
+        double ef, eb;
+    } em[] = {{0.3, 0.6}, {0.9, 0.1}, {0.5, 0.5}, {0.05, 0.0}};
     for (int k = 0; k < 4; k++) {
         double E = (2.0 / 3.0) * (em[k].ef - em[k].eb) / (em[k].ef + em[k].eb);
         char what[160];
@@ -143,9 +146,9 @@ static void flat_disc(void)
             p.emissivity[0] = em[k].ef;
             p.emissivity[1] = em[k].eb;
             p.beam_tilt_deg[0] = tilted ? 40.0 : 0.0;
-            snprintf(what, sizeof what, "black disc, eps_f %g, eps_b %g, at %g deg: alpha E "
-                     "along n",
-                     em[k].ef, em[k].eb, p.beam_tilt_deg[0]);
+            snprintf(what, sizeof what,
+                     "black disc, eps_f %g, eps_b %g, at %g deg: alpha E along n", em[k].ef,
+                     em[k].eb, p.beam_tilt_deg[0]);
             check_disc(what, &p, 0, p.beam_tilt_deg[0], 1, E);
         }
     }
@@ -180,12 +183,13 @@ static void flat_disc(void)
  * intensity I; theta the angle of an element from the axis at the centre of curvature. The
  * downstream normal is radial, so cos psi = cos theta = n_z, dA = 2 pi R^2 sin theta d theta,
  * and by symmetry only F_z remains:
- *   specular:   F = int 2 I cos^3 theta dA / c          = pi I R^2 (1 - cos^4 beta) / c
- *   absorbing:  F = int I cos theta dA / c              = pi I a^2 / c
+ *   specular:   F = int 2 I cos^3 theta dA / c = pi I R^2 (1 - cos^4 beta) / c
+ *   absorbing:  F = int I cos theta dA / c = pi I a^2 / c
  *   Lambertian: F = int I cos theta (1 + (2/3) cos theta) dA / c
- *                                                     = pi I R^2 (sin^2 beta + (4/9)(1 - cos^3 beta)) / c
- * For the hemisphere (beta = 90 deg) these are pi I R^2 / c, pi I R^2 / c and (13/9) pi I R^2 / c.
- * (The absorbing one holds for any surface: it catches the power on its shadow pi a^2.)
+ *                 = pi I R^2 (sin^2 beta + (4/9)(1 - cos^3 beta)) / c
+ * For the hemisphere (beta = 90 deg) these are pi I R^2 / c, pi I R^2 / c and
+ * (13/9) pi I R^2 / c. (The absorbing one holds for any surface: it catches the power on its
+ * shadow pi a^2.)
  *
  * The polynomial shape z = sum c_k u^k (u = r / a, nine terms) takes the Taylor series of the
  * concave cap z = -(R - sqrt(R^2 - r^2)), apex up, centre of curvature on the source side:
@@ -210,7 +214,8 @@ static double cap_integrand(double r, void *ctx)
 {
     const struct slope_ctx *s = ctx;
     double u = r / s->a, d = 0;
-    for (int k = BR_SHAPE_MAX - 1; k >= 1; k--) d = d * u + k * s->c[k];
+    for (int k = BR_SHAPE_MAX - 1; k >= 1; k--)
+        d = d * u + k * s->c[k];
     d /= s->a; /* dz/dr */
     double q = 1 + d * d;
     return 2 * M_PI * r / (s->lambert ? sqrt(q) : q);
@@ -258,10 +263,12 @@ static void sphere_cap(void)
     p.shape[6] = -pow(a, 6) / (16 * pow(R, 5));
     p.shape[8] = -5 * pow(a, 8) / (128 * pow(R, 7));
     p.gauss_radial = 32; /* the radial rule exact to rounding for these smooth integrands */
-    struct { const char *what; double refl, diffuse; } kinds[3] = {
-        {"specular cap: pi I R^2 (1 - cos^4 beta) / c", 1, 0},
-        {"absorbing cap: pi I a^2 / c", 0, 0},
-        {"Lambertian cap: pi I R^2 (sin^2 beta + (4/9)(1 - cos^3 beta)) / c", 0, 1}};
+    struct {
+        const char *what;
+        double refl, diffuse;
+    } kinds[3] = {{"specular cap: pi I R^2 (1 - cos^4 beta) / c", 1, 0},
+                  {"absorbing cap: pi I a^2 / c", 0, 0},
+                  {"Lambertian cap: pi I R^2 (sin^2 beta + (4/9)(1 - cos^3 beta)) / c", 0, 1}};
     /* the Taylor polynomial's error (above); the absorbing force does not depend on the shape */
     const double approx_tol[3] = {1.5e-4, 1e-13, 3e-5};
     for (int kind = 0; kind < 3; kind++) {
@@ -269,18 +276,17 @@ static void sphere_cap(void)
         p.diffuse = kinds[kind].diffuse;
         double f[3], t[3];
         force(&p, 0, f, t);
-        printf("%s: kernel / closed form - 1 = %.3e\n", kinds[kind].what,
-               f[2] / closed[kind] - 1);
+        printf("%s: kernel / closed form - 1 = %.3e\n", kinds[kind].what, f[2] / closed[kind] - 1);
         CHECK_REL(f[2], closed[kind], approx_tol[kind], kinds[kind].what);
         /* the polynomial cap actually built, by quadrature of its own slope (GSL): the kernel
          * sums 32 x 32 elements of the same integrand, agreeing to rounding (measured 1e-15);
          * 1e-12 */
         struct slope_ctx sc = {p.shape, a, kind == 2};
-        double built = kind == 1 ? M_PI * a * a * I / c_light
-                       : kind == 0
-                           ? 2 * I / c_light * integrate(cap_integrand, &sc, 0, a)
-                           : I / c_light *
-                                 (M_PI * a * a + (2.0 / 3.0) * integrate(cap_integrand, &sc, 0, a));
+        double built =
+            kind == 1 ? M_PI * a * a * I / c_light
+            : kind == 0
+                ? 2 * I / c_light * integrate(cap_integrand, &sc, 0, a)
+                : I / c_light * (M_PI * a * a + (2.0 / 3.0) * integrate(cap_integrand, &sc, 0, a));
         CHECK_REL(f[2], built, 1e-12, "the polynomial cap: kernel against quadrature of its slope");
         CHECK_NEAR(hypot(f[0], f[1]), 0, 1e-13 * f[2], "the cap: no lateral force (symmetry)");
     }
