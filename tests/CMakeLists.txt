@@ -71,6 +71,7 @@ endif()
 
 # beams and optics beyond the memo: closed forms, profiles, kernels, time variation, frames
 br_test(test_optics_laws physics/test_optics_laws.c)
+target_compile_definitions(test_optics_laws PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/data")
 br_test(test_beam_profiles physics/test_beam_profiles.c)
 target_compile_definitions(test_beam_profiles PRIVATE DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/physics/data")
 br_test(test_beam_kernels physics/test_beam_kernels.c)

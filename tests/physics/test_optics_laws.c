@@ -14,6 +14,10 @@
 #include "check.h"
 #include "physics/model.h"
 
+#ifndef DATA_DIR
+#define DATA_DIR "."
+#endif
+
 static const double c_light = 299792458.0;
 static const double P = 1e6, R_beam = 100.0, a_disc = 0.11;
 
@@ -295,9 +299,89 @@ static void sphere_cap(void)
           "the cap's specular and Lambertian forces differ by far more than the tolerance");
 }
 
+/* A perfectly specular spherical cap feels no torque about its centre of curvature, for any
+ * pose and any beam: each element's force lies along its normal, and every normal passes
+ * through the centre. The polynomial cap's normals miss it by at most the angle eps (measured
+ * from the elements: the Taylor series' slope error), so |T_C| <= eps R_max sum |dF|; the
+ * forces of lit elements lie along normals within 30 deg of the axis, and the light comes in
+ * up to 33 deg off it (20 deg of attitude about each axis and the beam's 5 deg), so no dF is
+ * more than 63 deg from F and sum |dF| <= |F| / cos 63 deg = 2.2 |F|: the bound 3 eps R_max |F|
+ * (measured: under a tenth of it). */
+static void sphere_torque(void)
+{
+    const double beta = beta_deg * M_PI / 180, a = R_sphere * sin(beta), R = R_sphere;
+    const struct {
+        const char *kind;
+        double w, order, Rb, rho0;
+        int lobes;
+        const char *table;
+    } beams[] = {
+        {"cosn", 0, 0, 0, 0, 0, NULL},
+        {"point-gaussian", 0, 0, 0, 0, 0, NULL},
+        {"point-table", 0, 0, 0, 0, 0, DATA_DIR "/beam_pattern.tab"},
+        {"gaussian", 0.12, 0, 0, 0, 0, NULL},
+        {"supergaussian", 0.12, 4, 0, 0, 0, NULL},
+        {"tophat", 0, 0, 0.09, 0, 0, NULL},
+        {"ring", 0.05, 0, 0, 0.075, 4, NULL},
+        {"donut", 0.1, 0, 0, 0, 0, NULL},
+        {"table", 0, 0, 0, 0, 0, DATA_DIR "/beam_profile.tab"},
+    };
+    for (size_t b = 0; b < sizeof beams / sizeof beams[0]; b++) {
+        struct br_params p = disc(1, 0, 0);
+        p.half_span[0] = p.half_span[1] = a;
+        p.shape_terms = BR_SHAPE_MAX;
+        p.shape[2] = -a * a / (2 * R);
+        p.shape[4] = -pow(a, 4) / (8 * pow(R, 3));
+        p.shape[6] = -pow(a, 6) / (16 * pow(R, 5));
+        p.shape[8] = -5 * pow(a, 8) / (128 * pow(R, 7));
+        snprintf(p.beam, sizeof p.beam, "%s", beams[b].kind);
+        p.beam_waist = beams[b].w;
+        if (beams[b].order > 0) p.beam_order = beams[b].order;
+        p.beam_radius = beams[b].Rb;
+        p.ring_radius = beams[b].rho0;
+        if (beams[b].lobes) p.ring_lobes = beams[b].lobes;
+        if (beams[b].table) snprintf(p.beam_table, sizeof p.beam_table, "%s", beams[b].table);
+        p.beam_divergence_deg = 25;
+        p.beam_offset[0] = 0.02;
+        p.beam_tilt_deg[1] = 5;
+        struct br_model *m = test_model(&p);
+        /* the centre of curvature in frame A (origin at the reflector CM) */
+        const vec3 C = v3_sub(v3(0, 0, -R), m->surface_offset);
+        double eps = 0, rmax = 0;
+        for (int i = 0; i < m->el.n; i++) {
+            vec3 arm = v3_sub(v3(m->el.px[i], m->el.py[i], m->el.pz[i]), C);
+            vec3 n = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]);
+            eps = fmax(eps, v3_norm(v3_cross(arm, n)) / v3_norm(arm));
+            rmax = fmax(rmax, v3_norm(arm));
+        }
+        double worst = 0, about_cm = 0;
+        for (int k = 0; k < 20; k++) {
+            struct br_initial ic = {{0.04 * sin(k), 0.03 * cos(2 * k), 0.02 * sin(5 * k)},
+                                    {0, 0, 0},
+                                    {20 * sin(3 * k), 20 * cos(7 * k), 41.0 * k},
+                                    {0, 0, 0}};
+            struct br_state s;
+            br_state_from_initial(m, &ic, &s);
+            double f[3], t[3];
+            br_model_radiation(m, &s, f, t);
+            vec3 F = v3_load(f), TC = v3_sub(v3_load(t), v3_cross(C, F));
+            worst = fmax(worst, v3_norm(TC) / (rmax * v3_norm(F)));
+            about_cm = fmax(about_cm, v3_norm(v3_load(t)) / (rmax * v3_norm(F)));
+        }
+        printf("specular cap, %-14s |T_C| / (R |F|) up to %.2e (bound 3 eps = %.2e); about the "
+               "CM %.2e\n",
+               beams[b].kind, worst, 3 * eps, about_cm);
+        CHECK_NEAR(worst, 0, 3 * eps, "specular cap: no torque about the centre of curvature");
+        /* the bound is tight enough to mean something: about the CM the torque is far larger */
+        CHECK(about_cm > 20 * eps, "specular cap: the torque about the CM is not small");
+        br_model_free(m);
+    }
+}
+
 int main(void)
 {
     flat_disc();
     sphere_cap();
+    sphere_torque();
     return check_summary();
 }
