@@ -7,6 +7,8 @@
 #ifndef BR_BEAM_H
 #define BR_BEAM_H
 
+#include <math.h>
+
 #include "beamrider.h"
 #include "core/vecmath.h"
 
@@ -57,16 +59,26 @@ struct br_optics {
     double absorbed; /* alpha + rho_d: the share along the light */
     double normal;   /* (2/3) rho_d + alpha E: the share along the normal beyond specular */
     double emission; /* E = (2/3) (eps_f - eps_b) / (eps_f + eps_b), 0 without emission */
-    int table;       /* 1: rho_s, rho_d, tau from the curves below, against cos psi */
+    int table;       /* 1: rho_s, rho_d, tau from the curves below, against br_optics_variable */
     struct br_curve rho_s, rho_d, tau;
 };
+
+/* the variable the optics curves are sampled in: v = sqrt(1 - cos psi), 0 at normal incidence
+ * and 1 at grazing. psi is about sqrt(2) v near normal incidence, where cos psi is flat, so a
+ * curve smooth in psi is smooth in v too and reads accurately there (in cos psi, a linear
+ * reading was off by 4e-4 within 2 deg of the normal) */
+static inline double br_optics_variable(double cos_psi)
+{
+    return sqrt(cos_psi < 1.0 ? 1.0 - cos_psi : 0.0);
+}
 
 /* the optics coefficients at cos psi for a table */
 static inline void br_optics_at(const struct br_optics *o, double c, double *specular,
                                 double *absorbed, double *normal)
 {
-    double rs = br_curve_at(&o->rho_s, c), rd = br_curve_at(&o->rho_d, c);
-    double alpha = 1.0 - rs - rd - br_curve_at(&o->tau, c);
+    double v = br_optics_variable(c);
+    double rs = br_curve_at(&o->rho_s, v), rd = br_curve_at(&o->rho_d, v);
+    double alpha = 1.0 - rs - rd - br_curve_at(&o->tau, v);
     *specular = 2.0 * rs;
     *absorbed = alpha + rd;
     *normal = (2.0 / 3.0) * rd + alpha * o->emission;

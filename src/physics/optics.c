@@ -11,11 +11,12 @@
 #include "core/error.h"
 #include "core/table.h"
 
-enum { SAMPLES = 2048 }; /* table optics: intervals of cos psi on [0, 1] */
+enum { SAMPLES = 2048 }; /* table optics: intervals of v = sqrt(1 - cos psi) on [0, 1] */
 
-static double incidence_degrees(double cos_psi)
+/* the incidence angle of br_optics_variable v */
+static double incidence_degrees(double v)
 {
-    return acos(fmin(1.0, fmax(0.0, cos_psi))) * 180.0 / M_PI;
+    return acos(fmin(1.0, fmax(0.0, 1.0 - v * v))) * 180.0 / M_PI;
 }
 
 static enum br_status check_fraction(const char *field, double v, struct br_error *err)
@@ -41,7 +42,7 @@ static enum br_status read_table(const struct br_params *p, struct br_optics *o,
                         "%s: at psi = %g deg rho_s + rho_d + tau = %g exceeds 1", p->optics_table,
                         row[0], row[1] + row[2] + row[3]);
     }
-    /* sampled against cos psi; beyond the table's angles its end rows hold */
+    /* sampled against v = sqrt(1 - cos psi); beyond the table's angles its end rows hold */
     struct br_curve *c[3] = {&o->rho_s, &o->rho_d, &o->tau};
     for (int k = 0; !s && k < 3; k++)
         s = br_curve_resample(&t, k + 1, incidence_degrees, 0.0, 1.0, SAMPLES, 1, c[k], err);

@@ -28,8 +28,9 @@ static struct shares shares_at(const struct br_model *m, double cpsi)
 {
     const struct br_params *p = br_model_params(m);
     if (!p->optics_table[0]) return (struct shares){p->reflectivity, p->diffuse, p->transmittance};
-    return (struct shares){br_curve_at(&m->optics.rho_s, cpsi), br_curve_at(&m->optics.rho_d, cpsi),
-                           br_curve_at(&m->optics.tau, cpsi)};
+    const double v = br_optics_variable(cpsi);
+    return (struct shares){br_curve_at(&m->optics.rho_s, v), br_curve_at(&m->optics.rho_d, v),
+                           br_curve_at(&m->optics.tau, v)};
 }
 
 /* `swap_emission`: the brute force with eps_f and eps_b exchanged (a wrong law, to see that
@@ -174,8 +175,7 @@ static void optics_curves(void)
     struct br_params p = params_for(&beams[3], &optics[3]);
     struct br_model *m = test_model(&p);
     const struct br_curve *curve[3] = {&m->optics.rho_s, &m->optics.rho_d, &m->optics.tau};
-    /* worst error from 10 deg, from 3 to 10 deg, under 3 deg */
-    double x[16], y[16], worst[3] = {0, 0, 0};
+    double x[16], y[16], worst = 0;
     for (int c = 0; c < 3; c++) {
         for (int r = 0; r < n; r++) {
             x[r] = rows[r][0];
@@ -185,25 +185,22 @@ static void optics_curves(void)
         gsl_interp_init(sp, x, y, (size_t)n);
         for (int k = 0; k <= 900; k++) {
             double psi = 0.1 * k, want = gsl_interp_eval(sp, x, y, psi, NULL);
-            double got = br_curve_at(curve[c], cos(psi * M_PI / 180));
-            int range = psi >= 10 ? 0 : psi >= 3 ? 1 : 2;
-            worst[range] = fmax(worst[range], fabs(got - want));
+            double got = br_curve_at(curve[c], br_optics_variable(cos(psi * M_PI / 180)));
+            worst = fmax(worst, fabs(got - want));
         }
         gsl_interp_free(sp);
     }
-    printf("optics table: resampled curves against the spline: %.2e from 10 deg, %.2e from 3 "
-           "deg, %.2e below\n",
-           worst[0], worst[1], worst[2]);
-    /* 2048 intervals of cos psi read linearly: the error is (d cos)^2 / 8 = 3e-8 times the
-     * curve's second derivative in cos psi, f''(psi) / sin^2 psi - f'(psi) cos psi / sin^3 psi,
-     * which grows toward normal incidence where cos psi is flat: about 3e-7 at 10 deg, 1e-5 at
-     * 3 deg; under 3 deg the first interval (psi up to 1.8 deg) is read linearly in cos psi */
-    CHECK_NEAR(worst[0], 0, 1e-6, "optics table curves (from 10 deg): the file's spline");
-    CHECK_NEAR(worst[1], 0, 3e-5, "optics table curves (3 to 10 deg): the file's spline");
-    CHECK_NEAR(worst[2], 0, 1e-3, "optics table curves (under 3 deg): the file's spline");
+    printf("optics table: resampled curves against the spline: %.2e\n", worst);
+    /* 2048 intervals of v = sqrt(1 - cos psi) read linearly: the error is (dv)^2 / 8 = 3e-8
+     * times the curve's second derivative in v, which stays bounded (psi'(v) = 2 / sqrt(2 -
+     * v^2) lies between sqrt 2 and 2 rad): measured 6e-8 at every angle, normal incidence
+     * included (read in cos psi it was 4e-4 within 2 deg of the normal) */
+    CHECK_NEAR(worst, 0, 1e-6, "optics table curves: the file's spline at every angle");
     /* at normal incidence and at grazing the curves hold the rows */
-    CHECK_NEAR(br_curve_at(curve[0], 1.0), 0.80, 1e-15, "rho_s at psi = 0: the first row");
-    CHECK_NEAR(br_curve_at(curve[1], 0.0), 0.20, 1e-15, "rho_d at psi = 90 deg: the last row");
+    CHECK_NEAR(br_curve_at(curve[0], br_optics_variable(1.0)), 0.80, 1e-15,
+               "rho_s at psi = 0: the first row");
+    CHECK_NEAR(br_curve_at(curve[1], br_optics_variable(0.0)), 0.20, 1e-15,
+               "rho_d at psi = 90 deg: the last row");
     br_model_free(m);
 }
 
