@@ -66,7 +66,8 @@ enum br_quadrature {
 
 /* The frame the vehicle is simulated in (docs/beams.md, frames): levitation in gravity (the
  * memo's; the power trimmed to hold the weight) or free flight (no gravity, the power given; the
- * co-accelerating frame, in which the thrust's acceleration a0 acts like gravity -a0 Z). */
+ * co-accelerating frame, in which the thrust's acceleration a0 acts like gravity -a0 Z, or -a0
+ * along the beam's axis when it is tilted). */
 enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
 
 /* Power modulation P(t) = P0 (1 + m w(t)): w a sine of the modulation frequency, or a pulse
@@ -286,7 +287,8 @@ double br_model_intensity(const struct br_model *m, double t, const double r[3],
                           double direction[3]);
 
 /* Free flight: the acceleration a0 the beam gives the vehicle in the trimmed null state, m/s^2
- * (the co-accelerating frame's pseudo-gravity is -a0 Z); 0 in levitation. */
+ * along the beam's axis (the co-accelerating frame's pseudo-gravity is -a0 Z, or -a0 along the
+ * tilted axis); 0 in levitation. */
 double br_model_acceleration(const struct br_model *m);
 
 /* 1 when the beam varies in time (power modulation or jitter): linearisation and Floquet

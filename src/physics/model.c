@@ -34,8 +34,10 @@ static double lowest_surface_point(const struct br_params *p, double offset)
 }
 
 /* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim); in free flight
- * the power is given and the thrust's acceleration a0 = F_z / m becomes the pseudo-gravity
- * -a0 Z of the co-accelerating frame (project docs, frames) */
+ * the power is given and the thrust's acceleration along the beam's axis e, a0 = F.e / m,
+ * becomes the pseudo-gravity -a0 e of the frame accelerating along it (project docs, frames):
+ * a collimated beam is the same all along its axis, so that frame sees a steady beam (e = Z
+ * unless the beam is tilted; a frame accelerating along Z would see a tilted axis drift) */
 static enum br_status trim(struct br_model *m, struct br_error *err)
 {
     struct br_state s;
@@ -50,14 +52,15 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
                            "free flight needs the transmitted power (--set power=MW): there is "
                            "no weight to trim it to");
         m->power = m->p.power_w;
-        m->acceleration = m->power * f[2] / m->mass;
+        const vec3 e = m->beam.axis;
+        m->acceleration = m->power * v3_dot(v3_load(f), e) / m->mass;
         if (!(m->acceleration > 0) || !isfinite(m->acceleration))
             return br_fail(err, BR_ERR_CANNOT_LEVITATE, "beam",
                            "the beam gives no forward thrust at the null state (a0 = %g m/s^2): "
                            "the vehicle cannot ride it",
                            m->acceleration);
-        m->gravity = v3(0, 0, -m->acceleration);
-        br_model_slider_preload(m); /* the slider carries body B's weight under -a0 Z */
+        m->gravity = v3_scale(e, -m->acceleration);
+        br_model_slider_preload(m); /* the slider carries body B's weight under -a0 e */
     } else if (!m->p.power_trim) {
         m->power = m->p.power_w;
     } else if (m->gravity.x == 0 && m->gravity.y == 0 && m->gravity.z == 0) {

@@ -65,7 +65,7 @@ struct br_model {
 
     struct br_beam beam;
     struct br_optics optics;
-    vec3 source, gravity;        /* gravity: in free flight the pseudo-gravity -a0 Z */
+    vec3 source, gravity;        /* gravity: in free flight the pseudo-gravity -a0 e */
     double power;                /* W */
     double force_scale;          /* P norm / c (cos^n: P / (4 pi c)) */
     double acceleration;         /* free flight: a0, m/s^2; 0 in levitation */

@@ -70,7 +70,7 @@ static void compare(enum br_integrator_kind integrator, const char *name, double
     struct br_model *free_m = test_model(&pf);
     const double a0 = br_model_acceleration(free_m);
 
-    /* a0 = F_z(null) / m for the given power */
+    /* a0 = F_z(null) / m for the given power (the beam along Z) */
     struct br_state s;
     br_state_from_initial(free_m, NULL, &s);
     double f[3], t[3];
@@ -130,8 +130,62 @@ static void compare(enum br_integrator_kind integrator, const char *name, double
     br_model_free(lev);
 }
 
+/* The co-accelerating frame against the inertial one: the same vehicle with no gravity and the
+ * power given, simulated where it really flies (it accelerates to 20 m/s and 200 m in 20 s),
+ * must be the free-flight run carried along by the frame: r = r_frame + e a0 t^2 / 2 with e
+ * the direction the frame accelerates, the beam's axis (a collimated beam is the same all
+ * along its axis, and nowhere else: with a tilted beam a frame accelerating along Z would see
+ * the axis drift across it). The two integrate different numbers (the inertial run's height
+ * and speed grow), so they agree to the integrators' tolerance grown by the swinging, not to
+ * rounding: measured 1.4e-8 m and 3e-8 in the quaternion; 1e-7 m and 1e-6 */
+static void against_inertial(double tilt_x, double tilt_y)
+{
+    struct br_params pf = base();
+    pf.frame = BR_FRAME_FREE;
+    pf.power_trim = 0;
+    pf.power_w = 2e6;
+    pf.beam_tilt_deg[0] = tilt_x;
+    pf.beam_tilt_deg[1] = tilt_y;
+    pf.bound_radius = 1e3;
+    pf.bound_height = 1e4;
+    struct br_params pi = pf;
+    pi.frame = BR_FRAME_LEVITATION;
+    pi.gravity[0] = pi.gravity[1] = pi.gravity[2] = 0;
+    struct br_model *mf = test_model(&pf), *mi = test_model(&pi);
+    const double a0 = br_model_acceleration(mf), deg = M_PI / 180;
+    double e[3] = {tan(tilt_x * deg), tan(tilt_y * deg), 1},
+           ne = sqrt(1 + e[0] * e[0] + e[1] * e[1]);
+    for (int i = 0; i < 3; i++)
+        e[i] /= ne;
+    struct rows *rf = malloc(sizeof *rf), *ri = malloc(sizeof *ri);
+    run(mf, rf);
+    run(mi, ri);
+    double worst_pos = 0, worst_att = 0;
+    for (int k = 0; k < rf->n && k < ri->n; k++) {
+        double t = rf->v[k][0], carried = 0.5 * a0 * t * t;
+        for (int i = 0; i < 3; i++)
+            worst_pos = fmax(worst_pos, fabs(ri->v[k][1 + BR_X_POS + i] - carried * e[i] -
+                                             rf->v[k][1 + BR_X_POS + i]));
+        for (int i = 0; i < 4; i++)
+            worst_att =
+                fmax(worst_att, fabs(ri->v[k][1 + BR_X_QUAT + i] - rf->v[k][1 + BR_X_QUAT + i]));
+    }
+    printf("free flight against the inertial run, beam tilted %g, %g deg: position %.2e m, "
+           "attitude %.2e\n",
+           tilt_x, tilt_y, worst_pos, worst_att);
+    CHECK(rf->n == 201 && ri->n == 201, "both runs give their 201 rows");
+    CHECK_NEAR(worst_pos, 0, 1e-7, "free flight: the inertial run carried by the frame (position)");
+    CHECK_NEAR(worst_att, 0, 1e-6, "free flight: the inertial run carried by the frame (attitude)");
+    free(rf);
+    free(ri);
+    br_model_free(mf);
+    br_model_free(mi);
+}
+
 int main(void)
 {
+    against_inertial(0, 0);
+    against_inertial(3, -2);
     const double powers[] = {2e6, 1.37e6, 3.1e6, 5.55e6, 7.77e6};
     for (int k = 0; k < 5; k++) {
         compare(BR_INTEGRATOR_RK8PD, "adaptive 8(7)", powers[k], 0);
