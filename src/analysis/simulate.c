@@ -76,6 +76,20 @@ static int bounce(const struct br_model *m, const struct br_state *s, struct br_
     return 0;
 }
 
+/* the squared distance of r from the beam's steady axis: through the source, or for a
+ * collimated beam through (beam_x, beam_y, 0), along the axis (Z unless tilted; for the memo's
+ * beam exactly dx^2 + dy^2 from the source) */
+static double off_axis2(const struct br_model *m, const double *r)
+{
+    const struct br_beam *b = &m->beam;
+    vec3 anchor = b->type->family == BR_BEAM_POINT ? m->source : v3(0, 0, 0);
+    anchor.x += b->offset[0];
+    anchor.y += b->offset[1];
+    vec3 q = v3_sub(v3_load(r), anchor);
+    vec3 across = v3_sub(q, v3_scale(b->axis, v3_dot(q, b->axis)));
+    return v3_dot(across, across);
+}
+
 /* the boundedness criteria (docs/model.md): BR_OK while the motion stays in bounds; the model
  * has resolved the default bounds */
 static enum br_status bounds(const struct br_model *m, const struct br_state *s, const double *x0,
@@ -83,12 +97,11 @@ static enum br_status bounds(const struct br_model *m, const struct br_state *s,
 {
     const struct br_params *p = &m->p;
     const double *r = s->x + BR_X_POS;
-    double dx = r[0] - m->source.x, dy = r[1] - m->source.y;
     if (br_state_tilt(s) > p->bound_tilt_deg * M_PI / 180.0) {
         rep->criterion = "bound_tilt";
         return BR_FELL_OVER;
     }
-    if (dx * dx + dy * dy > p->bound_radius * p->bound_radius) {
+    if (off_axis2(m, r) > p->bound_radius * p->bound_radius) {
         rep->criterion = "bound_radius";
         return BR_LEFT_BEAM;
     }
