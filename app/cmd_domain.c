@@ -208,11 +208,16 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
  * source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis, hinge axes along
  * x or y (a reflection maps them onto themselves, up to sign) at zero angle and rate, no slider
  * offset along a tilted mast, and a start at rest apart from the (x, y) offset: no velocity,
- * attitude or rate (a spin turns the other way in a mirror). */
+ * attitude or rate (a spin turns the other way in a mirror). The beam's axis neither moved nor
+ * tilted, no jitter (a path across the beam has no mirror image), and a ring beam's lobes
+ * even in number (x -> -x maps a lobe at angle a to pi - a, another lobe only when K is even). */
 static int symmetric(const struct br_params *p)
 {
     const struct br_initial *ic = &p->initial;
     int sym = 1;
+    for (int i = 0; i < 2; i++) sym &= p->beam_offset[i] == 0 && p->beam_tilt_deg[i] == 0;
+    sym &= p->jitter == BR_JITTER_NONE || p->jitter_rms == 0;
+    sym &= strcmp(p->beam, "ring") || p->ring_lobes % 2 == 0 || p->ring_radius == 0;
     for (int i = 0; i < 3; i++)
         sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
     sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;

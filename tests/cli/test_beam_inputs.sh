@@ -116,4 +116,24 @@ check "[ $? -eq 2 ] && nothing_written &&
        grep -qF 'c3/param_inputs:$line: beam: given twice' stderr.txt" \
   "a name given twice in the group: param_inputs:$line named"
 
+# the boundary search mirrors its quadrant into four only when the beam is even in x and y:
+# not with its axis moved or tilted, jitter or an odd number of ring lobes
+sym=(boundary --case p-star --set final_time=20 --set boundary_dx=0.004 --set boundary_dy=0.004
+     --no-plot --quiet)
+ring=(--set beam=ring --set beam_waist=0.05 --set ring_radius=0.075)
+mirrored() { # 0 when the search's bnd_data.m holds the mirrored boundary; the --set arguments
+  rm -rf sym
+  "$br" "${sym[@]}" "$@" --out sym > /dev/null 2>&1 && grep -q '^bndry_full' sym/bnd_data.m
+}
+mirrored --set beam_x=0.002
+check "[ $? -ne 0 ]" "boundary: an axis moved by beam_x is not mirrored"
+mirrored --set beam_tilt_y=1
+check "[ $? -ne 0 ]" "boundary: a tilted axis is not mirrored"
+mirrored --set jitter=sine --set jitter_rms=0.001 --set jitter_hz=0.5
+check "[ $? -ne 0 ]" "boundary: a jittered beam is not mirrored"
+mirrored "${ring[@]}" --set ring_lobes=3
+check "[ $? -ne 0 ]" "boundary: three ring lobes are not mirrored"
+mirrored "${ring[@]}" --set ring_lobes=4
+check "[ $? -eq 0 ]" "boundary: four ring lobes are mirrored"
+
 check_summary
