@@ -47,12 +47,23 @@ static void report(const char *name, const struct br_model *m)
     cli_echo_beam(stdout, m);
     printf("\njoints:\n");
     cli_echo_joints(stdout, m);
-    printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n",
-           p->power_trim ? "levitation power" : "transmitted power (fixed, not trimmed)",
-           br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
-           p->power_index[0], p->power_index[1]);
-    if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
-        p->source[0] == 0 && p->source[1] == 0) {
+    /* the source and its power index, and the memo's hopping estimate, are the memo's beam's */
+    const int memo_beam = !strcmp(p->beam, "cosn");
+    const char *power_kind =
+        p->power_trim ? "levitation power" : "transmitted power (fixed, not trimmed)";
+    if (memo_beam)
+        printf("\n%s: %.4f MW (source at %g, %g, %g m; power index %g, %g)\n", power_kind,
+               br_model_power(m) * 1e-6, p->source[0], p->source[1], p->source[2],
+               p->power_index[0], p->power_index[1]);
+    else
+        printf("\n%s: %.4f MW (beam %s)\n", power_kind, br_model_power(m) * 1e-6, p->beam);
+    const int on_axis = p->source[0] == 0 && p->source[1] == 0 && p->beam_offset[0] == 0 &&
+                        p->beam_offset[1] == 0 && p->beam_tilt_deg[0] == 0 &&
+                        p->beam_tilt_deg[1] == 0;
+    if (!memo_beam) {
+        printf("hopping frequency estimate: only for the memo's cos^n beam\n");
+    } else if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
+               on_axis) {
         double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1] +
                         p->gravity[2] * p->gravity[2]);
         double w = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0], g);
