@@ -210,8 +210,14 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     while (!stop && s->t < tf) {
         if (cancelled(obs, r)) return BR_INTERRUPTED;
         if (over_budget(m, r)) return BR_STALLED;
-        /* steps are limited by max_step and end exactly at the final time */
-        const double t_before = s->t, h_max = fmin(p->max_step, tf - s->t);
+        /* steps are limited by max_step and end exactly at the final time, and at a pulsed
+         * beam's edges: a step ends on the last instant before an edge (every stage sees the
+         * old power) and the next starts afresh on the edge (every stage sees the new one) */
+        const double t_before = s->t, edge = br_beam_next_edge(&m->beam, s->t);
+        const double before_edge = nextafter(edge, -INFINITY) - s->t;
+        double h_max = fmin(p->max_step, tf - s->t);
+        const int to_edge = before_edge > 0 && before_edge <= h_max;
+        if (to_edge) h_max = before_edge;
         status = br_integrator_step(it, m, s, h_max);
         r->steps++;
         r->last_step = s->t - t_before;
@@ -219,6 +225,9 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
             r->criterion = "non-finite state";
             break;
         }
+        /* on the edge (the step's end rounded within a few ulps of it): the integrator
+         * restarts there, its derivative taken with the new power */
+        if (to_edge && edge - s->t <= 4 * (edge - nextafter(edge, -INFINITY))) s->t = edge;
         if (tf - s->t < 1e-12 * fmax(1.0, tf)) s->t = tf;
         if (s->t < tf && r->last_step < min_step && r->last_step < h_max) {
             r->criterion = "minimum step";

@@ -59,6 +59,29 @@ double br_beam_power_factor(const struct br_beam *b, double t)
     return 1.0 + b->mod * w;
 }
 
+/* the first double at which the power factor is `after`, near the edge time e */
+static double edge_at(const struct br_beam *b, double e, double after)
+{
+    for (int i = 0; i < 64 && br_beam_power_factor(b, e) != after; i++) e = nextafter(e, INFINITY);
+    for (int i = 0; i < 64 && br_beam_power_factor(b, nextafter(e, -INFINITY)) == after; i++)
+        e = nextafter(e, -INFINITY);
+    return br_beam_power_factor(b, e) == after ? e : INFINITY;
+}
+
+double br_beam_next_edge(const struct br_beam *b, double t)
+{
+    if (b->mod == 0.0 || b->waveform != BR_WAVE_PULSE || !(b->duty > 0.0 && b->duty < 1.0))
+        return INFINITY;
+    /* the edges of the cycles about t: on at whole cycles, off at a duty fraction into one */
+    const double f = b->mod_hz, k = floor(f * t);
+    for (int j = 0; j < 6; j++) {
+        double u = k - 1 + floor(j / 2.0) + (j % 2 ? b->duty : 0.0);
+        double e = edge_at(b, u / f, 1.0 + (j % 2 ? -b->mod : b->mod));
+        if (e > t && isfinite(e)) return e;
+    }
+    return INFINITY;
+}
+
 void br_beam_jitter(const struct br_beam *b, double t, double out[2])
 {
     out[0] = out[1] = 0.0;

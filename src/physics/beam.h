@@ -120,6 +120,9 @@ void br_beam_free(struct br_beam *b);
 /* the beam's power factor and axis offset (X, Y) at time t */
 double br_beam_power_factor(const struct br_beam *b, double t);
 void br_beam_jitter(const struct br_beam *b, double t, double out[2]);
+/* a pulsed beam's next edge after t (the power jumps there; from that time on it has its new
+ * value, up to the time before it the old one), INFINITY when the power has no jumps */
+double br_beam_next_edge(const struct br_beam *b, double t);
 /* intensity (W/m^2 for the view's power) and unit direction of the light at p (frame A) */
 double br_beam_incident(const struct br_beam_view *v, vec3 p, vec3 *u);
 

@@ -178,7 +178,7 @@ static struct rows run(const struct br_params *p)
     struct br_sim_report rep;
     struct br_error err;
     enum br_status st = br_simulate(m, &s, &obs, &rep, &err);
-    CHECK(st == BR_OK && rep.status == BR_OK, "the jittered run stays bounded");
+    CHECK(st == BR_OK && rep.status == BR_OK, "the run stays bounded");
     br_model_free(m);
     return r;
 }
@@ -217,9 +217,50 @@ static void ou_reproducible(void)
     free(c.v);
 }
 
+/* A pulsed beam, levitating on the axis at the null attitude: the force does not depend on the
+ * height (a collimated beam), so the motion is vertical with the acceleration g m w(t) (the
+ * trim holds the weight at the mean power), piecewise constant: z(t) piecewise parabolic,
+ * summed here edge by edge. The adaptive integrator must step onto each edge rather than
+ * across it (a jump in the acceleration inside a step costs an error of order h in the
+ * velocity, which no step above the minimum meets): agreement to 1e-9 m, the tolerance's 1e-10
+ * per step over some 60 steps */
+static void pulsed_run(void)
+{
+    const double depth = 0.2, hz = 2.0, duty = 0.3, g = 9.807;
+    struct br_params p = collimated();
+    p.power_mod = depth;
+    p.power_mod_hz = hz;
+    p.power_waveform = BR_WAVE_PULSE;
+    p.pulse_duty = duty;
+    p.initial.position[0] = p.initial.position[1] = 0;
+    p.final_time = 3;
+    p.bound_height = 100;
+    struct rows r = run(&p);
+    CHECK(r.n == 31, "the pulsed run reaches its final time");
+    double worst = 0;
+    for (int k = 0; k < r.n; k++) {
+        double t_out = r.v[(size_t)k * r.width], z = 0, v = 0, t = 0;
+        while (t < t_out) { /* from edge to edge */
+            double cycle = floor(hz * t + 1e-12), phase = hz * t - cycle;
+            int on = phase < duty - 1e-12;
+            double next = (cycle + (on ? duty : 1.0)) / hz, h = fmin(next, t_out) - t;
+            double a = g * depth * (on ? 1 : -1);
+            z += v * h + 0.5 * a * h * h;
+            v += a * h;
+            t += h;
+        }
+        worst = fmax(worst, fabs(r.v[(size_t)k * r.width + 1 + BR_X_POS + 2] - z));
+    }
+    printf("pulsed beam: %d rows, vertical motion against the piecewise parabola %.2e m\n", r.n,
+           worst);
+    CHECK_NEAR(worst, 0, 1e-9, "pulsed beam: z(t) the piecewise parabola of g m w(t)");
+    free(r.v);
+}
+
 int main(void)
 {
     modulation();
+    pulsed_run();
     sine_jitter();
     ou_statistics();
     ou_reproducible();
