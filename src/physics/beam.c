@@ -5,6 +5,7 @@
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -103,6 +104,14 @@ void br_beam_jitter(const struct br_beam *b, double t, double out[2])
     }
 }
 
+/* a seed as the generator's: GSL's Mersenne Twister takes 0 for its default seed 4357, so the
+ * seeds are moved off 0 (n >= 0 to n + 1, negative ones to their two's complement, 2^31 and
+ * up): every seed its own path but INT_MIN, which meets INT_MAX */
+static unsigned long generator_seed(int seed)
+{
+    return seed >= 0 ? (unsigned long)seed + 1 : (unsigned long)(uint32_t)seed;
+}
+
 /* the Ornstein-Uhlenbeck path, exactly discretised on nodes h apart from x = 0 at t = 0:
  * x_{k+1} = x_k e^{-h/T} + sigma sqrt(1 - e^{-2h/T}) N(0, 1), one seeded generator for both
  * axes (x then y at each node), so that a seed gives the same path on every machine */
@@ -121,7 +130,7 @@ static enum br_status ou_path(const struct br_params *p, struct br_beam *b, stru
         return br_fail(err, BR_ERR_NOMEM, "jitter", "no memory for the jitter path");
     }
     b->ou_y = b->ou_x + b->ou_n;
-    gsl_rng_set(rng, (unsigned long)p->jitter_seed);
+    gsl_rng_set(rng, generator_seed(p->jitter_seed));
     double decay = exp(-b->ou_dt / T), kick = p->jitter_rms * sqrt(-expm1(-2.0 * b->ou_dt / T));
     b->ou_x[0] = b->ou_y[0] = 0.0;
     for (int k = 1; k < b->ou_n; k++) {

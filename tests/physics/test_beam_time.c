@@ -257,8 +257,34 @@ static void pulsed_run(void)
     free(r.v);
 }
 
+/* every seed its own path: GSL's Mersenne Twister takes the seed 0 for its default 4357, so the
+ * seeds must reach it moved off 0 */
+static void distinct_seeds(void)
+{
+    const int seeds[] = {0, 1, -1, 2, 4356, 4357, 4358, 2147483647};
+    const int n = sizeof seeds / sizeof seeds[0];
+    double at[8][2];
+    for (int k = 0; k < n; k++) {
+        struct br_params p = collimated();
+        p.jitter = BR_JITTER_OU;
+        p.jitter_rms = 0.003;
+        p.jitter_time = 0.5;
+        p.jitter_seed = seeds[k];
+        p.final_time = 2;
+        struct br_model *m = test_model(&p);
+        br_beam_jitter(&m->beam, 1.0, at[k]);
+        br_model_free(m);
+    }
+    int distinct = 1;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < i; j++)
+            distinct &= at[i][0] != at[j][0] || at[i][1] != at[j][1];
+    CHECK(distinct, "seeds 0, 1, -1, 2, 4356, 4357, 4358, 2^31 - 1: eight different paths");
+}
+
 int main(void)
 {
+    distinct_seeds();
     modulation();
     pulsed_run();
     sine_jitter();
