@@ -81,3 +81,4 @@ br_test(test_free_flight physics/test_free_flight.c)
 add_test(NAME cli_beam_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_beam_inputs.sh $<TARGET_FILE:beamrider-cli>)
 br_test(test_beam_bounds analysis/test_beam_bounds.c)
+br_test(test_popova physics/test_popova.c)
