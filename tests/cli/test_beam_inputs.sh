@@ -51,11 +51,13 @@ refused "beam_tilt_x:" --set beam=gaussian --set beam_waist=0.15 --set beam_tilt
 sets=(--set beam=supergaussian --set beam_waist=0.2 --set beam_order=4 --set beam_x=0.01
       --set beam_tilt_y=-2 --set reflectivity=0.8 --set diffuse=0.1 --set transmittance=0.05
       --set emissivity_front=0.3 --set emissivity_back=0.6 --set frame=free --set power=2
-      --set jitter=ou --set jitter_rms=0.002 --set jitter_time=0.5 --set jitter_seed=9)
+      --set jitter=ou --set jitter_rms=0.002 --set jitter_time=0.5 --set jitter_seed=9
+      --set power_waveform=pulse --set power_mod=0.1 --set power_mod_hz=3 --set pulse_duty=0.4)
 "$br" init c1 --case p-star "${sets[@]}" > /dev/null 2>&1
 check "[ $? -eq 0 ] && grep -q '^Beam, Optics and Frame:' c1/param_inputs" \
   "init writes the group into param_inputs"
-for line in 'beam = supergaussian' 'frame = free' 'jitter_seed = 9' 'beam_tilt_y = -2'; do
+for line in 'beam = supergaussian' 'frame = free' 'jitter_seed = 9' 'beam_tilt_y = -2' \
+  'power_waveform = pulse' 'pulse_duty = 0.4'; do
   check "grep -qx '  $line' c1/param_inputs" "the group holds the line '$line'"
 done
 check "! grep -q 'ring_lobes' c1/param_inputs" "the group holds only what differs from the defaults"
