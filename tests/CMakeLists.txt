@@ -82,3 +82,4 @@ add_test(NAME cli_beam_inputs
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_beam_inputs.sh $<TARGET_FILE:beamrider-cli>)
 br_test(test_beam_bounds analysis/test_beam_bounds.c)
 br_test(test_popova physics/test_popova.c)
+br_test(test_domain_key io/test_domain_key.c)

@@ -50,6 +50,18 @@ static uint64_t fnv_ints(uint64_t h, const int *v, int n)
     return h;
 }
 
+/* the bytes of a file (none when it cannot be read: the model refuses it anyway) */
+static uint64_t fnv_file(uint64_t h, const char *path)
+{
+    FILE *fp = path[0] ? fopen(path, "rb") : NULL;
+    if (!fp) return h;
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, fp)) > 0) h = fnv(h, buf, n);
+    fclose(fp);
+    return h;
+}
+
 static uint64_t fnv_initial(uint64_t h, const struct br_initial *ic)
 {
     h = fnv_doubles(h, ic->position, 3);
@@ -111,13 +123,17 @@ void br_domain_key(const struct br_params *p, const char *what, char *key, size_
     h = fnv_doubles(h, p->hinge_rate_deg_s, 2);
     h = fnv_doubles(h, p->boundary_start, 2);
     h = fnv_doubles(h, p->boundary_increment, 2);
-    /* and the parameter table's text, so a parameter added to the table is never missed */
+    /* and the parameter table's text, so a parameter added to the table is never missed; a
+     * table file by its whole path and its content (edited between a run and its resume, it
+     * is another input) */
     for (int i = 0; i < br_param_count(); i++) {
-        char value[64];
-        const char *name = br_param_at(i)->name;
-        br_params_format(p, name, value, sizeof value);
-        h = fnv(h, name, strlen(name) + 1);
+        char value[BR_PATH_MAX + 8];
+        const struct br_param_info *info = br_param_at(i);
+        br_params_format(p, info->name, value, sizeof value);
+        h = fnv(h, info->name, strlen(info->name) + 1);
         h = fnv(h, value, strlen(value) + 1);
+        if (!strcmp(info->name, "beam_table") || !strcmp(info->name, "optics_table"))
+            h = fnv_file(h, value);
     }
     h = fnv(h, what, strlen(what));
     snprintf(key, size, "%016llx", (unsigned long long)h);
