@@ -76,6 +76,20 @@ static int bounce(const struct br_model *m, const struct br_state *s, struct br_
     return 0;
 }
 
+/* the squared distance of r from the beam's steady axis: through the source, or for a
+ * collimated beam through (beam_x, beam_y, 0), along the axis (Z unless tilted; for the memo's
+ * beam exactly dx^2 + dy^2 from the source) */
+static double off_axis2(const struct br_model *m, const double *r)
+{
+    const struct br_beam *b = &m->beam;
+    vec3 anchor = b->type->family == BR_BEAM_POINT ? m->source : v3(0, 0, 0);
+    anchor.x += b->offset[0];
+    anchor.y += b->offset[1];
+    vec3 q = v3_sub(v3_load(r), anchor);
+    vec3 across = v3_sub(q, v3_scale(b->axis, v3_dot(q, b->axis)));
+    return v3_dot(across, across);
+}
+
 /* the boundedness criteria (docs/model.md): BR_OK while the motion stays in bounds; the model
  * has resolved the default bounds */
 static enum br_status bounds(const struct br_model *m, const struct br_state *s, const double *x0,
@@ -83,12 +97,11 @@ static enum br_status bounds(const struct br_model *m, const struct br_state *s,
 {
     const struct br_params *p = &m->p;
     const double *r = s->x + BR_X_POS;
-    double dx = r[0] - m->source.x, dy = r[1] - m->source.y;
     if (br_state_tilt(s) > p->bound_tilt_deg * M_PI / 180.0) {
         rep->criterion = "bound_tilt";
         return BR_FELL_OVER;
     }
-    if (dx * dx + dy * dy > p->bound_radius * p->bound_radius) {
+    if (off_axis2(m, r) > p->bound_radius * p->bound_radius) {
         rep->criterion = "bound_radius";
         return BR_LEFT_BEAM;
     }
@@ -197,8 +210,14 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     while (!stop && s->t < tf) {
         if (cancelled(obs, r)) return BR_INTERRUPTED;
         if (over_budget(m, r)) return BR_STALLED;
-        /* steps are limited by max_step and end exactly at the final time */
-        const double t_before = s->t, h_max = fmin(p->max_step, tf - s->t);
+        /* steps are limited by max_step and end exactly at the final time, and at a pulsed
+         * beam's edges: a step ends on the last instant before an edge (every stage sees the
+         * old power) and the next starts afresh on the edge (every stage sees the new one) */
+        const double t_before = s->t, edge = br_beam_next_edge(&m->beam, s->t);
+        const double before_edge = nextafter(edge, -INFINITY) - s->t;
+        double h_max = fmin(p->max_step, tf - s->t);
+        const int to_edge = before_edge > 0 && before_edge <= h_max;
+        if (to_edge) h_max = before_edge;
         status = br_integrator_step(it, m, s, h_max);
         r->steps++;
         r->last_step = s->t - t_before;
@@ -206,6 +225,9 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
             r->criterion = "non-finite state";
             break;
         }
+        /* on the edge (the step's end rounded within a few ulps of it): the integrator
+         * restarts there, its derivative taken with the new power */
+        if (to_edge && edge - s->t <= 4 * (edge - nextafter(edge, -INFINITY))) s->t = edge;
         if (tf - s->t < 1e-12 * fmax(1.0, tf)) s->t = tf;
         if (s->t < tf && r->last_step < min_step && r->last_step < h_max) {
             r->criterion = "minimum step";

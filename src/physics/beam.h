@@ -7,6 +7,7 @@
 #ifndef BR_BEAM_H
 #define BR_BEAM_H
 
+#include <math.h>
 #include <stdint.h>
 #include <string.h>
 
@@ -81,18 +82,28 @@ struct br_optics {
     double normal;   /* (2/3) rho_d + alpha E: the share along the normal beyond specular */
     double emission; /* E = (2/3) (eps_f - eps_b) / (eps_f + eps_b), 0 without emission */
     double rs0, rd0, tau0; /* the constant fractions rho_s, rho_d, tau (without a table) */
-    int table;       /* 1: rho_s, rho_d, tau from the curves below, against cos psi */
+    int table;       /* 1: rho_s, rho_d, tau from the curves below, against br_optics_variable */
     struct br_curve rho_s, rho_d, tau;
 };
+
+/* the variable the optics curves are sampled in: v = sqrt(1 - cos psi), 0 at normal incidence
+ * and 1 at grazing. psi is about sqrt(2) v near normal incidence, where cos psi is flat, so a
+ * curve smooth in psi is smooth in v too and reads accurately there (in cos psi, a linear
+ * reading was off by 4e-4 within 2 deg of the normal) */
+static inline double br_optics_variable(double cos_psi)
+{
+    return sqrt(cos_psi < 1.0 ? 1.0 - cos_psi : 0.0);
+}
 
 /* the fractions at cos psi: reflected specularly, diffusely, transmitted */
 static inline void br_optics_fractions(const struct br_optics *o, double c, double *rs,
                                        double *rd, double *tau)
 {
     if (o->table) {
-        *rs = br_curve_at(&o->rho_s, c);
-        *rd = br_curve_at(&o->rho_d, c);
-        *tau = br_curve_at(&o->tau, c);
+        double v = br_optics_variable(c);
+        *rs = br_curve_at(&o->rho_s, v);
+        *rd = br_curve_at(&o->rho_d, v);
+        *tau = br_curve_at(&o->tau, v);
     } else {
         *rs = o->rs0;
         *rd = o->rd0;
@@ -105,7 +116,7 @@ static inline void br_optics_at(const struct br_optics *o, double c, double *spe
                                 double *absorbed, double *normal)
 {
     int64_t k;
-    double f, inside = br_curve_where(&o->rho_s, c, &k, &f);
+    double f, inside = br_curve_where(&o->rho_s, br_optics_variable(c), &k, &f);
     const double *ys = o->rho_s.y, *yd = o->rho_d.y, *yt = o->tau.y;
     double rs = inside * (ys[k] + f * (ys[k + 1] - ys[k]));
     double rd = inside * (yd[k] + f * (yd[k + 1] - yd[k]));
@@ -151,6 +162,9 @@ void br_beam_free(struct br_beam *b);
 /* the beam's power factor and axis offset (X, Y) at time t */
 double br_beam_power_factor(const struct br_beam *b, double t);
 void br_beam_jitter(const struct br_beam *b, double t, double out[2]);
+/* a pulsed beam's next edge after t (the power jumps there; from that time on it has its new
+ * value, up to the time before it the old one), INFINITY when the power has no jumps */
+double br_beam_next_edge(const struct br_beam *b, double t);
 /* intensity (W/m^2 for the view's power) and unit direction of the light at p (frame A) */
 double br_beam_incident(const struct br_beam_view *v, vec3 p, vec3 *u);
 

@@ -56,8 +56,10 @@ static double beam_reach(const struct br_model *m)
 }
 
 /* P = -m G_z / F_z(P = 1) at the null state (project docs, levitation trim); in free flight
- * the power is given and the thrust's acceleration a0 = F_z / m becomes the pseudo-gravity
- * -a0 Z of the co-accelerating frame (project docs, frames) */
+ * the power is given and the thrust's acceleration along the beam's axis e, a0 = F.e / m,
+ * becomes the pseudo-gravity -a0 e of the frame accelerating along it (project docs, frames):
+ * a collimated beam is the same all along its axis, so that frame sees a steady beam (e = Z
+ * unless the beam is tilted; a frame accelerating along Z would see a tilted axis drift) */
 static enum br_status trim(struct br_model *m, struct br_error *err)
 {
     struct br_state s;
@@ -72,13 +74,15 @@ static enum br_status trim(struct br_model *m, struct br_error *err)
                            "free flight needs the transmitted power (--set power=MW): there is "
                            "no weight to trim it to");
         m->power = m->p.power_w;
-        m->acceleration = m->power * f[2] / m->mass;
+        const vec3 e = m->beam.axis;
+        m->acceleration = m->power * v3_dot(v3_load(f), e) / m->mass;
         if (!(m->acceleration > 0) || !isfinite(m->acceleration))
             return br_fail(err, BR_ERR_CANNOT_LEVITATE, "beam",
                            "the beam gives no forward thrust at the null state (a0 = %g m/s^2): "
                            "the vehicle cannot ride it",
                            m->acceleration);
-        m->gravity = v3(0, 0, -m->acceleration);
+        m->gravity = v3_scale(e, -m->acceleration);
+        br_model_slider_preload(m); /* the slider carries body B's weight under -a0 e */
     } else if (!m->p.power_trim) {
         m->power = m->p.power_w;
     } else if (m->gravity.x == 0 && m->gravity.y == 0 && m->gravity.z == 0) {
@@ -211,11 +215,11 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
     if (m->shape.type->exact_mass) m->area = moments[0];
+    m->source = v3_load(p->source);
+    m->gravity = v3_load(p->gravity);
     br_model_mass_build(m, m->shape.type->exact_mass ? moments : NULL);
     br_model_tree_build(m);
     br_model_vehicle_build(m);
-    m->source = v3_load(p->source);
-    m->gravity = v3_load(p->gravity);
     s = check_mass(m, err);
     if (!s) s = check_source(m, err);
     if (!s) s = trim(m, err);
