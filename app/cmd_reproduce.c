@@ -1114,6 +1114,178 @@ static void laser(struct study *s)
           "8`\n\n");
 }
 
+/* ---- beyond the memo: a spherical sail, and deep cones with their reflections traced ------- */
+
+/* run a figure's sweep and put it in the report */
+static void figure(struct study *s, const char *id, const char *const *args, int n)
+{
+    char reason[600];
+    int rc = run(s, id, args, n, reason, sizeof reason);
+    if (rc == EXIT_INTERRUPTED) {
+        md(s, "Not run: interrupted.\n\n");
+    } else if (rc != EXIT_OK) {
+        md(s, "FAILED: %s\n\n", reason);
+        s->failures++;
+    } else {
+        md(s, "![%s](%s/sweep.png)\n\n", id, id);
+    }
+    alone(s, args, n, id);
+}
+
+/* the linearisation's verdict and largest growth for params p (-1 when it cannot be made) */
+static int verdict_of(const struct br_params *p, double *growth)
+{
+    struct br_model *m = NULL;
+    struct br_error err = {0};
+    if (br_model_create(p, &m, &err)) return -1;
+    struct br_state at;
+    br_state_from_initial(m, &p->linearization, &at);
+    struct br_stability st;
+    int v = br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err) ? -1 : (int)st.verdict;
+    *growth = st.max_growth;
+    br_model_free(m);
+    return v;
+}
+
+static struct br_params cap_sail(double R, double mast, double waist)
+{
+    struct br_params p = br_params_default();
+    br_params_set(&p, "shape", R > 0 ? "sphere" : "polynomial", NULL);
+    if (R > 0) p.curvature_radius = R;
+    else p.shape[1] = 0.0;
+    br_params_set(&p, "beam", "gaussian", NULL);
+    p.beam_waist = waist;
+    br_params_set(&p, "frame", "free", NULL);
+    br_params_set(&p, "power", "1", NULL);
+    br_params_set_value(&p, "mast_length", mast, NULL);
+    return p;
+}
+
+static void popova(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 8. Beyond the memo: a spherical sail and Popova's criterion\n\nA rigid, perfectly "
+          "specular concave spherical sail riding a beam peaked on its axis is stable only if "
+          "its centre of mass lies beyond its centre of curvature (Popova et al., 2017); a flat "
+          "sail never is, spun or not. Here a spherical cap of radius of curvature R on P*'s "
+          "22-cm rim, mast and ball rides a narrow collimated Gaussian beam (w = 5 cm) in free "
+          "flight at 1 MW, and the mast length moves the centre of mass.\n\n");
+    const char *args[] = {"sweep", "--set", "shape=sphere", "--set", "curvature_radius=0.3",
+                          "--set", "beam=gaussian", "--set", "beam_waist=0.05", "--set",
+                          "frame=free", "--set", "power=1", "--param", "mast_length",
+                          "--from", "0.25", "--to", "0.40", "--step", s->quick ? "0.01" : "0.002"};
+    figure(s, "popova", args, 21);
+    md(s, "| R (m) | mast at the boundary (m) | CM beyond the centre of curvature (m) |\n"
+          "|---|---|---|\n");
+    const double radii[] = {0.30, 0.25};
+    for (int k = 0; k < 2 && !stopping(s); k++) {
+        double lo = 0.15, hi = 0.6, g;
+        for (int it = 0; it < (s->quick ? 20 : 30); it++) {
+            double mid = 0.5 * (lo + hi);
+            struct br_params p = cap_sail(radii[k], mid, 0.05);
+            if (verdict_of(&p, &g) == BR_UNSTABLE) lo = mid;
+            else hi = mid;
+        }
+        struct br_params p = cap_sail(radii[k], 0.5 * (lo + hi), 0.05);
+        struct br_model *m = NULL;
+        struct br_error err = {0};
+        struct br_mass_props v, r;
+        if (br_model_create(&p, &m, &err)) {
+            md(s, "| %.2f | FAILED: %s | |\n", radii[k], err.message);
+            s->failures++;
+            continue;
+        }
+        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+        br_model_mass_props(m, BR_BODY_REFLECTOR, &r);
+        /* the apex is h_cap / 2 above the reflector's centre; the centre of curvature R below */
+        double h = radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11);
+        double centre = -radii[k] + 0.5 * h;
+        md(s, "| %.2f | %.6f | %.2e |\n", radii[k], 0.5 * (lo + hi), centre - v.cm[2]);
+        br_model_free(m);
+    }
+    md(s, "\nThe boundary, bisected on the mast length, lies where the vehicle's centre of mass "
+          "passes the centre of curvature.\n\n");
+    int flat_stable = 0, n = 0;
+    for (double mast = 0.1; mast <= 2.0 && !stopping(s); mast += 0.3, n++) {
+        double g;
+        struct br_params p = cap_sail(0, mast, 0.05);
+        flat_stable += verdict_of(&p, &g) != BR_UNSTABLE;
+    }
+    md(s, "A flat sail (`height=0`): stable at %d of %d mast lengths from 0.1 to 2 m (the "
+          "Floquet test at spins of 100 to 5000 deg/s finds it unstable too: `beamrider floquet "
+          "--set height=0 --set beam=gaussian --set beam_waist=0.05 --set frame=free --set "
+          "power=1 --set spin=1000`).\n\n",
+       flat_stable, n);
+    md(s, "The criterion is necessary, not sufficient: past the centre of curvature a beam wider "
+          "than the sail makes the pendulum modes flutter. With the mast at 0.45 m:\n\n"
+          "| w (m) | verdict | largest Re (1/s) |\n|---|---|---|\n");
+    const double widths[] = {0.05, 0.10, 0.12, 0.14, 0.20, 0.30};
+    for (int k = 0; k < 6 && !stopping(s); k++) {
+        double g = NAN;
+        struct br_params p = cap_sail(0.30, 0.45, widths[k]);
+        int v = verdict_of(&p, &g);
+        md(s, "| %.2f | %s | %.2e |\n", widths[k], v < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v), g);
+    }
+    md(s, "\n");
+}
+
+static void deep_cones(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 9. Beyond the memo: deep cones with their reflections traced\n\nThe memo keeps "
+          "its cones shallower than h = 0.577 b, so that no reflected ray meets the cone again. "
+          "With `bounces=K` beamrider traces those rays hit by hit. P*'s linear stability against "
+          "the cone's height, single bounce and two bounces:\n\n");
+    const char *step = s->quick ? "0.01" : "0.0025";
+    const char *one[] = {"sweep", "--case", "p-star", "--param", "height", "--from", "0.03",
+                         "--to", "0.11", "--step", step};
+    const char *two[] = {"sweep", "--case", "p-star", "--set", "bounces=2", "--param", "height",
+                         "--from", "0.03", "--to", "0.11", "--step", step};
+    figure(s, "deep-cones-1", one, 11);
+    figure(s, "deep-cones-2", two, 13);
+    md(s, "| h (m) | h / b | verdict, 1 bounce | largest Re | verdict, 2 bounces | largest Re |\n"
+          "|---|---|---|---|---|---|\n");
+    const double heights[] = {0.05, 0.06, 0.065, 0.07, 0.09, 0.11};
+    for (int k = 0; k < 6 && !stopping(s); k++) {
+        double g1 = NAN, g2 = NAN;
+        struct br_params p;
+        br_params_case("p-star", &p, NULL);
+        p.shape[1] = -heights[k];
+        int v1 = verdict_of(&p, &g1);
+        p.bounces = 2;
+        int v2 = verdict_of(&p, &g2);
+        md(s, "| %.3f | %.3f | %s | %.2e | %s | %.2e |\n", heights[k], heights[k] / 0.11,
+           v1 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v1), g1,
+           v2 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v2), g2);
+    }
+    /* the Figure-18 vehicle's apex rays */
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    struct br_model *m1 = NULL, *m2 = NULL;
+    struct br_error err = {0};
+    int ok = !br_model_create(&p, &m1, &err);
+    p.bounces = 2;
+    ok = ok && !br_model_create(&p, &m2, &err);
+    if (ok) {
+        struct br_state st;
+        br_state_from_initial(m1, &p.initial, &st);
+        double f1[3], t1[3], f2[3], t2[3];
+        br_model_radiation(m1, &st, f1, t1);
+        br_model_radiation(m2, &st, f2, t2);
+        md(s, "\nThe Figure-18 vehicle at its start (4 cm, 2 cm), whose single-bounce report finds "
+              "at most 0.025 %% of the reflected power striking again near the apex: two bounces "
+              "change its thrust by %.2e N (%.1e of %.4e N) and its lateral torque by %.2e N m "
+              "(%.1e of %.3e N m).\n\n",
+           f2[2] - f1[2], (f2[2] - f1[2]) / f1[2], f1[2], hypot(t2[0] - t1[0], t2[1] - t1[1]),
+           hypot(t2[0] - t1[0], t2[1] - t1[1]) / hypot(t1[0], t1[1]), hypot(t1[0], t1[1]));
+    } else {
+        md(s, "\nFAILED: %s\n\n", err.message);
+        s->failures++;
+    }
+    br_model_free(m1);
+    br_model_free(m2);
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1193,13 +1365,15 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
            "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
-           "section 7 goes beyond the memo, to a light sail on a laser beam.\n\n",
+           "sections 7 to 9 go beyond the memo: a light sail on a laser beam, a spherical sail, and "
+           "deep cones with their reflections traced.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
-    static const char *const names[] = {"shapes",      "sweeps",       "boundaries", "simulations",
-                                        "convergence", "memo numbers", "laser sail"};
-    void (*studies[])(struct study *) = {shapes,      sweeps,     boundaries, simulations,
-                                         convergence, memo_table, laser};
-    for (int k = 0; k < 7 && !stopping(&s); k++) {
+    static const char *const names[] = {"shapes",       "sweeps",     "boundaries",
+                                        "simulations",  "convergence", "memo numbers",
+                                        "laser sail",   "spherical sail", "deep cones"};
+    void (*studies[])(struct study *) = {shapes,     sweeps, boundaries, simulations, convergence,
+                                         memo_table, laser,  popova,     deep_cones};
+    for (int k = 0; k < 9 && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);
