@@ -49,7 +49,8 @@ set(BR_SOURCES
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
-  src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c)
+  src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
+  src/io/record.c)
 
 # the pages' templates (HTML and JavaScript kept as such) compiled in as strings
 set(BR_PAGES animation domain viewer)
@@ -70,13 +71,25 @@ endforeach()
 # three.js for the animated views: Debian's libjs-three (read when a page is written)
 set(BR_THREE_DIR "/usr/share/javascript/three" CACHE PATH "directory of three.min.js")
 
-add_library(beamrider ${BR_SOURCES} ${BR_PAGE_HEADERS})
-target_include_directories(beamrider
+# the sources compiled once, position-independent, into both the static library (the program
+# and the tests link it) and the shared one (for the Python package and other languages)
+add_library(beamrider_objects OBJECT ${BR_SOURCES} ${BR_PAGE_HEADERS})
+set_target_properties(beamrider_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(beamrider_objects
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 set_source_files_properties(src/io/animation.c PROPERTIES
   COMPILE_DEFINITIONS "BR_THREE_DIR=\"${BR_THREE_DIR}\"")
-target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+target_link_libraries(beamrider_objects PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+add_library(beamrider STATIC $<TARGET_OBJECTS:beamrider_objects>)
+add_library(beamrider_shared SHARED $<TARGET_OBJECTS:beamrider_objects>)
+set_target_properties(beamrider_shared PROPERTIES OUTPUT_NAME beamrider
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+foreach(lib beamrider beamrider_shared)
+  target_include_directories(${lib}
+    PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+  target_link_libraries(${lib} PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+endforeach()
 set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
@@ -94,7 +107,7 @@ if(MPI_C_FOUND)
   target_link_libraries(beamrider-cli PRIVATE MPI::MPI_C)
 endif()
 
-install(TARGETS beamrider beamrider-cli
+install(TARGETS beamrider beamrider_shared beamrider-cli
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}

@@ -918,6 +918,27 @@ struct br_domain_page {
 enum br_status br_write_domain_page(const char *dir, const struct br_model *m,
                                     const struct br_domain_page *page, struct br_error *err);
 
+/* ---- a run's rows in memory --------------------------------------------------------------- */
+
+/* The columns of a row of simulation.csv, by index 0 .. BR_SAMPLE_COLUMNS - 1: names with their
+ * units ("time_s", "cm_z_m", "tilt_deg", ...), and a row's values from a sample. */
+#define BR_SAMPLE_COLUMNS 26
+const char *br_sample_column_name(int index);
+void br_sample_columns(const struct br_sample *s, double *out);
+
+/* Rows of a run kept in memory: an observer's `sample` callback (ctx the record) keeps each
+ * row's columns and its whole state vector. `rows`: the rows to make room for at first (the
+ * arrays grow when needed); NULL without memory. The callback returns non-zero (ending the run)
+ * when it cannot grow. */
+struct br_sim_record;
+struct br_sim_record *br_sim_record_create(long rows);
+void br_sim_record_free(struct br_sim_record *r);
+int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
+/* The rows kept: count x BR_SAMPLE_COLUMNS values into *columns, count x BR_STATE_MAX state
+ * components (zero beyond the state's n) into *states (either may be NULL); returns count. */
+long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
+                        const double **states);
+
 #ifdef __cplusplus
 }
 #endif

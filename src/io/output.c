@@ -51,19 +51,16 @@ int br_sim_writer_sample(void *ctx, const struct br_model *m, const struct br_sa
     (void)m;
     struct br_sim_writer *w = ctx;
     const double *x = s->state->x;
-    const double *r = x + BR_X_POS, *q = x + BR_X_QUAT, *v = x + BR_X_VEL, *om = x + BR_X_RATE;
+    const double *q = x + BR_X_QUAT, *v = x + BR_X_VEL, *om = x + BR_X_RATE;
     double pos[10] = {s->t, s->vehicle_cm[0], s->vehicle_cm[1], s->vehicle_cm[2],
                       q[0], q[1], q[2], q[3], s->hinge[0], s->hinge[1]};
     double vel[10] = {s->t, v[0], v[1], v[2], om[0], om[1], om[2],
                       s->hinge_rate[0], s->hinge_rate[1], s->flux};
-    double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-    double csv[26] = {s->t, r[0], r[1], r[2], s->vehicle_cm[0], s->vehicle_cm[1],
-                      s->vehicle_cm[2], q[0], q[1], q[2], q[3], s->tilt * 180.0 / M_PI,
-                      s->hinge[0], s->hinge[1], v[0], v[1], v[2], speed, om[0], om[1], om[2],
-                      s->hinge_rate[0], s->hinge_rate[1], s->flux, s->slider, s->slider_rate};
+    double csv[BR_SAMPLE_COLUMNS];
+    br_sample_columns(s, csv);
     row(w->f[POS].fp, pos, 10, 1);
     row(w->f[VEL].fp, vel, 10, 1);
-    row(w->f[CSV].fp, csv, 26, 0);
+    row(w->f[CSV].fp, csv, BR_SAMPLE_COLUMNS, 0);
     return ferror(w->f[POS].fp) || ferror(w->f[VEL].fp) || ferror(w->f[CSV].fp);
 }
 
