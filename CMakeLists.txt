@@ -121,3 +121,20 @@ add_subdirectory(bench)
 if(BR_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# the Python package (python/beamrider, cffi in ABI mode over the shared library): copied into
+# build/python with the library's path, so that PYTHONPATH=build/python imports it, and
+# installed into BR_PYTHON_DIR (under the prefix) with the installed library's path
+set(BR_PYTHON_SOURCES __init__.py _ffi.py _errors.py _params.py _run.py _analysis.py)
+set(BR_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE PATH
+    "where cmake --install puts the Python package, relative to the prefix")
+foreach(f ${BR_PYTHON_SOURCES})
+  configure_file(python/beamrider/${f} ${CMAKE_CURRENT_BINARY_DIR}/python/beamrider/${f} COPYONLY)
+  install(FILES python/beamrider/${f} DESTINATION ${BR_PYTHON_DIR}/beamrider)
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/python/beamrider/_paths.py
+  CONTENT "LIBRARY = \"$<TARGET_FILE:beamrider_shared>\"\n")
+file(RELATIVE_PATH BR_PYTHON_TO_LIB /prefix/${BR_PYTHON_DIR}/beamrider /prefix/${CMAKE_INSTALL_LIBDIR})
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/python-install/_paths.py
+  CONTENT "import os\nLIBRARY = os.path.join(os.path.dirname(os.path.abspath(__file__)), \"${BR_PYTHON_TO_LIB}\", \"$<TARGET_SONAME_FILE_NAME:beamrider_shared>\")\n")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/python-install/_paths.py DESTINATION ${BR_PYTHON_DIR}/beamrider)

@@ -14,6 +14,9 @@ packages=(
   ffmpeg                            # animation.mp4 from gnuplot frames (optional)
   chromium                          # headless browser for the animation page tests
   python3                           # the page tests' screenshot checks
+  python3-cffi python3-numpy        # the Python package (python/beamrider): bindings, arrays
+  python3-pytest                    # its tests (tests/python)
+  python3-matplotlib                # its examples' figures (examples/python)
 )
 
 missing=()

@@ -7,4 +7,7 @@ cd "$(dirname "$0")/.."
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"
 ./build/beamrider simulate --out fig18
+# the Python package, built into build/python: importable with PYTHONPATH (docs/python.md)
+PYTHONPATH="$PWD/build/python" /usr/bin/python3 -c "import beamrider"
 echo "quickstart: done; see fig18/simulation.png"
+echo "quickstart: for Python: export PYTHONPATH=$PWD/build/python (docs/python.md)"

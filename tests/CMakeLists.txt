@@ -76,3 +76,11 @@ endif()
 br_test(test_shapes physics/test_shapes.c)
 br_test(test_reflections physics/test_reflections.c)
 br_test(test_popova physics/test_popova.c)
+
+# the Python package under pytest (skipped when python3-pytest or python3-cffi is missing)
+add_executable(python_reference python/reference.c)
+target_link_libraries(python_reference PRIVATE beamrider)
+add_test(NAME python
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CMAKE_BINARY_DIR}
+          $<TARGET_FILE:beamrider-cli> $<TARGET_FILE:python_reference>)
+set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

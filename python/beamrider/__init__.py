@@ -1,0 +1,24 @@
+"""beamrider in Python: the passive dynamic stability of beam-riding microwave sails.
+
+    import beamrider as br
+    p = br.Params.case("fig18", final_time=20)
+    sim = br.simulate(p)                  # sim.t, sim.state, sim["cm_z_m"], sim.status
+    lin = br.linearize(p)                 # lin.jacobian, lin.eigenvalues, lin.modes, lin.verdict
+    sw = br.sweep(br.Params.case("p-star"), {"span": (0.20, 0.36, 0.01)})
+
+Every call goes to the C library (libbeamrider.so) through cffi in ABI mode; the GIL is
+released while C runs, and Ctrl-C stops the C loop (beamrider.Interrupted)."""
+from ._ffi import ffi, lib, LIBRARY_PATH
+from ._errors import (BeamriderError, InputError, UnknownParameter, CannotLevitate,
+                      Unsupported, FileError, Interrupted)
+from ._params import Params, ParamInfo, param_table, case_names, case_description
+from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, COLUMNS,
+                        simulate, linearize, floquet, sweep, boundary, domain)
+
+__version__ = "0.1.0"
+
+__all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
+           "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
+           "linearize", "floquet", "sweep", "boundary", "domain", "BeamriderError",
+           "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
+           "Interrupted", "LIBRARY_PATH"]

@@ -1,0 +1,466 @@
+"""The model and the studies: time simulation, linear stability, Floquet, sweeps, the
+boundary search and basin maps, each one call into the library."""
+import math
+
+import numpy as np
+
+from ._errors import check, error_from, Interrupted
+from ._ffi import ffi, lib, BR_STATE_MAX, BR_SAMPLE_COLUMNS, BR_BODY_VEHICLE
+from ._params import Params
+from ._run import Control
+
+COLUMNS = tuple(ffi.string(lib.br_sample_column_name(i)).decode()
+                for i in range(BR_SAMPLE_COLUMNS))
+
+# a row of simulation.csv as a NumPy record
+_ROW = np.dtype([(name, np.float64) for name in COLUMNS])
+
+_FORMS = {"raw": lib.BR_JACOBIAN_RAW, "tangent": lib.BR_JACOBIAN_TANGENT}
+
+
+def status_name(status):
+    return ffi.string(lib.br_status_string(status)).decode()
+
+
+def _string(p):
+    return ffi.string(p).decode() if p != ffi.NULL else None
+
+
+class Model:
+    """The constant model built from parameters: element set, bodies, beam, trimmed power.
+    Errors (InputError, CannotLevitate) name the field, and for a case directory the file and
+    line."""
+
+    def __init__(self, params):
+        if not isinstance(params, Params):
+            raise TypeError("Model(params): a beamrider.Params")
+        self.params = params.copy()
+        out = ffi.new("struct br_model **")
+        err = ffi.new("struct br_error *")
+        check(lib.br_model_create(self.params._p, out, err), err, self.params._provenance)
+        self._m = ffi.gc(out[0], lib.br_model_free)
+        self._resolved = lib.br_model_params(self._m)
+
+    @property
+    def power(self):
+        """Transmitted power in use, W."""
+        return lib.br_model_power(self._m)
+
+    @property
+    def elements(self):
+        return lib.br_model_element_count(self._m)
+
+    @property
+    def area(self):
+        """True surface area of the reflector, m^2."""
+        return lib.br_model_area(self._m)
+
+    @property
+    def mass(self):
+        """The vehicle's mass, kg."""
+        mp = ffi.new("struct br_mass_props *")
+        lib.br_model_mass_props(self._m, BR_BODY_VEHICLE, mp)
+        return mp.mass
+
+    @property
+    def bounds(self):
+        """The run bounds as the model resolved them: radius, height (m) and tilt (deg)."""
+        p = self._resolved
+        return p.bound_radius, p.bound_height, p.bound_tilt_deg
+
+    def state(self, which="initial"):
+        """The state vector of "initial" (Reflector Initial State) or "linearization"."""
+        s = self._state(which)
+        return np.array(ffi.unpack(s.x, s.n))
+
+    def _state(self, which):
+        if which not in ("initial", "linearization"):
+            raise ValueError("which: 'initial' or 'linearization'")
+        s = ffi.new("struct br_state *")
+        lib.br_state_from_initial(self._m, ffi.addressof(self._resolved[0], which), s)
+        return s
+
+    def _error(self, status, err):
+        return error_from(status, err, self.params._provenance)
+
+
+def _model(what):
+    return what if isinstance(what, Model) else Model(what)
+
+
+class Simulation:
+    """A time simulation's rows and report.
+
+    `t` (s), `state` (rows x n: reflector CM position, attitude quaternion scalar last,
+    velocity, body rate, joint coordinates and rates), `table` (a NumPy record array with the
+    columns of simulation.csv, names with units: "cm_z_m", "tilt_deg", ...), `sim["cm_z_m"]`
+    one column. `status` in words ("ok", "fell over", "interrupted", ...), `criterion` what
+    ended the run early (None: it reached the final time), `t_end`, `steps`, `samples` and the
+    single-bounce measurement."""
+
+    columns = COLUMNS
+
+    def __init__(self, table, state, report):
+        self.table = table
+        self.state = state
+        self.t = table["time_s"]
+        self.status_code = int(report.status)
+        self.status = status_name(report.status)
+        self.criterion = _string(report.criterion)
+        self.t_end = report.t_end
+        self.steps = report.steps
+        self.samples = report.samples
+        self.bounce = {
+            "checks": report.bounce_checks, "violations": report.bounce_violations,
+            "checks_hit": report.bounce_checks_hit,
+            "elements_max": report.bounce_elements_max,
+            "fraction_max": report.bounce_fraction_max,
+            "fraction_mean": report.bounce_fraction_mean,
+            "first_violation_t": report.first_violation_t,
+            "first_violation_element": report.first_violation_element}
+
+    @property
+    def ok(self):
+        """True when the run stayed bounded to its final time."""
+        return self.status_code == lib.BR_OK
+
+    def __getitem__(self, name):
+        return self.table[name]
+
+    def __len__(self):
+        return len(self.t)
+
+    def __repr__(self):
+        return (f"Simulation({len(self)} rows, {self.status}"
+                f"{', ' + self.criterion if self.criterion else ''}, t_end={self.t_end:g} s)")
+
+
+def _owned(pointer, owner, count):
+    """A buffer of `count` doubles at `pointer` that keeps `owner` (whose memory it is) alive
+    for as long as anything (a NumPy array) holds the buffer."""
+    keep = ffi.gc(pointer, lambda _, owner=owner: None)
+    return ffi.buffer(keep, count * 8)
+
+
+def simulate(params, progress=None):
+    """Integrate from the case's "Reflector Initial State" to its final time.
+
+    `params`: Params or Model. `progress(t, final_time)` is called now and then; returning True
+    stops the run (status "interrupted", the rows so far kept). Ctrl-C stops the C loop and
+    raises beamrider.Interrupted (a KeyboardInterrupt) whose `result` holds the rows so far.
+    Physical outcomes are statuses of the result, not exceptions."""
+    model = _model(params)
+    p = model._resolved
+    s = model._state("initial")
+    err = ffi.new("struct br_error *")
+    check(lib.br_state_check(model._m, s, err), err, model.params._provenance)
+    rows = int(min(p.final_time / p.output_dt, 1e6)) + 2 if p.output_dt > 0 else 16
+    record = lib.br_sim_record_create(rows)
+    if record == ffi.NULL:
+        raise MemoryError("no memory for the rows")
+    record = ffi.gc(record, lib.br_sim_record_free)
+    control = Control(progress)
+    cb = control.callback("void(*)(void *, double, double)")
+    obs = ffi.new("struct br_sim_observer *",
+                  {"ctx": record, "sample": lib.br_sim_record_sample, "progress": cb,
+                   "cancel": control.cancel})
+    report = ffi.new("struct br_sim_report *")
+    st = control.run(lambda: lib.br_simulate(model._m, s, obs, report, err))
+    control.raise_pending()
+    if st not in (lib.BR_OK, lib.BR_INTERRUPTED):
+        raise model._error(st, err)
+    cols = ffi.new("double **")
+    states = ffi.new("double **")
+    count = lib.br_sim_record_rows(record, cols, states)
+    # the arrays are views of the record's memory (no copy), which the result keeps alive;
+    # a row's columns as named fields
+    rec = np.frombuffer(_owned(cols[0], record, count * BR_SAMPLE_COLUMNS),
+                        dtype=_ROW).view(np.recarray)
+    state = np.frombuffer(_owned(states[0], record, count * BR_STATE_MAX),
+                          dtype=np.float64).reshape(count, BR_STATE_MAX)[:, :s.n]
+    result = Simulation(rec, state, report)
+    if control.keyboard:
+        raise Interrupted(result)
+    return result
+
+
+class Mode:
+    """One eigenvalue (or Floquet multiplier): value (complex), frequency |Im| (rad/s),
+    damping ratio and kind ("hopping", "pendulum-yo-yo", ...)."""
+    __slots__ = ("value", "freq", "damping_ratio", "kind")
+
+    def __init__(self, m):
+        self.value = complex(m.re, m.im)
+        self.freq = m.freq
+        self.damping_ratio = m.damping_ratio
+        self.kind = ffi.string(lib.br_mode_kind_name(m.kind)).decode()
+
+    def __repr__(self):
+        return f"Mode({self.value:.6g}, {self.kind})"
+
+
+class Stability:
+    """Eigenvalues (or multipliers) with labelled modes and the verdict ("unstable",
+    "neutrally stable", "damped"); `jacobian` for linearize; `max_growth`, the largest growth
+    rate of a non-structural mode (1/s); `period` for Floquet."""
+
+    def __init__(self, st, jacobian=None):
+        self.n = st.n
+        self.form = "tangent" if st.form == lib.BR_JACOBIAN_TANGENT else "raw"
+        self.modes = [Mode(st.mode[i]) for i in range(st.n)]
+        self.values = np.array([m.value for m in self.modes], dtype=complex)
+        self.verdict = ffi.string(lib.br_verdict_name(st.verdict)).decode()
+        self.stable = st.verdict != lib.BR_UNSTABLE
+        self.tolerance = st.tolerance
+        self.zero_tolerance = st.zero_tolerance
+        self.max_growth = st.max_growth
+        self.period = st.period
+        self.jacobian = jacobian
+
+    @property
+    def eigenvalues(self):
+        return self.values
+
+    @property
+    def kinds(self):
+        return [m.kind for m in self.modes]
+
+    def __repr__(self):
+        return f"Stability({self.verdict}, {self.n} modes, max growth {self.max_growth:.3g} 1/s)"
+
+
+def linearize(params, form="tangent"):
+    """The Jacobian at "Inputs for linearization" (form "tangent" or "raw", the memo's), its
+    eigenvalues with labelled modes and the verdict. With spin the Floquet test is the valid
+    one (see floquet)."""
+    model = _model(params)
+    at = model._state("linearization")
+    f = _FORMS[form]
+    n = lib.br_model_jacobian_size(model._m, f)
+    A = np.zeros((n, n))
+    st = ffi.new("struct br_stability *")
+    err = ffi.new("struct br_error *")
+    status = lib.br_stability_eigen(model._m, at, f, ffi.from_buffer("double[]", A), st, err)
+    if status:
+        raise model._error(status, err)
+    return Stability(st, A)
+
+
+def floquet(params, period=None):
+    """Floquet multipliers of the monodromy over `period` s (default: two spin periods, or 2 s
+    without spin, as the command line) along the motion from "Inputs for linearization"."""
+    model = _model(params)
+    at = model._state("linearization")
+    if period is None:
+        period = lib.br_floquet_period(at.x[10 + 2], 2.0)
+    st = ffi.new("struct br_stability *")
+    err = ffi.new("struct br_error *")
+    status = lib.br_stability_floquet(model._m, at, float(period), st, err)
+    if status:
+        raise model._error(status, err)
+    return Stability(st)
+
+
+def _fill_axes(items):
+    names = [ffi.new("char[]", str(k).encode()) for k, _ in items]
+    c = ffi.new("struct br_sweep_axis[]", len(items))
+    for i, (k, v) in enumerate(items):
+        lo, hi, step = (float(x) for x in v)
+        c[i] = {"name": names[i], "from": lo, "to": hi, "step": step}
+    return c, names
+
+
+def _items(axes, most):
+    items = list(axes.items()) if isinstance(axes, dict) else [(a[0], a[1:]) for a in axes]
+    if not 1 <= len(items) <= most:
+        raise ValueError(f"axes: one to {most} of name: (from, to, step)")
+    return items
+
+
+def _threads(threads):
+    if threads is not None:
+        err = ffi.new("struct br_error *")
+        check(lib.br_threads_check(int(threads), b"threads", err), err)
+    lib.br_set_threads(0 if threads is None else int(threads))
+
+
+class Sweep:
+    """A sweep's points: `values` (one array per axis, the grid's shape: first axis fastest in
+    the C order, here indexed [i0] or [i1, i0]), `status` (the point's status in words where it
+    has no result), `power` (W), `max_growth` (1/s; Floquet's when the case spins), `stable`
+    (bool), `verdict`, `eigenvalues` (points x n, complex) and `points` (Stability per point,
+    None where none)."""
+
+    def __init__(self, names, counts, pts, total):
+        self.names = names
+        shape = tuple(reversed(counts))
+        self.shape = shape
+        self.values = [np.array([pts[i].value[a] for i in range(total)]).reshape(shape)
+                       for a in range(len(names))]
+        codes = [pts[i].status for i in range(total)]
+        self.status_code = np.array(codes).reshape(shape)
+        self.status = np.array([status_name(c) for c in codes]).reshape(shape)
+        self.power = np.array([pts[i].power for i in range(total)]).reshape(shape)
+        self.points, growth, verdict, stable, eig = [], [], [], [], []
+        for i in range(total):
+            if pts[i].status != lib.BR_OK:
+                self.points.append(None)
+                growth.append(math.nan)
+                verdict.append("")
+                stable.append(False)
+                eig.append(None)
+                continue
+            s = Stability(pts[i].floquet if pts[i].has_floquet else pts[i].eig)
+            e = Stability(pts[i].eig)
+            self.points.append(s)
+            growth.append(s.max_growth)
+            verdict.append(s.verdict)
+            stable.append(s.stable)
+            eig.append(e.values)
+        n = max((len(e) for e in eig if e is not None), default=0)
+        ev = np.full((total, n), complex(math.nan, math.nan))
+        for i, e in enumerate(eig):
+            if e is not None:
+                ev[i, :len(e)] = e
+        self.eigenvalues = ev.reshape(shape + (n,))
+        self.max_growth = np.array(growth).reshape(shape)
+        self.verdict = np.array(verdict).reshape(shape)
+        self.stable = np.array(stable).reshape(shape)
+
+    def stable_ranges(self):
+        """1-D sweeps: the stable windows as [(first, last), ...] of the swept values."""
+        if len(self.names) != 1:
+            raise ValueError("stable_ranges: a 1-D sweep")
+        out, start, x = [], None, self.values[0]
+        for i, ok in enumerate(self.stable):
+            if ok and start is None:
+                start = i
+            if not ok and start is not None:
+                out.append((x[start], x[i - 1]))
+                start = None
+        if start is not None:
+            out.append((x[start], x[-1]))
+        return out
+
+    def __repr__(self):
+        return f"Sweep({self.names}, {self.shape}, {int(self.stable.sum())} stable points)"
+
+
+def sweep(params, axes, form="tangent", progress=None, threads=None):
+    """Re-trim and linearise at every point of one or two swept parameters:
+    `axes` = {"span": (0.20, 0.36, 0.01)} (from, to, step, as --from --to --step).
+    `progress(done, total)` as points finish (from the sweep's threads); True stops it."""
+    if not isinstance(params, Params):
+        raise TypeError("sweep(params, ...): a beamrider.Params")
+    items = _items(axes, 2)
+    c, keep = _fill_axes(items)
+    err = ffi.new("struct br_error *")
+    total = ffi.new("int64_t *")
+    check(lib.br_grid_count(c, len(items), ffi.sizeof("struct br_sweep_point"), total, err), err)
+    counts = [lib.br_sweep_axis_count(ffi.addressof(c, i)) for i in range(len(items))]
+    pts = ffi.new("struct br_sweep_point[]", total[0])
+    control = Control(progress)
+    cb = control.callback("void(*)(void *, int, int)")
+    _threads(threads)
+    st = control.run(lambda: lib.br_sweep_run(params._p, c, len(items), _FORMS[form], pts, cb,
+                                              ffi.NULL, control.cancel, err))
+    control.raise_pending()
+    if control.keyboard:
+        raise Interrupted(None)
+    if st:
+        raise error_from(st, err, params._provenance)
+    return Sweep([k for k, _ in items], counts, pts, total[0])
+
+
+def _hooks(control, progress_type):
+    cb = control.callback("void(*)(void *, int, int)")
+    h = ffi.new("struct br_domain_hooks *",
+                {"ctx": ffi.NULL, "finished": ffi.NULL, "cancel": control.cancel,
+                 "rank": 0, "ranks": 1})
+    setattr(h, progress_type, cb)
+    return h, cb
+
+
+def boundary(params, progress=None, threads=None, max_points=4096):
+    """The memo's domain-of-stability search over x0, y0 from "Inputs for stability analysis":
+    the boundary points (x, y) as two arrays, m. `progress(runs, rows)`; True stops it."""
+    model = _model(params)
+    err = ffi.new("struct br_error *")
+    check(lib.br_boundary_check(model._resolved, max_points, err), err,
+          model.params._provenance)
+    cache = ffi.gc(lib.br_domain_cache_create(2), lib.br_domain_cache_free)
+    control = Control(progress)
+    hooks, cb = _hooks(control, "search_progress")
+    bx = np.zeros(max_points)
+    by = np.zeros(max_points)
+    n = ffi.new("int *")
+    _threads(threads)
+    st = control.run(lambda: lib.br_boundary_search(
+        model._m, cache, hooks, ffi.from_buffer("double[]", bx), ffi.from_buffer("double[]", by),
+        max_points, n, err))
+    control.raise_pending()
+    if control.keyboard:
+        raise Interrupted(None)
+    if st:
+        raise model._error(st, err)
+    return bx[:n[0]].copy(), by[:n[0]].copy()
+
+
+class DomainMap:
+    """A basin map: `axes` (names), `values` (one array per axis over the grid), `status`
+    (words), `status_code`, `t_end` (s) and `bounded` (bool), each of the grid's shape
+    ([i1, i0] for two axes: rows along the second)."""
+
+    def __init__(self, names, counts, pts, total):
+        shape = tuple(reversed(counts))
+        self.names = names
+        self.shape = shape
+        self.values = [np.array([pts[i].value[a] for i in range(total)]).reshape(shape)
+                       for a in range(len(names))]
+        codes = np.array([pts[i].status for i in range(total)])
+        self.status_code = codes.reshape(shape)
+        self.status = np.array([status_name(c) for c in codes]).reshape(shape)
+        self.t_end = np.array([pts[i].t_end for i in range(total)]).reshape(shape)
+        self.bounded = self.status_code == lib.BR_OK
+
+    def __repr__(self):
+        return (f"DomainMap({self.names}, {self.shape}, {int(self.bounded.sum())} of "
+                f"{self.bounded.size} bounded)")
+
+
+def domain(params, axes=None, fast=False, progress=None, threads=None):
+    """A complete basin map over one to three initial-state parameters
+    (`axes` = {"x0": (-0.1, 0.1, 0.01), "y0": (...)}; default x0, y0 over +-bound_radius in
+    tenths, as the command line). `fast`: the command line's --fast numerics (polar Gauss 6 x
+    24, rk8pd at 1e-8). `progress(done, total)`; True stops it."""
+    if fast:
+        params = params.copy()
+        params._p.quadrature = lib.BR_QUAD_POLAR_GAUSS
+        params._p.integrator = lib.BR_INTEGRATOR_RK8PD
+        params._p.gauss_radial = 6
+        params._p.gauss_angular = 24
+        params._p.tolerance = 1e-8
+    model = _model(params)
+    if axes is None:
+        R = model._resolved.bound_radius
+        axes = {"x0": (-R, R, R / 10), "y0": (-R, R, R / 10)}
+    items = _items(axes, 3)
+    c, keep = _fill_axes(items)
+    err = ffi.new("struct br_error *")
+    total = ffi.new("int64_t *")
+    check(lib.br_domain_check_axes(c, len(items), err), err)
+    check(lib.br_grid_count(c, len(items), ffi.sizeof("struct br_domain_point"), total, err),
+          err)
+    counts = [lib.br_sweep_axis_count(ffi.addressof(c, i)) for i in range(len(items))]
+    pts = ffi.new("struct br_domain_point[]", total[0])
+    cache = ffi.gc(lib.br_domain_cache_create(len(items)), lib.br_domain_cache_free)
+    control = Control(progress)
+    hooks, cb = _hooks(control, "progress")
+    _threads(threads)
+    st = control.run(lambda: lib.br_domain_map(model._m, c, len(items), pts, cache, hooks, err))
+    control.raise_pending()
+    if control.keyboard:
+        raise Interrupted(None)
+    if st:
+        raise model._error(st, err)
+    return DomainMap([k for k, _ in items], counts, pts, total[0])

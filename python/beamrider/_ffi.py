@@ -1,0 +1,338 @@
+"""The C library through cffi in ABI mode: declarations mirrored by hand from beamrider.h,
+and the shared library found and opened (no compiler is needed)."""
+import os
+
+import cffi
+
+# the declarations this package uses, as beamrider.h gives them (tests/python checks the
+# sizes and offsets of every struct here against the C compiler's)
+CDEF = r"""
+typedef int sig_atomic_t;
+
+enum br_status {
+    BR_OK = 0, BR_ERR_INPUT, BR_ERR_CANNOT_LEVITATE, BR_ERR_UNSUPPORTED, BR_ERR_IO,
+    BR_ERR_NOMEM, BR_FELL_OVER, BR_LEFT_BEAM, BR_DIVERGED, BR_MULTIPLE_REFLECTION,
+    BR_INTERRUPTED, BR_STALLED
+};
+
+struct br_error {
+    enum br_status status;
+    char file[1024];
+    int line;
+    char field[64];
+    char message[512];
+};
+const char *br_status_string(enum br_status s);
+
+enum br_quadrature { BR_QUAD_MEMO_GRID, BR_QUAD_POLAR_GAUSS };
+enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
+enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
+enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
+enum br_integrator_kind { BR_INTEGRATOR_RK4, BR_INTEGRATOR_RK8PD };
+
+struct br_initial {
+    double position[3];
+    double velocity[3];
+    double attitude_deg[3];
+    double rate_deg_s[3];
+};
+
+struct br_params {
+    double areal_density_g_m2;
+    double half_span[2];
+    int elements[2];
+    int shape_terms;
+    double shape[9];
+    double r1[3];
+    double r2[3];
+    double tube_density, tube_radius, tube_thickness;
+    double ball_density, ball_radius;
+    int hinge_locked[2];
+    double joint_axis[2][3];
+    double hinge_freq_hz[2];
+    double hinge_damping_ratio[2];
+    int slider_locked;
+    double slider_freq_hz, slider_damping_ratio;
+    double slider_offset, slider_rate;
+    double gravity[3];
+    double source[3];
+    double power_index[2];
+    double reflectivity;
+    int power_trim;
+    double power_w;
+    char beam[32];
+    double beam_waist;
+    double beam_order;
+    double beam_radius;
+    double ring_radius;
+    int ring_lobes;
+    double beam_divergence_deg;
+    char beam_table[1024];
+    double beam_offset[2];
+    double beam_tilt_deg[2];
+    enum br_waveform power_waveform;
+    double power_mod, power_mod_hz, pulse_duty;
+    enum br_jitter jitter;
+    double jitter_rms;
+    double jitter_hz;
+    double jitter_time;
+    int jitter_seed;
+    double diffuse, transmittance;
+    double emissivity[2];
+    int bounces;
+    char optics_table[1024];
+    enum br_frame frame;
+    char shape_kind[24];
+    double curvature_radius;
+    double focal_length;
+    int convex;
+    char profile_table[1024];
+    enum br_quadrature quadrature;
+    int gauss_radial, gauss_angular;
+    enum br_integrator_kind integrator;
+    double tolerance;
+    double max_step;
+    int max_steps;
+    double step, final_time, output_dt;
+    double bounce_check_dt;
+    double bound_radius, bound_height, bound_tilt_deg;
+    int stop_on_multiple_reflection;
+    struct br_initial linearization;
+    struct br_initial initial;
+    double hinge_angle_deg[2], hinge_rate_deg_s[2];
+    double boundary_start[2], boundary_increment[2];
+};
+
+struct br_params br_params_default(void);
+void br_params_use_memo_numerics(struct br_params *p);
+enum br_status br_params_case(const char *name, struct br_params *p, struct br_error *err);
+extern const char *const br_case_names[];
+const char *br_case_description(const char *name);
+enum br_status br_params_check(const struct br_params *p, struct br_error *err);
+
+struct br_param_info {
+    const char *name;
+    const char *unit;
+    const char *help;
+    const char *case_group;
+    int text;
+};
+int br_param_count(void);
+const struct br_param_info *br_param_at(int index);
+const struct br_param_info *br_param_find(const char *name);
+enum br_status br_params_set(struct br_params *p, const char *name, const char *value,
+                             struct br_error *err);
+enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
+                                   struct br_error *err);
+int br_params_is_default(const struct br_params *p, const char *name);
+void br_params_format(const struct br_params *p, const char *name, char *buf, size_t size);
+
+struct br_model;
+enum br_status br_model_create(const struct br_params *p, struct br_model **out,
+                               struct br_error *err);
+void br_model_free(struct br_model *m);
+const struct br_params *br_model_params(const struct br_model *m);
+
+struct br_mass_props {
+    double mass;
+    double cm[3];
+    double inertia[3][3];
+};
+void br_model_mass_props(const struct br_model *m, int b, struct br_mass_props *out);
+int br_model_element_count(const struct br_model *m);
+double br_model_area(const struct br_model *m);
+double br_model_power(const struct br_model *m);
+int br_model_time_varying(const struct br_model *m);
+
+struct br_state {
+    double t;
+    int n;
+    double x[21];
+};
+void br_state_from_initial(const struct br_model *m, const struct br_initial *ic,
+                           struct br_state *s);
+
+struct br_sample {
+    double t;
+    const struct br_state *state;
+    double vehicle_cm[3];
+    double hinge[2], hinge_rate[2];
+    double slider, slider_rate;
+    double flux;
+    double tilt;
+};
+
+struct br_sim_observer {
+    void *ctx;
+    int (*sample)(void *ctx, const struct br_model *m, const struct br_sample *s);
+    void (*progress)(void *ctx, double t, double final_time);
+    const volatile sig_atomic_t *cancel;
+};
+
+struct br_sim_report {
+    enum br_status status;
+    const char *criterion;
+    double t_end;
+    double last_step;
+    long steps;
+    long samples;
+    long bounce_checks;
+    long bounce_violations;
+    long bounce_checks_hit;
+    int bounce_elements_max;
+    double bounce_fraction_max;
+    double bounce_fraction_mean;
+    double first_violation_t;
+    int first_violation_element;
+};
+enum br_status br_state_check(const struct br_model *m, const struct br_state *s,
+                              struct br_error *err);
+enum br_status br_simulate(const struct br_model *m, struct br_state *s,
+                           const struct br_sim_observer *obs, struct br_sim_report *report,
+                           struct br_error *err);
+
+enum br_jacobian_form { BR_JACOBIAN_RAW, BR_JACOBIAN_TANGENT };
+int br_model_jacobian_size(const struct br_model *m, enum br_jacobian_form form);
+
+enum br_mode_kind {
+    BR_MODE_FREE_ROTATION, BR_MODE_QUATERNION_NORM, BR_MODE_LOCKED_JOINT, BR_MODE_HOPPING,
+    BR_MODE_PENDULUM, BR_MODE_HINGE, BR_MODE_SLIDER, BR_MODE_OTHER
+};
+const char *br_mode_kind_name(enum br_mode_kind k);
+enum br_verdict { BR_UNSTABLE, BR_NEUTRALLY_STABLE, BR_DAMPED };
+const char *br_verdict_name(enum br_verdict v);
+
+struct br_mode {
+    double re, im;
+    double freq;
+    double damping_ratio;
+    enum br_mode_kind kind;
+};
+struct br_stability {
+    int n;
+    enum br_jacobian_form form;
+    struct br_mode mode[21];
+    enum br_verdict verdict;
+    double tolerance;
+    double zero_tolerance;
+    double max_growth;
+    double period;
+};
+enum br_status br_stability_eigen(const struct br_model *m, const struct br_state *at,
+                                  enum br_jacobian_form form, double *A,
+                                  struct br_stability *out, struct br_error *err);
+enum br_status br_stability_floquet(const struct br_model *m, const struct br_state *at,
+                                    double period, struct br_stability *out,
+                                    struct br_error *err);
+double br_floquet_period(double spin, double fallback);
+
+struct br_sweep_axis {
+    const char *name;
+    double from, to, step;
+};
+int br_sweep_axis_count(const struct br_sweep_axis *axis);
+enum br_status br_grid_count(const struct br_sweep_axis *axes, int naxes, size_t point_bytes,
+                             int64_t *count, struct br_error *err);
+struct br_sweep_point {
+    double value[2];
+    enum br_status status;
+    double power;
+    struct br_stability eig;
+    int has_floquet;
+    struct br_stability floquet;
+};
+enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
+                            int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
+                            void (*progress)(void *ctx, int done, int total), void *ctx,
+                            const volatile sig_atomic_t *cancel, struct br_error *err);
+void br_set_threads(int n);
+enum br_status br_threads_check(int n, const char *field, struct br_error *err);
+
+struct br_domain_point {
+    double value[3];
+    enum br_status status;
+    double t_end;
+};
+struct br_domain_cache;
+struct br_domain_cache *br_domain_cache_create(int naxes);
+void br_domain_cache_free(struct br_domain_cache *c);
+struct br_domain_hooks {
+    void *ctx;
+    enum br_status (*finished)(void *ctx, const struct br_domain_point *pt,
+                               struct br_error *err);
+    void (*progress)(void *ctx, int done, int total);
+    void (*search_progress)(void *ctx, int runs, int rows);
+    const volatile sig_atomic_t *cancel;
+    int rank, ranks;
+};
+enum br_status br_boundary_check(const struct br_params *p, int max, struct br_error *err);
+enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cache *cache,
+                                  const struct br_domain_hooks *hooks, double *bx, double *by,
+                                  int max, int *n, struct br_error *err);
+enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axis *axes,
+                             int naxes, struct br_domain_point *out,
+                             struct br_domain_cache *cache, const struct br_domain_hooks *hooks,
+                             struct br_error *err);
+enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
+                                    struct br_error *err);
+
+struct br_provenance;
+struct br_provenance *br_provenance_create(void);
+void br_provenance_free(struct br_provenance *pv);
+void br_provenance_locate(const struct br_provenance *pv, struct br_error *err);
+enum br_status br_case_read(const char *dir, struct br_params *p, struct br_provenance *pv,
+                            struct br_error *err);
+enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err);
+
+const char *br_sample_column_name(int index);
+struct br_sim_record;
+struct br_sim_record *br_sim_record_create(long rows);
+void br_sim_record_free(struct br_sim_record *r);
+int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
+long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
+                        const double **states);
+"""
+
+# the header's macros used here
+BR_STATE_MAX = 21
+BR_SAMPLE_COLUMNS = 26
+BR_BODY_VEHICLE = 6
+
+# the structs and the sizes, offsets compared against C by the tests
+STRUCTS = ["br_error", "br_initial", "br_params", "br_param_info", "br_mass_props", "br_state",
+           "br_sample", "br_sim_observer", "br_sim_report", "br_mode", "br_stability",
+           "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks"]
+
+ffi = cffi.FFI()
+ffi.cdef(CDEF)
+
+
+def _candidates():
+    """Where the shared library may be, in the order tried."""
+    env = os.environ.get("BEAMRIDER_LIB")
+    if env:
+        yield env
+        return
+    try:
+        from . import _paths  # written by the build (build/python) or the install
+        yield _paths.LIBRARY
+    except ImportError:
+        pass
+    here = os.path.dirname(os.path.abspath(__file__))
+    # the source tree's package beside a build directory
+    yield os.path.join(here, "..", "..", "build", "libbeamrider.so")
+    yield "libbeamrider.so.0"  # the system's search path (ldconfig, LD_LIBRARY_PATH)
+
+
+def _open():
+    tried = []
+    for path in _candidates():
+        try:
+            return ffi.dlopen(path), path
+        except OSError as e:
+            tried.append(f"{path}: {e}")
+    raise ImportError("beamrider: cannot open the shared library libbeamrider.so; set "
+                      "BEAMRIDER_LIB to its path (tried " + "; ".join(tried) + ")")
+
+
+lib, LIBRARY_PATH = _open()

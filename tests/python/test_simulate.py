@@ -1,0 +1,130 @@
+"""simulate: the same numbers as the C library and the command line, the rows' layout, the
+GIL released during the call, and interruptions that stop the C loop."""
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import beamrider as br
+from conftest import read_csv
+
+
+def test_bit_for_bit_with_the_c_call(reference):
+    # the same run from C (every double printed exactly) and from Python: equal to the last bit
+    out = subprocess.run([reference, "fig18", "10"], capture_output=True, text=True,
+                         check=True).stdout.splitlines()
+    status, steps, rows = out[0].rsplit(" ", 2)
+    sim = br.simulate(br.Params.case("fig18", final_time=10))
+    assert sim.status == status and sim.steps == int(steps) and len(sim) == int(rows) == 101
+    c = np.array([[float.fromhex(v) for v in line.split()] for line in out[1:]])
+    py = np.hstack([sim.table.view(np.float64).reshape(len(sim), -1), sim.state])
+    assert c.shape == py.shape
+    assert np.array_equal(c, py)
+
+
+def test_same_text_as_the_cli(cli):
+    # simulation.csv holds %.15g: Python's values written so give the same text, and the
+    # columns are the same, in the same order
+    cli("simulate", "--case", "fig18", "--set", "final_time=10", "--no-plot", "--quiet",
+        "--out", "run")
+    header, rows = read_csv(cli.dir / "run" / "simulation.csv")
+    sim = br.simulate(br.Params.case("fig18", final_time=10))
+    assert tuple(header) == br.COLUMNS == sim.table.dtype.names
+    assert len(rows) == len(sim)
+    for i, row in enumerate(rows):
+        assert row == ["%.15g" % v for v in sim.table[i]], f"row {i}"
+
+
+def test_rows_and_physics():
+    sim = br.simulate(br.Params.case("fig18", final_time=20))
+    assert sim.ok and sim.criterion is None and sim.t_end == 20
+    # the output interval of the case, 0.1 s, from 0 to the final time
+    assert np.allclose(np.diff(sim.t), 0.1, atol=1e-12) and sim.t[0] == 0
+    # the attitude quaternion stays a unit quaternion (renormalised each step)
+    q = sim.state[:, 3:7]
+    assert np.allclose(np.linalg.norm(q, axis=1), 1, atol=1e-12)
+    # the tilt column is the angle of z_A from +Z in degrees: from the quaternion too
+    q1, q2, q3, q4 = q.T
+    tilt = np.degrees(np.arccos(np.clip(1 - 2 * (q1 ** 2 + q2 ** 2), -1, 1)))
+    assert np.allclose(sim["tilt_deg"], tilt, atol=1e-6)
+    assert sim["speed_m_s"] == pytest.approx(np.linalg.norm(sim.state[:, 7:10], axis=1))
+
+
+def test_physical_outcome_is_a_status():
+    # far off the axis the vehicle leaves the beam: a status, not an exception
+    p = br.Params.case("fig18", final_time=20)
+    p["x0"] = 0.2
+    sim = br.simulate(p)
+    assert sim.status != "ok" and sim.criterion and sim.t_end < 20
+
+
+def test_the_gil_is_released():
+    # while C integrates in another thread, this thread runs Python: with the GIL held it
+    # could not count at all until the call returned
+    p = br.Params.case("fig18", final_time=20).use_memo_numerics()
+    done = []
+    worker = threading.Thread(target=lambda: done.append(br.simulate(p)))
+    worker.start()
+    n = 0
+    while worker.is_alive():
+        n += 1
+    worker.join()
+    assert done and done[0].ok
+    assert n > 10000, n
+
+
+def test_progress_can_stop_the_run():
+    calls = []
+
+    def progress(t, tf):
+        calls.append((t, tf))
+        return t > 5  # stop
+
+    sim = br.simulate(br.Params.case("fig18", final_time=50), progress=progress)
+    assert sim.status == "interrupted" and sim.criterion == "interrupted"
+    assert 5 < sim.t_end < 50 and len(sim) < 501
+    assert calls and all(tf == 50 for _, tf in calls)
+
+
+def test_keyboard_interrupt_in_a_callback():
+    def progress(t, tf):
+        if t > 2:
+            raise KeyboardInterrupt
+
+    with pytest.raises(br.Interrupted) as e:
+        br.simulate(br.Params.case("fig18", final_time=50), progress=progress)
+    assert isinstance(e.value, KeyboardInterrupt)
+    assert e.value.result.status == "interrupted" and e.value.result.t_end < 50
+
+
+def test_other_exceptions_in_a_callback_stop_and_propagate():
+    def progress(t, tf):
+        raise ValueError("from the callback")
+
+    with pytest.raises(ValueError, match="from the callback"):
+        br.simulate(br.Params.case("fig18", final_time=50), progress=progress)
+
+
+def test_ctrl_c_stops_the_c_loop():
+    # a run of about a second (the memo's numerics); SIGINT after 0.2 s stops it well before
+    p = br.Params.case("fig18").use_memo_numerics()
+    timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+    t0 = time.perf_counter()
+    timer.start()
+    with pytest.raises(br.Interrupted) as e:
+        br.simulate(p)
+    wall = time.perf_counter() - t0
+    assert e.value.result.status == "interrupted"
+    assert e.value.result.t_end < 100
+    assert wall < 0.2 + 0.5, wall
+
+
+def test_bad_start_is_an_input_error():
+    p = br.Params.case("fig18")
+    with pytest.raises(br.InputError) as e:
+        p["z0"] = float("nan")
+    assert e.value.field == "z0"

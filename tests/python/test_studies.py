@@ -1,0 +1,132 @@
+"""linearize, floquet, sweep, boundary and domain against the command line's files, at the
+precision each file writes."""
+import numpy as np
+import pytest
+
+import beamrider as br
+from conftest import read_csv
+
+
+def _rows(path, label):
+    header, rows = read_csv(path)
+    return header, [r for r in rows if r[0] == label]
+
+
+def test_linearize_as_the_cli(cli):
+    cli("linearize", "--case", "fig18", "--quiet", "--out", "lin")
+    p = br.Params.case("fig18")
+    for form in ("tangent", "raw"):
+        lin = br.linearize(p, form=form)
+        header, rows = _rows(cli.dir / "lin" / "eigenvalues.csv", form)
+        assert len(rows) == lin.n == len(lin.modes)
+        for r, m in zip(rows, lin.modes):
+            assert r[2] == "%.12g" % m.value.real and r[3] == "%.12g" % m.value.imag
+            assert r[8] == m.kind
+        # the eigenvalues are those of the Jacobian returned with them
+        ev = np.linalg.eigvals(lin.jacobian)
+        scale = np.abs(ev).max()
+        for v in lin.eigenvalues:
+            assert np.abs(ev - v).min() < 1e-6 * scale
+    lin = br.linearize(p)
+    assert lin.verdict == "neutrally stable" and lin.stable
+    assert lin.jacobian.shape == (12, 12) and "hopping" in lin.kinds
+
+
+def test_floquet_as_the_cli(cli):
+    cli("floquet", "--case", "fig18", "--quiet", "--out", "flo")
+    fl = br.floquet(br.Params.case("fig18"))
+    header, rows = _rows(cli.dir / "flo" / "eigenvalues.csv", "floquet")
+    assert len(rows) == fl.n
+    for r, m in zip(rows, fl.modes):
+        assert r[2] == "%.12g" % m.value.real and r[3] == "%.12g" % m.value.imag
+    # no spin: the multipliers are exp(lambda T) of the eigenvalues, on the unit circle here
+    assert fl.period == 2.0
+    assert np.allclose(np.abs(fl.values), 1, atol=1e-6)
+
+
+def test_sweep_as_the_cli(cli):
+    cli("sweep", "--case", "p-star", "--param", "span", "--from", "0.20", "--to", "0.36",
+        "--step", "0.02", "--quiet", "--no-plot", "--out", "sw")
+    calls = []
+    sw = br.sweep(br.Params.case("p-star"), {"span": (0.20, 0.36, 0.02)},
+                  progress=lambda done, total: calls.append((done, total)))
+    header, rows = read_csv(cli.dir / "sw" / "sweep.csv")
+    assert len(rows) == sw.shape[0] == 9
+    for i, r in enumerate(rows):
+        assert float(r[0]) == pytest.approx(sw.values[0][i], abs=1e-12)
+        assert r[1] == sw.status[i] and r[3] == sw.verdict[i]
+        assert r[2] == "%.10g" % (sw.power[i] * 1e-6)
+        ev = sw.eigenvalues[i]
+        assert r[5::2] == ["%.10e" % v.real for v in ev]
+        assert r[6::2] == ["%.10e" % v.imag for v in ev]
+    assert calls and calls[-1][0] == calls[-1][1] == 9
+    # the stable window of the memo's span sweep
+    lo, hi = sw.stable_ranges()[0]
+    assert lo <= 0.22 <= hi
+
+
+def test_boundary_as_the_cli(cli):
+    sets = ["final_time=3", "boundary_dx=0.01", "boundary_dy=0.02", "gauss_radial=6",
+            "gauss_angular=24"]
+    args = [a for s in sets for a in ("--set", s)]
+    cli("boundary", "--case", "p-star", *args, "--quiet", "--no-plot", "--no-page", "--out",
+        "bd")
+    p = br.Params.case("p-star")
+    for s in sets:
+        k, v = s.split("=")
+        p[k] = v
+    calls = []
+    x, y = br.boundary(p, progress=lambda runs, rows: calls.append((runs, rows)))
+    # the search reports the runs it made, never fewer as it goes
+    assert calls and all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    header, rows = read_csv(cli.dir / "bd" / "boundary.csv")
+    first = [r for r in rows if r[2] == "1"]
+    assert len(first) == len(x) > 1
+    assert [r[0] for r in first] == ["%g" % v for v in x]
+    assert [r[1] for r in first] == ["%g" % v for v in y]
+
+
+def test_domain_as_the_cli(cli):
+    cli("domain", "--case", "p-star", "--set", "final_time=5", "--fast", "--axis",
+        "x0=-0.1:0.1:0.05", "--axis", "y0=-0.1:0.1:0.05", "--quiet", "--no-plot", "--no-page",
+        "--out", "dm")
+    p = br.Params.case("p-star", final_time=5)
+    calls = []
+    d = br.domain(p, {"x0": (-0.1, 0.1, 0.05), "y0": (-0.1, 0.1, 0.05)}, fast=True,
+                  progress=lambda done, total: calls.append((done, total)))
+    assert calls and calls[-1] == (25, 25)
+    header, rows = read_csv(cli.dir / "dm" / "domain.csv")
+    assert d.shape == (5, 5) and len(rows) == 25
+    flat = list(zip(d.values[0].ravel(), d.values[1].ravel(), d.bounded.ravel(),
+                    d.status.ravel(), d.t_end.ravel()))
+    for r, (x, y, b, st, te) in zip(rows, flat):
+        assert float(r[0]) == pytest.approx(x, abs=1e-15)
+        assert float(r[1]) == pytest.approx(y, abs=1e-15)
+        assert r[2] == str(int(b)) and r[3] == ("final time" if b else st)
+        assert r[4] == "%g" % te
+    # the null start is bounded, and the map holds unbounded starts too
+    assert d.bounded[2, 2] and not d.bounded.all()
+
+
+def test_bad_axes_are_input_errors():
+    with pytest.raises(br.InputError):
+        br.domain(br.Params.case("p-star"), {"span": (0.2, 0.3, 0.05)})
+    with pytest.raises(br.UnknownParameter):
+        br.sweep(br.Params.case("p-star"), {"nothing": (0, 1, 0.5)})
+    # a beam that varies in time has no steady state to linearise about
+    with pytest.raises(br.Unsupported):
+        br.linearize(br.Params.case("fig18", power_mod=0.1, power_mod_hz=1))
+
+
+def test_map_can_be_stopped():
+    with pytest.raises(br.BeamriderError) as e:
+        br.domain(br.Params.case("p-star", final_time=5), {"x0": (-0.1, 0.1, 0.01)},
+                  fast=True, progress=lambda done, total: True, threads=1)
+    assert e.value.status_name == "interrupted"
+
+
+def test_sweep_can_be_stopped():
+    with pytest.raises(br.BeamriderError) as e:
+        br.sweep(br.Params.case("p-star"), {"span": (0.20, 0.36, 0.01)},
+                 progress=lambda done, total: True, threads=1)
+    assert e.value.status_name == "interrupted"
