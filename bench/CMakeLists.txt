@@ -13,3 +13,6 @@ target_link_libraries(bench_fig18 PRIVATE beamrider)
 
 add_executable(bench_sweep bench_sweep.c)
 target_link_libraries(bench_sweep PRIVATE beamrider)
+
+add_executable(bench_record bench_record.c)
+target_link_libraries(bench_record PRIVATE beamrider)

@@ -5,7 +5,8 @@
 set -euo pipefail
 build=${1:-build}
 br="$build/beamrider"
-cmake --build "$build" --target bench_kernel bench_fig18 bench_sweep beamrider-cli > /dev/null
+cmake --build "$build" --target bench_kernel bench_fig18 bench_sweep bench_record beamrider_shared \
+  beamrider-cli > /dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 seconds() { local t0 t1; t0=$(date +%s.%N); "$@" > "$work/last.txt" 2>&1; t1=$(date +%s.%N); echo "$t1 - $t0" | bc; }
@@ -36,3 +37,11 @@ for j in 1 2; do
   t=$(seconds "$br" domain --case p-star --fast $axes --threads "$j" --no-plot --quiet --out "$work/map")
   echo "$j thread(s): $t s; $(grep -o '[0-9]* points ([0-9]* bounded)' "$work/last.txt")"
 done
+echo
+echo "== a call from Python against the same from C (the Figure-18 run, rows in memory) =="
+py=""
+for candidate in ${BR_PYTHON:-} /usr/bin/python3 python3; do
+  if "$candidate" -c "import cffi, numpy" 2>/dev/null; then py=$candidate; break; fi
+done
+if [ -n "$py" ]; then "$py" "$(dirname "$0")/bench_python.py" "$build" 20
+else echo "skipped: no python3 with cffi and numpy"; fi
