@@ -130,3 +130,16 @@ def test_sweep_can_be_stopped():
         br.sweep(br.Params.case("p-star"), {"span": (0.20, 0.36, 0.01)},
                  progress=lambda done, total: True, threads=1)
     assert e.value.status_name == "interrupted"
+
+
+def test_model_as_the_cli_echoes_it(cli):
+    # the echo of 'simulate': mass, element count, area and levitation power at %.6g
+    out = cli("simulate", "--case", "fig18", "--set", "final_time=0.1", "--no-plot", "--out",
+              "m").stdout
+    line = next(l for l in out.splitlines() if "vehicle mass" in l)
+    m = br.Model(br.Params.case("fig18"))
+    assert f"vehicle mass {m.mass * 1e3:.6g} g" in line
+    assert f"{m.elements} elements, area {m.area * 1e4:.6g} cm^2" in line
+    assert f"levitation power {m.power * 1e-6:.6g} MW" in line
+    # the model's start is the case's initial state: the reflector CM at (x0, y0, z0)
+    assert list(m.state("initial")[:3]) == [0.04, 0.02, 0.0]
