@@ -21,3 +21,6 @@ target_include_directories(bench_beams PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(bench_beams PRIVATE beamrider)
 set_source_files_properties(bench_peak.c bench_prerefactor.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
+
+add_executable(bench_record bench_record.c)
+target_link_libraries(bench_record PRIVATE beamrider)
