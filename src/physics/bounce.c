@@ -149,13 +149,8 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
 /* the surface normal at a point of frame A, from the slope as the elements' */
 static vec3 surface_normal(const struct br_model *m, vec3 p)
 {
-    double x = p.x + m->surface_offset.x, y = p.y + m->surface_offset.y;
-    double u = br_shape_u(&m->shape, x, y), f, df, zx = 0.0, zy = 0.0;
-    br_shape_eval(&m->shape, u, &f, &df);
-    if (u > 0.0) {
-        zx = df * x / (m->shape.a * m->shape.a * u);
-        zy = df * y / (m->shape.b * m->shape.b * u);
-    }
+    double z, zx, zy;
+    br_shape_slope(&m->shape, p.x + m->surface_offset.x, p.y + m->surface_offset.y, &z, &zx, &zy);
     return v3_unit(v3(-zx, -zy, 1.0));
 }
 

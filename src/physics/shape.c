@@ -134,14 +134,8 @@ static enum br_status allocate(struct br_elements *el, int n, struct br_error *e
 /* one element at (x, y) with projected area dA; the normal comes from the gradient of f(u) */
 static void add(struct br_elements *el, const struct br_shape *sh, double x, double y, double dA)
 {
-    const double a = sh->a, b = sh->b;
-    double u = br_shape_u(sh, x, y), f, df;
-    br_shape_eval(sh, u, &f, &df);
-    double zx = 0.0, zy = 0.0;
-    if (u > 0.0) {
-        zx = df * x / (a * a * u);
-        zy = df * y / (b * b * u);
-    } /* at the apex the memo takes n = (0, 0, 1) */
+    double f, zx, zy;
+    br_shape_slope(sh, x, y, &f, &zx, &zy);
     double len = sqrt(1.0 + zx * zx + zy * zy);
     int i = el->n++;
     el->px[i] = x;

@@ -54,6 +54,20 @@ static inline double br_shape_u(const struct br_shape *s, double x, double y)
     return sqrt(ux * ux + uy * uy);
 }
 
+/* height z and gradient (dz/dx, dz/dy) of the surface over base point (x, y) of the shape's own
+ * coordinates (at the apex the gradient is taken as 0, as the memo does) */
+static inline void br_shape_slope(const struct br_shape *s, double x, double y, double *z,
+                                  double *zx, double *zy)
+{
+    double u = br_shape_u(s, x, y), dz;
+    br_shape_eval(s, u, z, &dz);
+    *zx = *zy = 0.0;
+    if (u > 0.0) {
+        *zx = dz * x / (s->a * s->a * u);
+        *zy = dz * y / (s->b * s->b * u);
+    }
+}
+
 /* thin-shell integrals over the surface of dA, z dA, z^2 dA and x^2 dA (= y^2 dA) in the shape's
  * own coordinates, by adaptive quadrature of z(r) to 1e-12 relative (circular bases) */
 enum br_status br_shape_moments(const struct br_shape *s, double out[4], struct br_error *err);
