@@ -18,6 +18,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 find_package(OpenMP REQUIRED COMPONENTS C)
+# mesh reflectors: files read through assimp, rays traced through Embree 3
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+find_package(embree 3 REQUIRED CONFIG)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 add_compile_definitions(_DEFAULT_SOURCE)
@@ -55,6 +58,7 @@ target_include_directories(beamrider
   PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
+target_link_libraries(beamrider PRIVATE PkgConfig::ASSIMP embree)
 set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)

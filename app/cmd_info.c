@@ -18,6 +18,7 @@ static const char help[] =
 
 static int is_cone(const struct br_params *p)
 {
+    if (strcmp(p->shape_kind, "polynomial")) return 0;
     for (int k = 2; k < p->shape_terms; k++)
         if (p->shape[k] != 0.0) return 0;
     return p->shape[1] < 0.0;
@@ -27,7 +28,10 @@ static void report(const char *name, const struct br_model *m)
 {
     const struct br_params *p = br_model_params(m);
     printf("beamrider info: %s\n\n", name);
-    if (p->quadrature == BR_QUAD_MEMO_GRID)
+    if (!strcmp(p->shape_kind, "mesh"))
+        printf("elements: %d (the triangles of %s, centroid rule), true area %.4f cm^2\n",
+               br_model_element_count(m), p->mesh_file, br_model_area(m) * 1e4);
+    else if (p->quadrature == BR_QUAD_MEMO_GRID)
         printf("elements: %d (memo grid, %d x %d per half-span), true area %.4f cm^2\n",
                br_model_element_count(m), p->elements[0], p->elements[1], br_model_area(m) * 1e4);
     else

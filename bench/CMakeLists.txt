@@ -13,3 +13,7 @@ target_link_libraries(bench_fig18 PRIVATE beamrider)
 
 add_executable(bench_sweep bench_sweep.c)
 target_link_libraries(bench_sweep PRIVATE beamrider)
+
+add_executable(bench_mesh bench_mesh.c)
+target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_mesh PRIVATE beamrider)

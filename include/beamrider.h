@@ -163,6 +163,8 @@ struct br_params {
     double focal_length;        /* paraboloid: f, m */
     int convex;                 /* sphere, paraboloid: 1 bulges toward the beam */
     char profile_table[BR_PATH_MAX]; /* profile: the file of z(r) */
+    char mesh_file[BR_PATH_MAX]; /* mesh: the triangle mesh (STL, OBJ, PLY), frame A, m */
+    double mesh_scale;          /* mesh: the file's coordinates times this are metres */
 
     /* numerics */
     enum br_quadrature quadrature;

@@ -10,6 +10,8 @@ packages=(
   gnuplot-nox                       # figures
   libopenmpi-dev openmpi-bin        # parallel runs on a cluster
   clang libclang-rt-14-dev libomp-14-dev  # fuzzing (tests/fuzz): libFuzzer, clang's OpenMP
+  libembree-dev                     # ray queries against mesh reflectors (Embree 3)
+  libassimp-dev                     # reading mesh files (STL, OBJ, PLY)
 )
 
 missing=()

@@ -37,6 +37,7 @@ struct br_params br_params_default(void)
     p.power_trim = 1;
     snprintf(p.beam, sizeof p.beam, "cosn");
     snprintf(p.shape_kind, sizeof p.shape_kind, "polynomial");
+    p.mesh_scale = 1.0;
     p.beam_order = 2.0;
     p.ring_lobes = 4;
     p.pulse_duty = 0.5;
@@ -307,6 +308,8 @@ static double get_focal_length(const struct br_params *p) { return p->focal_leng
 static void set_focal_length(struct br_params *p, double v) { p->focal_length = v; }
 static double get_convex(const struct br_params *p) { return p->convex; }
 static void set_convex(struct br_params *p, double v) { p->convex = (int)v; }
+static double get_mesh_scale(const struct br_params *p) { return p->mesh_scale; }
+static void set_mesh_scale(struct br_params *p, double v) { p->mesh_scale = v; }
 static double get_quadrature(const struct br_params *p) { return p->quadrature; }
 static void set_quadrature(struct br_params *p, double v) { p->quadrature = (enum br_quadrature)v; }
 static double get_integrator(const struct br_params *p) { return p->integrator; }
@@ -380,6 +383,13 @@ static const struct entry table[] = {
     {{"profile_table", "", "profile: file of z(r) (r, z in m)", BR_SHAPE_GROUP, 1}, TEXT, NULL,
      NULL, NULL, offsetof(struct br_params, profile_table),
      sizeof(((struct br_params *)0)->profile_table)},
+    {{"mesh_file", "", "mesh: triangle mesh file (STL, OBJ, PLY; frame A, lit side toward -z)",
+      BR_SHAPE_GROUP, 1},
+     TEXT, NULL, NULL, NULL, offsetof(struct br_params, mesh_file),
+     sizeof(((struct br_params *)0)->mesh_file)},
+    {{"mesh_scale", "", "mesh: factor from the file's units to metres (0.001: millimetres)",
+      BR_SHAPE_GROUP, 0},
+     REAL, get_mesh_scale, set_mesh_scale, NULL, 0, 0},
 };
 #undef G
 #undef BEYOND_ROW

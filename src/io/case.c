@@ -524,6 +524,7 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
     resolve_path(dir, p, "beam_table");
     resolve_path(dir, p, "optics_table");
     resolve_path(dir, p, "profile_table");
+    resolve_path(dir, p, "mesh_file");
     p->shape_terms = 5;
     for (int k = 5; k < BR_SHAPE_MAX; k++)
         for (int i = 0; i < FIELD_COUNT; i++)
@@ -576,7 +577,7 @@ static void write_beyond(FILE *fp, const struct br_params *p, const char *group)
         br_params_format(p, info->name, value, sizeof value);
         /* a table path as an absolute one, so that the case reads from anywhere */
         char *real = info->text && value[0] ? realpath(value, NULL) : NULL;
-        if (real && strstr(info->name, "_table"))
+        if (real && (strstr(info->name, "_table") || strstr(info->name, "_file")))
             snprintf(value, sizeof value, "%s", real);
         free(real);
         fprintf(fp, "  %s = %s\n", info->name, value);

@@ -91,9 +91,51 @@ static int is_cone(const struct br_model *m)
     return cone;
 }
 
+/* a mesh: the facet a ray from element (or facet) `from` meets, in frame A; -1 none */
+static inline int mesh_hit(const struct br_model *m, vec3 o, vec3 r, double t_max, int from,
+                           vec3 *q, vec3 *n)
+{
+    const vec3 off = m->surface_offset;
+    int t = m->shape.type->hit(&m->shape, v3_add(o, off), r, t_max, from, q, n);
+    if (t >= 0) *q = v3_sub(*q, off);
+    return t;
+}
+
+int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n)
+{
+    if (m->shape.type->hit) {
+        *facet = mesh_hit(m, o, r, INFINITY, *facet, q, n);
+        return *facet >= 0;
+    }
+    *facet = -1;
+    return br_ray_hit(m, o, r, q, n);
+}
+
+int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, int i, vec3 u)
+{
+    if (!m->shape.type->hit) return 0;
+    vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]), q, n;
+    /* toward the light: as far as the source, or without end for a collimated beam */
+    double t_max = INFINITY;
+    if (b->beam->type->family == BR_BEAM_POINT) t_max = v3_norm(v3_add(p, b->d));
+    return mesh_hit(m, p, v3_scale(u, -1.0), t_max, i, &q, &n) >= 0;
+}
+
 void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
                           int len, unsigned char *flag)
 {
+    if (m->shape.type->hit) {
+        /* a mesh: every lit element's reflected ray cast through the scene */
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
+            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), u, q, n;
+            double I = br_beam_incident(b, pe, &u), un = v3_dot(u, nv);
+            flag[j] = I > 0.0 && un > 0.0 &&
+                      mesh_hit(m, pe, v3_sub(u, v3_scale(nv, 2.0 * un)), INFINITY, i, &q, &n) >= 0;
+        }
+        return;
+    }
     const struct region g = region_of(m);
     const double tol = 1e-12 * (m->shape.a + m->shape.b);
     const double *px = m->el.px + base, *py = m->el.py + base, *pz = m->el.pz + base;
@@ -133,6 +175,7 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
 
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
 {
+    if (m->shape.type->hit) return mesh_hit(m, o, r, INFINITY, -1, q, n) >= 0;
     const struct region g = region_of(m);
     const double tol = 1e-12 * (m->shape.a + m->shape.b);
     double t_end = ray_end(&g, o, r);
@@ -222,9 +265,12 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
                 rho_s = 0.5 * cs;
             }
             double power = I * cpsi * w[i] * rho_s;
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi)), q, nq;
+            if (m->shape.type->hit && br_element_shadowed(m, &b, i, u)) continue;
             total += power;
-            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi));
-            int hit = power > 0.0 && strikes_again(m, &g, cone, tol, pe, r);
+            int hit = power > 0.0 && (m->shape.type->hit
+                                          ? mesh_hit(m, pe, r, INFINITY, i, &q, &nq) >= 0
+                                          : strikes_again(m, &g, cone, tol, pe, r));
             count += hit;
             again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;

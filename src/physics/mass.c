@@ -86,12 +86,29 @@ static struct br_mass_props exact_reflector(const double *mo, double sigma)
     return point_body(sigma * A, v3(0, 0, 0), J);
 }
 
-void br_model_mass_build(struct br_model *m, const double *moments)
+/* the surface from its whole thin-shell tensor (shape coordinates): about its centre,
+ * S = int p p^T dA - A c c^T and J = sigma (tr S 1 - S) */
+static struct br_mass_props shell_reflector(const struct br_shell *sh, double sigma)
+{
+    vec3 c = v3_scale(sh->first, 1.0 / sh->area);
+    double cv[3] = {c.x, c.y, c.z}, S[3][3], tr = 0.0;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) S[i][j] = sh->second.m[i][j] - sh->area * cv[i] * cv[j];
+    for (int i = 0; i < 3; i++) tr += S[i][i];
+    mat3 J;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) J.m[i][j] = sigma * ((i == j ? tr : 0.0) - S[i][j]);
+    return point_body(sigma * sh->area, v3(0, 0, 0), J);
+}
+
+void br_model_mass_build(struct br_model *m, const double *moments, const struct br_shell *shell)
 {
     const struct br_params *p = &m->p;
     vec3 o = v3(0, 0, 0), h = v3_load(p->r1), ballc = v3_sub(h, v3_load(p->r2));
     const double sigma = p->areal_density_g_m2 * 1e-3;
-    m->body[BR_BODY_REFLECTOR] = moments ? exact_reflector(moments, sigma) : reflector(&m->el, sigma);
+    m->body[BR_BODY_REFLECTOR] = shell     ? shell_reflector(shell, sigma)
+                                 : moments ? exact_reflector(moments, sigma)
+                                           : reflector(&m->el, sigma);
     m->body[BR_BODY_TUBE_A] = tube(p, o, h);
     m->body[BR_BODY_SUBSTRUCTURE_A] =
         combine(&m->body[BR_BODY_REFLECTOR], &m->body[BR_BODY_TUBE_A]);

@@ -169,25 +169,36 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
      * (1e6 m, the largest an input may give) */
     if (m->beam.type->family == BR_BEAM_COLLIMATED && m->p.bound_height == 0.0)
         m->p.bound_height = 1e6;
-    br_params_domain_bounds(&m->p);
     s = br_shape_prepare(p, &m->shape, err);
+    /* a mesh's base is its extent */
+    if (!s && m->shape.type->elements) {
+        m->p.half_span[0] = m->shape.a;
+        m->p.half_span[1] = m->shape.b;
+    }
+    br_params_domain_bounds(&m->p);
     if (!s) s = br_elements_build(p, &m->shape, &m->el, err);
     /* the reflector's centre: exact for the kinds that know it, else the elements' (the
      * memo's) */
     double moments[4] = {0};
-    if (!s && m->shape.type->exact_mass) s = br_shape_moments(&m->shape, moments, err);
+    struct br_shell shell;
+    const struct br_shape_type *kind = m->shape.type;
+    if (!s && kind->exact_mass) s = br_shape_moments(&m->shape, moments, err);
+    if (!s && kind->shell) kind->shell(&m->shape, &shell);
     if (s) {
         br_model_free(m);
         return s;
     }
-    m->surface_offset = m->shape.type->exact_mass ? v3(0, 0, moments[1] / moments[0])
-                                                  : reflector_centroid(&m->el);
+    m->surface_offset = kind->shell        ? v3_scale(shell.first, 1.0 / shell.area)
+                        : kind->exact_mass ? v3(0, 0, moments[1] / moments[0])
+                                           : reflector_centroid(&m->el);
     br_elements_recentre(&m->el, m->surface_offset);
-    m->surface_zmin = lowest_surface_point(&m->shape, m->surface_offset.z);
+    m->surface_zmin = kind->eval ? lowest_surface_point(&m->shape, m->surface_offset.z)
+                                 : m->shape.zlow - m->surface_offset.z;
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
-    if (m->shape.type->exact_mass) m->area = moments[0];
-    br_model_mass_build(m, m->shape.type->exact_mass ? moments : NULL);
+    if (kind->exact_mass) m->area = moments[0];
+    if (kind->shell) m->area = shell.area;
+    br_model_mass_build(m, kind->exact_mass ? moments : NULL, kind->shell ? &shell : NULL);
     br_model_tree_build(m);
     br_model_vehicle_build(m);
     m->source = v3_load(p->source);
@@ -232,6 +243,11 @@ void br_model_mass_props(const struct br_model *m, enum br_body b, struct br_mas
 
 double br_model_surface_height(const struct br_model *m, double x, double y)
 {
+    if (m->shape.type->hit) {
+        /* a mesh: the first facet met from below */
+        vec3 o = v3(x, y, m->surface_zmin - 1.0), q;
+        return br_ray_hit(m, o, v3(0, 0, 1), &q, &o) ? q.z : NAN;
+    }
     double u = br_shape_u(&m->shape, x + m->surface_offset.x, y + m->surface_offset.y);
     if (u > 1.0 + 1e-12) return NAN;
     double f, df;

@@ -78,6 +78,8 @@ struct br_model {
 enum br_status br_elements_build(const struct br_params *p, const struct br_shape *sh,
                                  struct br_elements *el, struct br_error *err);
 void br_elements_free(struct br_elements *el);
+/* room for n elements (el->n = 0), aligned for the kernel */
+enum br_status br_elements_allocate(struct br_elements *el, int n, struct br_error *err);
 /* move the origin of the element positions to `origin` and fill m = p x n */
 void br_elements_recentre(struct br_elements *el, vec3 origin);
 
@@ -92,9 +94,9 @@ struct br_beam_view br_beam_view(const struct br_model *m, double t, const doubl
 struct br_beam_view br_beam_view_steady(const struct br_model *m, const double *x, double power);
 
 /* the bodies from the elements (or the shape's exact thin-shell integrals over dA, z dA,
- * z^2 dA, x^2 dA when `moments` is given) and params; then, once the joints exist, the whole vehicle at
+ * z^2 dA, x^2 dA when `moments` is given, or the whole shell's when `shell` is) and params; then, once the joints exist, the whole vehicle at
  * the joints' initial values (mass.c) */
-void br_model_mass_build(struct br_model *m, const double *moments);
+void br_model_mass_build(struct br_model *m, const double *moments, const struct br_shell *shell);
 void br_model_vehicle_build(struct br_model *m);
 
 /* joints and tree bodies from the params and mass properties (multibody.c) */
@@ -115,6 +117,12 @@ void br_joint_state(const struct br_model *m, int j, const double *x, double *q,
 void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
                           int len, unsigned char *flag);
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n);
+/* the same from the facet *facet (a mesh's triangle the ray leaves, skipped; -1: none), which
+ * becomes the facet hit (-1 for the analytic shapes) */
+int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n);
+/* a mesh: 1 when another facet blocks element i's light, arriving along u (its incident ray
+ * traced back to the beam); 0 for the analytic shapes */
+int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, int i, vec3 u);
 
 /* where the beam's power goes at one evaluation (reflections.c) */
 struct br_power_book {

@@ -14,14 +14,14 @@
 
 enum { TRACE_BLOCK = 256 };
 
-/* one ray of power P from surface point o along r, hits 2 .. K */
-static void trace(const struct br_model *m, vec3 o, vec3 r, double P, vec3 *F, vec3 *T,
-                  struct br_power_book *book)
+/* one ray of power P from surface point o (on a mesh: of facet `facet`) along r, hits 2 .. K */
+static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P, vec3 *F,
+                  vec3 *T, struct br_power_book *book)
 {
     const struct br_optics *op = &m->optics;
     for (int k = 2; k <= m->p.bounces; k++) {
         vec3 q, n;
-        if (!br_ray_hit(m, o, r, &q, &n)) {
+        if (!br_ray_hit_from(m, o, r, &facet, &q, &n)) {
             if (book) book->escaped += P;
             return;
         }
@@ -51,26 +51,59 @@ static void trace(const struct br_model *m, vec3 o, vec3 r, double P, vec3 *F, v
     }
     if (book) {
         vec3 q, n;
-        if (br_ray_hit(m, o, r, &q, &n)) book->remainder += P;
+        if (br_ray_hit_from(m, o, r, &facet, &q, &n)) book->remainder += P;
         else book->escaped += P;
     }
+}
+
+/* a mesh's shadows (project docs, shadowing): the kernel lit every element whose normal
+ * faces the light; those of the block whose incident ray another facet blocks are marked, and
+ * their share (the kernel over them alone) is taken back */
+static void shadow_block(const struct br_model *m, const struct br_beam_view *v, int base, int len,
+                         unsigned char *shadow, vec3 *F, vec3 *T)
+{
+    const struct br_elements *el = &m->el;
+    static const int arrays = 10;
+    double block[10][TRACE_BLOCK] __attribute__((aligned(64)));
+    struct br_elements dark = {0, block[0], block[1], block[2], block[3], block[4],
+                               block[5], block[6], block[7], block[8], block[9], NULL};
+    const double *from[10] = {el->px, el->py, el->pz, el->nx, el->ny,
+                              el->nz, el->mx, el->my, el->mz, el->w};
+    for (int j = 0; j < len; j++) {
+        const int i = base + j;
+        vec3 p = v3(el->px[i], el->py[i], el->pz[i]), u;
+        double I = br_beam_incident(v, p, &u);
+        double c = u.x * el->nx[i] + u.y * el->ny[i] + u.z * el->nz[i];
+        shadow[j] = I > 0.0 && c > 0.0 && br_element_shadowed(m, v, i, u);
+        if (!shadow[j]) continue;
+        for (int k = 0; k < arrays; k++) block[k][dark.n] = from[k][i];
+        dark.n++;
+    }
+    if (!dark.n) return;
+    double f[3], t[3];
+    br_radiation_kernel(&dark, v, f, t);
+    *F = v3_sub(*F, v3(f[0], f[1], f[2]));
+    *T = v3_sub(*T, v3(t[0], t[1], t[2]));
 }
 
 void br_model_forces(const struct br_model *m, const struct br_beam_view *v, double f[3],
                      double t[3], struct br_power_book *book)
 {
     br_radiation_kernel(&m->el, v, f, t);
-    if (m->p.bounces <= 1 && !book) return;
+    const int shadows = m->shape.type->hit != NULL;
+    if (m->p.bounces <= 1 && !book && !shadows) return;
     if (book) *book = (struct br_power_book){0};
     const struct br_elements *el = &m->el;
     vec3 F = v3(0, 0, 0), T = v3(0, 0, 0);
-    unsigned char flag[TRACE_BLOCK];
+    unsigned char flag[TRACE_BLOCK], shadow[TRACE_BLOCK] = {0};
     for (int base = 0; base < el->n; base += TRACE_BLOCK) {
         const int len = el->n - base < TRACE_BLOCK ? el->n - base : TRACE_BLOCK;
+        if (shadows) shadow_block(m, v, base, len, shadow, &F, &T);
+        if (m->p.bounces <= 1 && !book) continue;
         br_bounce_candidates(m, v, base, len, flag);
         for (int j = 0; j < len; j++) {
             const int i = base + j;
-            if (!flag[j] && !book) continue;
+            if ((!flag[j] && !book) || shadow[j]) continue;
             vec3 p = v3(el->px[i], el->py[i], el->pz[i]), n = v3(el->nx[i], el->ny[i], el->nz[i]);
             vec3 u;
             double I = br_beam_incident(v, p, &u), c = v3_dot(u, n);
@@ -84,7 +117,7 @@ void br_model_forces(const struct br_model *m, const struct br_beam_view *v, dou
                 book->diffuse += rd * P;
             }
             vec3 r = v3_sub(u, v3_scale(n, 2.0 * c));
-            if (flag[j] && m->p.bounces > 1) trace(m, p, r, rs * P, &F, &T, book);
+            if (flag[j] && m->p.bounces > 1) trace(m, p, r, shadows ? i : -1, rs * P, &F, &T, book);
             else if (book && flag[j]) book->remainder += rs * P;
             else if (book) book->escaped += rs * P;
         }

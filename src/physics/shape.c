@@ -10,11 +10,12 @@
 #include "model.h"
 
 extern const struct br_shape_type br_shape_polynomial, br_shape_sphere, br_shape_paraboloid,
-    br_shape_profile;
+    br_shape_profile, br_shape_mesh;
 
 /* every shape kind: one entry each */
 static const struct br_shape_type *const kinds[] = {&br_shape_polynomial, &br_shape_sphere,
-                                                    &br_shape_paraboloid, &br_shape_profile};
+                                                    &br_shape_paraboloid, &br_shape_profile,
+                                                    &br_shape_mesh};
 enum { KIND_COUNT = sizeof kinds / sizeof kinds[0] };
 
 int br_shape_count(void) { return KIND_COUNT; }
@@ -117,7 +118,7 @@ enum br_status br_shape_moments(const struct br_shape *s, double out[4], struct 
 
 enum { ALIGN = 64, ARRAYS = 10 };
 
-static enum br_status allocate(struct br_elements *el, int n, struct br_error *err)
+enum br_status br_elements_allocate(struct br_elements *el, int n, struct br_error *err)
 {
     size_t stride = ((size_t)n * sizeof(double) + ALIGN - 1) / ALIGN * ALIGN;
     el->block = aligned_alloc(ALIGN, stride * ARRAYS);
@@ -158,7 +159,7 @@ static enum br_status memo_grid(const struct br_params *p, const struct br_shape
 {
     const int nx = p->elements[0], ny = p->elements[1];
     const double a = p->half_span[0], b = p->half_span[1];
-    enum br_status s = allocate(el, (2 * nx + 1) * (2 * ny + 1), err);
+    enum br_status s = br_elements_allocate(el, (2 * nx + 1) * (2 * ny + 1), err);
     if (s) return s;
     const double dA = (a / nx) * (b / ny);
     for (int i = 0; i <= 2 * nx; i++)
@@ -178,7 +179,7 @@ static enum br_status polar_gauss(const struct br_params *p, const struct br_sha
     const double a = p->half_span[0], b = p->half_span[1];
     gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc((size_t)nr);
     if (!tab) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the Gauss table");
-    enum br_status s = allocate(el, nr * nt, err);
+    enum br_status s = br_elements_allocate(el, nr * nt, err);
     if (s) {
         gsl_integration_glfixed_table_free(tab);
         return s;
@@ -200,6 +201,7 @@ enum br_status br_elements_build(const struct br_params *p, const struct br_shap
                                  struct br_elements *el, struct br_error *err)
 {
     memset(el, 0, sizeof *el);
+    if (sh->type->elements) return sh->type->elements(p, sh, el, err);
     enum br_status s = p->quadrature == BR_QUAD_MEMO_GRID ? memo_grid(p, sh, el, err)
                                                           : polar_gauss(p, sh, el, err);
     return s;

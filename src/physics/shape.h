@@ -5,7 +5,11 @@
  * (x/a)^2 + (y/b)^2 <= 1: it gives its height z(u) and slope dz/du against the normalised
  * radius u, from which the quadratures build the elements; a kind whose thin-shell area, centre
  * and inertia are known exactly says so, and the reflector's mass comes from them instead of
- * from the elements (the memo's polynomial keeps the memo's element sums). */
+ * from the elements (the memo's polynomial keeps the memo's element sums).
+ *
+ * A kind that is no surface of revolution (the mesh) builds its elements itself, gives its
+ * exact thin-shell integrals as a whole tensor and answers ray queries: the hooks elements,
+ * shell and hit, with eval NULL. */
 #ifndef BR_SHAPE_H
 #define BR_SHAPE_H
 
@@ -21,6 +25,19 @@ struct br_shape {
     void *spline;
     double *xs, *ys;
     int rows;
+    /* mesh: its triangles and ray-query scene (shapes/mesh.c), and its lowest point */
+    void *mesh;
+    double zlow;
+};
+
+struct br_elements;
+
+/* thin-shell integrals over the surface, in the shape's own coordinates: dA, p dA and
+ * p p^T dA */
+struct br_shell {
+    double area;
+    vec3 first;
+    mat3 second;
 };
 
 struct br_shape_type {
@@ -36,6 +53,17 @@ struct br_shape_type {
     /* height z and slope dz/du at normalised radius u in [0, 1] */
     void (*eval)(const struct br_shape *s, double u, double *z, double *dz);
     void (*release)(struct br_shape *s); /* NULL: nothing to free */
+    /* NULL for surfaces of revolution (the quadratures build the elements from eval): */
+    /* the elements in the shape's own coordinates, one per facet, in the order hit counts */
+    enum br_status (*elements)(const struct br_params *p, const struct br_shape *s,
+                               struct br_elements *el, struct br_error *err);
+    /* the exact thin-shell integrals */
+    void (*shell)(const struct br_shape *s, struct br_shell *out);
+    /* the first facet that the ray o + t r meets with 0 < t < t_max, skipping
+     * the facet `skip` (the one the ray leaves; -1: none), its point q and unit normal n (as
+     * the element's); -1 when it meets none. Thread-safe */
+    int (*hit)(const struct br_shape *s, vec3 o, vec3 r, double t_max, int skip, vec3 *q,
+               vec3 *n);
 };
 
 const struct br_shape_type *br_shape_type_find(const char *name);

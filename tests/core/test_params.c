@@ -138,6 +138,8 @@ static const struct expected expected[] = {
     {"focal_length", "m", "0.375", {{FD(focal_length), 0.375}}},
     {"convex", "", "1", {{FI(convex), 1}}},
     {"profile_table", "", "cap.txt", {{FS(profile_table), 0}}},
+    {"mesh_file", "", "cone.stl", {{FS(mesh_file), 0}}},
+    {"mesh_scale", "", "0.375", {{FD(mesh_scale), 0.375}}},
 };
 
 enum { NEXPECTED = sizeof expected / sizeof expected[0] };

@@ -26,4 +26,4 @@ static void eval(const struct br_shape *s, double u, double *z, double *dz)
 
 const struct br_shape_type br_shape_polynomial = {
     "polynomial", "the memo's z = sum c_k u^k (shape_c0 .. shape_c4; a cone: height)", 0, 0,
-    prepare, eval, NULL};
+    prepare, eval, NULL, NULL, NULL, NULL};

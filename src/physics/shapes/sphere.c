@@ -28,4 +28,4 @@ static void eval(const struct br_shape *s, double u, double *z, double *dz)
 
 const struct br_shape_type br_shape_sphere = {
     "sphere", "spherical cap of radius of curvature curvature_radius (convex=1: a bubble)", 1, 1,
-    prepare, eval, NULL};
+    prepare, eval, NULL, NULL, NULL, NULL};

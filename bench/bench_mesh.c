@@ -1,0 +1,121 @@
+/* a mesh reflector: the memo's Figure-18 vehicle with its cone as a mesh of 2000 triangles
+ * (64 sectors x 16 rings, 1984 triangles), the 100-s run in process (default numerics: the
+ * adaptive 8(7) pair), with bounces = 1 and 2, against the same run with the smooth cone; and
+ * the ray queries alone: rays per second through the Embree scene (each element's reflected
+ * ray and its shadow ray toward the source), single rays on one thread.
+ * usage: bench_mesh [repeats=3] */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "physics/model.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* the cone apex up, rim radius a at z = -h, as OBJ */
+static void write_cone(const char *path, double a, double h, int sectors, int rings)
+{
+    FILE *fp = fopen(path, "w");
+    fprintf(fp, "v 0 0 0\n");
+    for (int i = 1; i <= rings; i++)
+        for (int j = 0; j < sectors; j++) {
+            double u = (double)i / rings, t = 2 * M_PI * j / sectors;
+            fprintf(fp, "v %.17g %.17g %.17g\n", a * u * cos(t), a * u * sin(t), -h * u);
+        }
+#define IDX(i, j) (2 + ((i) - 1) * sectors + ((j) % sectors))
+    for (int j = 0; j < sectors; j++) fprintf(fp, "f 1 %d %d\n", IDX(1, j), IDX(1, j + 1));
+    for (int i = 1; i < rings; i++)
+        for (int j = 0; j < sectors; j++) {
+            fprintf(fp, "f %d %d %d\n", IDX(i, j), IDX(i + 1, j), IDX(i + 1, j + 1));
+            fprintf(fp, "f %d %d %d\n", IDX(i, j), IDX(i + 1, j + 1), IDX(i, j + 1));
+        }
+#undef IDX
+    fclose(fp);
+}
+
+/* best wall time of `reps` 100-s runs (model built inside) and the steps taken */
+static double run(const struct br_params *p, int reps, long *steps)
+{
+    double best = INFINITY;
+    struct br_error err;
+    for (int r = 0; r < reps; r++) {
+        double t0 = now();
+        struct br_model *m;
+        if (br_model_create(p, &m, &err)) {
+            fprintf(stderr, "%s\n", err.message);
+            exit(1);
+        }
+        struct br_state s;
+        br_state_from_initial(m, &p->initial, &s);
+        struct br_sim_report rep;
+        br_simulate(m, &s, NULL, &rep, &err);
+        *steps = rep.steps;
+        br_model_free(m);
+        best = fmin(best, now() - t0);
+    }
+    return best;
+}
+
+int main(int argc, char **argv)
+{
+    int reps = argc > 1 ? atoi(argv[1]) : 3;
+    if (reps < 1 || reps > 100) reps = 3;
+    char dir[] = "/tmp/bench_mesh_XXXXXX";
+    if (!mkdtemp(dir)) return 1;
+    char path[64];
+    snprintf(path, sizeof path, "%s/cone.obj", dir);
+    struct br_params smooth;
+    br_params_case("fig18", &smooth, NULL);
+    write_cone(path, smooth.half_span[0], -smooth.shape[1], 64, 16);
+    struct br_params mesh = smooth;
+    br_params_set(&mesh, "shape", "mesh", NULL);
+    br_params_set(&mesh, "mesh_file", path, NULL);
+
+    printf("%-34s %10s %8s\n", "100-s Figure-18 run", "best (s)", "steps");
+    for (int bounces = 1; bounces <= 2; bounces++) {
+        long st;
+        smooth.bounces = mesh.bounces = bounces;
+        double ts = run(&smooth, reps, &st);
+        printf("smooth cone (256 elements), bounces %d %-3s %10.3f %8ld\n", bounces, "", ts, st);
+        double tm = run(&mesh, reps, &st);
+        printf("mesh, 1984 triangles, bounces %d %-8s %10.3f %8ld\n", bounces, "", tm, st);
+    }
+
+    /* rays alone: every element's reflected ray and its shadow ray, at the null state */
+    struct br_model *m;
+    struct br_error err;
+    if (br_model_create(&mesh, &m, &err)) return 1;
+    struct br_state s;
+    br_state_from_initial(m, NULL, &s);
+    struct br_beam_view v = br_beam_view(m, s.t, s.x, m->power);
+    const int n = m->el.n, rounds = 200;
+    long rays = 0, hits = 0;
+    double t0 = now();
+    for (int k = 0; k < rounds; k++)
+        for (int i = 0; i < n; i++) {
+            vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]), u, q, nq;
+            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]);
+            br_beam_incident(&v, p, &u);
+            hits += br_element_shadowed(m, &v, i, u);
+            int facet = i;
+            hits += br_ray_hit_from(m, p, v3_sub(u, v3_scale(nv, 2 * v3_dot(u, nv))), &facet,
+                                    &q, &nq);
+            rays += 2;
+        }
+    double dt = now() - t0;
+    printf("\nray queries (single rays, one thread, %d triangles): %.3g rays/s (%ld rays, %ld "
+           "hits, %.3g s)\n",
+           n, rays / dt, rays, hits, dt);
+    br_model_free(m);
+    remove(path);
+    rmdir(dir);
+    return 0;
+}

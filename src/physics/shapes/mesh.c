@@ -1,0 +1,306 @@
+/* a triangle mesh from a file (STL ASCII or binary, OBJ, PLY; read through assimp), in frame A
+ * coordinates times mesh_scale, metres. Each triangle is one element at its centroid with its
+ * flat normal and its area (the centroid rule); its normal is turned so that n_z > 0, the lit
+ * side facing -z_A like the memo's cone (a triangle standing exactly edge-on to z keeps its
+ * winding's normal, (v1 - v0) x (v2 - v0)). Area, centre and inertia are the triangulated
+ * shell's, exact per triangle. Ray queries go through an Embree scene built once per model,
+ * read-only afterwards and shared by every thread. */
+#include <assimp/cimport.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <embree3/rtcore.h>
+#include <errno.h>
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <threads.h>
+
+#include "../model.h"
+#include "core/error.h"
+
+struct mesh {
+    int triangles;
+    double *v;       /* 9 per triangle: its three vertices, shape coordinates */
+    double *n;       /* 3 per triangle: unit normal, n_z >= 0 */
+    RTCDevice device;
+    RTCScene scene;
+    double size;     /* the largest extent, m */
+};
+
+/* assimp keeps its last error in one string for the whole process: imports one at a time */
+static once_flag import_once = ONCE_FLAG_INIT;
+static mtx_t import_lock;
+static void import_lock_init(void) { mtx_init(&import_lock, mtx_plain); }
+
+static void mesh_free(struct mesh *me)
+{
+    if (!me) return;
+    if (me->scene) rtcReleaseScene(me->scene);
+    if (me->device) rtcReleaseDevice(me->device);
+    free(me->v);
+    free(me);
+}
+
+static enum br_status bad(struct br_error *err, const char *path, const char *what, int tri)
+{
+    if (tri >= 0)
+        return br_fail(err, BR_ERR_INPUT, "mesh_file", "%s: triangle %d: %s", path, tri + 1, what);
+    return br_fail(err, BR_ERR_INPUT, "mesh_file", "%s: %s", path, what);
+}
+
+/* the triangles of every mesh of the scene, scaled, as (v0, v1, v2) each */
+static enum br_status copy_triangles(const struct aiScene *sc, const char *path, double scale,
+                                     struct mesh *me, struct br_error *err)
+{
+    long count = 0;
+    for (unsigned k = 0; k < sc->mNumMeshes; k++) count += sc->mMeshes[k]->mNumFaces;
+    if (count == 0) return bad(err, path, "no triangles in the file (an empty mesh, or no mesh file)", -1);
+    if (count > 10000000) return bad(err, path, "more than 10 million triangles", -1);
+    me->v = malloc((size_t)count * 12 * sizeof(double));
+    if (!me->v) return br_fail(err, BR_ERR_NOMEM, "mesh_file", "no memory for %ld triangles", count);
+    me->n = me->v + 9 * count;
+    int t = 0;
+    for (unsigned k = 0; k < sc->mNumMeshes; k++) {
+        const struct aiMesh *mh = sc->mMeshes[k];
+        for (unsigned f = 0; f < mh->mNumFaces; f++, t++) {
+            const struct aiFace *face = &mh->mFaces[f];
+            if (face->mNumIndices != 3) {
+                char what[80];
+                snprintf(what, sizeof what, "a face with %u vertices (points and lines are no "
+                         "surface)", face->mNumIndices);
+                return bad(err, path, what, t);
+            }
+            for (int c = 0; c < 3; c++) {
+                const struct aiVector3D *q = &mh->mVertices[face->mIndices[c]];
+                double *o = me->v + 9 * t + 3 * c;
+                o[0] = scale * q->x;
+                o[1] = scale * q->y;
+                o[2] = scale * q->z;
+                if (!isfinite(o[0]) || !isfinite(o[1]) || !isfinite(o[2]))
+                    return bad(err, path, "a vertex that is not a finite number (NaN or inf)", t);
+            }
+        }
+    }
+    me->triangles = t;
+    return BR_OK;
+}
+
+/* normals, the degenerate test and the extent */
+static enum br_status orient(const char *path, struct mesh *me, struct br_shape *s,
+                             struct br_error *err)
+{
+    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+    for (int t = 0; t < me->triangles; t++)
+        for (int c = 0; c < 3; c++)
+            for (int k = 0; k < 3; k++) {
+                lo[k] = fmin(lo[k], me->v[9 * t + 3 * c + k]);
+                hi[k] = fmax(hi[k], me->v[9 * t + 3 * c + k]);
+            }
+    me->size = fmax(hi[0] - lo[0], fmax(hi[1] - lo[1], hi[2] - lo[2]));
+    if (!(me->size > 0)) return bad(err, path, "all vertices at one point", -1);
+    if (me->size > 1e6) return bad(err, path, "larger than 1000 km (check mesh_scale)", -1);
+    for (int t = 0; t < me->triangles; t++) {
+        double *a = me->v + 9 * t, *b = a + 3, *c = a + 6;
+        vec3 e1 = v3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
+        vec3 e2 = v3(c[0] - a[0], c[1] - a[1], c[2] - a[2]);
+        vec3 cr = v3_cross(e1, e2);
+        double len = v3_norm(cr);
+        /* zero area to rounding of the mesh's size: no normal, no element */
+        if (!(len > 1e-12 * me->size * me->size))
+            return bad(err, path,
+                       "a degenerate triangle (zero area: two vertices equal or all three on a "
+                       "line)",
+                       t);
+        if (cr.z < 0.0) cr = v3_scale(cr, -1.0);
+        me->n[3 * t] = cr.x / len;
+        me->n[3 * t + 1] = cr.y / len;
+        me->n[3 * t + 2] = cr.z / len;
+    }
+    s->a = fmax(fabs(lo[0]), fabs(hi[0]));
+    s->b = fmax(fabs(lo[1]), fabs(hi[1]));
+    s->zlow = lo[2];
+    return BR_OK;
+}
+
+static enum br_status build_scene(const char *path, struct mesh *me, struct br_error *err)
+{
+    /* one thread for the build: models are built on every core already */
+    me->device = rtcNewDevice("threads=1");
+    if (!me->device) return br_fail(err, BR_ERR_NOMEM, "mesh_file", "%s: Embree cannot start", path);
+    me->scene = rtcNewScene(me->device);
+    RTCGeometry g = rtcNewGeometry(me->device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    float *vb = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                        3 * sizeof(float), 3 * (size_t)me->triangles);
+    unsigned *ib = rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                           3 * sizeof(unsigned), (size_t)me->triangles);
+    if (!vb || !ib) {
+        rtcReleaseGeometry(g);
+        return br_fail(err, BR_ERR_NOMEM, "mesh_file", "%s: no memory for the ray scene", path);
+    }
+    for (int i = 0; i < 9 * me->triangles; i++) vb[i] = (float)me->v[i];
+    for (int i = 0; i < 3 * me->triangles; i++) ib[i] = (unsigned)i;
+    rtcCommitGeometry(g);
+    rtcAttachGeometry(me->scene, g);
+    rtcReleaseGeometry(g);
+    rtcSetSceneBuildQuality(me->scene, RTC_BUILD_QUALITY_HIGH);
+    rtcCommitScene(me->scene);
+    if (rtcGetDeviceError(me->device) != RTC_ERROR_NONE)
+        return br_fail(err, BR_ERR_NOMEM, "mesh_file", "%s: Embree cannot build the ray scene",
+                       path);
+    return BR_OK;
+}
+
+static enum br_status prepare(const struct br_params *p, struct br_shape *s, struct br_error *err)
+{
+    const char *path = p->mesh_file;
+    if (!path[0])
+        return br_fail(err, BR_ERR_INPUT, "mesh_file",
+                       "shape=mesh needs mesh_file, the triangle mesh (STL, OBJ or PLY)");
+    if (!(p->mesh_scale > 0) || !(p->mesh_scale <= 1e6))
+        return br_fail(err, BR_ERR_INPUT, "mesh_scale",
+                       "the factor to metres must be positive (at most 1e6), got %g",
+                       p->mesh_scale);
+    FILE *fp = fopen(path, "rb");
+    if (!fp) return br_fail(err, BR_ERR_INPUT, "mesh_file", "%s: %s", path, strerror(errno));
+    fclose(fp);
+    struct mesh *me = calloc(1, sizeof *me);
+    if (!me) return br_fail(err, BR_ERR_NOMEM, "mesh_file", "no memory for the mesh");
+    call_once(&import_once, import_lock_init);
+    mtx_lock(&import_lock);
+    /* triangulate polygons, place every node; nothing that would move or drop a triangle */
+    const struct aiScene *sc =
+        aiImportFile(path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+    enum br_status st = BR_OK;
+    if (!sc || (sc->mFlags & AI_SCENE_FLAGS_INCOMPLETE) || !sc->mNumMeshes) {
+        const char *why = aiGetErrorString();
+        char what[400];
+        snprintf(what, sizeof what, "not a mesh that can be read (STL, OBJ or PLY)%s%s",
+                 why && why[0] ? ": " : "", why && why[0] ? why : "");
+        st = bad(err, path, sc && !sc->mNumMeshes ? "no triangles in the file (an empty mesh, or no mesh file)"
+                                                  : what,
+                 -1);
+    }
+    if (!st) st = copy_triangles(sc, path, p->mesh_scale, me, err);
+    if (sc) aiReleaseImport(sc);
+    mtx_unlock(&import_lock);
+    if (!st) st = orient(path, me, s, err);
+    if (!st) st = build_scene(path, me, err);
+    if (st) {
+        mesh_free(me);
+        return st;
+    }
+    s->mesh = me;
+    return BR_OK;
+}
+
+static void release(struct br_shape *s)
+{
+    mesh_free(s->mesh);
+    s->mesh = NULL;
+}
+
+/* one element per triangle at its centroid */
+static enum br_status elements(const struct br_params *p, const struct br_shape *s,
+                               struct br_elements *el, struct br_error *err)
+{
+    (void)p;
+    const struct mesh *me = s->mesh;
+    enum br_status st = br_elements_allocate(el, me->triangles, err);
+    if (st) return st;
+    for (int t = 0; t < me->triangles; t++) {
+        const double *a = me->v + 9 * t, *b = a + 3, *c = a + 6;
+        vec3 cr = v3_cross(v3(b[0] - a[0], b[1] - a[1], b[2] - a[2]),
+                           v3(c[0] - a[0], c[1] - a[1], c[2] - a[2]));
+        el->px[t] = (a[0] + b[0] + c[0]) / 3.0;
+        el->py[t] = (a[1] + b[1] + c[1]) / 3.0;
+        el->pz[t] = (a[2] + b[2] + c[2]) / 3.0;
+        el->nx[t] = me->n[3 * t];
+        el->ny[t] = me->n[3 * t + 1];
+        el->nz[t] = me->n[3 * t + 2];
+        el->w[t] = 0.5 * v3_norm(cr);
+    }
+    el->n = me->triangles;
+    return BR_OK;
+}
+
+/* per triangle of area A and vertices a, b, c (linear over it, exactly):
+ * int p dA = A (a + b + c) / 3, int p_i p_j dA = A / 12 (sum_v v_i v_j + s_i s_j), s = a + b + c */
+static void shell(const struct br_shape *s, struct br_shell *out)
+{
+    const struct mesh *me = s->mesh;
+    memset(out, 0, sizeof *out);
+    for (int t = 0; t < me->triangles; t++) {
+        const double *v = me->v + 9 * t;
+        vec3 cr = v3_cross(v3(v[3] - v[0], v[4] - v[1], v[5] - v[2]),
+                           v3(v[6] - v[0], v[7] - v[1], v[8] - v[2]));
+        double A = 0.5 * v3_norm(cr), sum[3];
+        for (int k = 0; k < 3; k++) sum[k] = v[k] + v[3 + k] + v[6 + k];
+        out->area += A;
+        out->first = v3_add(out->first, v3_scale(v3(sum[0], sum[1], sum[2]), A / 3.0));
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++) {
+                double vv = v[i] * v[j] + v[3 + i] * v[3 + j] + v[6 + i] * v[6 + j];
+                out->second.m[i][j] += A / 12.0 * (vv + sum[i] * sum[j]);
+            }
+    }
+}
+
+static int hit(const struct br_shape *s, vec3 o, vec3 r, double t_max, int skip, vec3 *q,
+               vec3 *n)
+{
+    const struct mesh *me = s->mesh;
+    /* Embree's floats put a ray's own triangle within rounding of its origin: that facet is
+     * skipped by index, and a start a little past 0 keeps a neighbour's shared edge out */
+    double t_near = 1e-9 * me->size;
+    for (int tries = 0; tries < 8; tries++) {
+        struct RTCRayHit rh;
+        rh.ray.org_x = (float)o.x;
+        rh.ray.org_y = (float)o.y;
+        rh.ray.org_z = (float)o.z;
+        rh.ray.dir_x = (float)r.x;
+        rh.ray.dir_y = (float)r.y;
+        rh.ray.dir_z = (float)r.z;
+        rh.ray.tnear = (float)t_near;
+        rh.ray.tfar = t_max < FLT_MAX ? (float)t_max : INFINITY;
+        rh.ray.time = 0.0f;
+        rh.ray.mask = 0xFFFFFFFFu;
+        rh.ray.id = 0;
+        rh.ray.flags = 0;
+        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+        struct RTCIntersectContext ctx;
+        rtcInitIntersectContext(&ctx);
+        rtcIntersect1(me->scene, &ctx, &rh);
+        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return -1;
+        const int t = (int)rh.hit.primID;
+        if (t == skip) {
+            t_near = rh.ray.tfar * (1.0 + 1e-6) + 1e-9 * me->size;
+            continue;
+        }
+        /* the hit point on the triangle's plane, in double */
+        vec3 nv = v3(me->n[3 * t], me->n[3 * t + 1], me->n[3 * t + 2]);
+        const double *a = me->v + 9 * t;
+        double rn = v3_dot(r, nv);
+        double tt = fabs(rn) > 1e-12 ? v3_dot(v3_sub(v3(a[0], a[1], a[2]), o), nv) / rn
+                                     : rh.ray.tfar;
+        *q = v3_add(o, v3_scale(r, tt));
+        *n = nv;
+        return t;
+    }
+    return -1;
+}
+
+const struct br_shape_type br_shape_mesh = {
+    .name = "mesh",
+    .description = "triangle mesh from mesh_file (STL, OBJ, PLY; metres times mesh_scale)",
+    .circular = 0,
+    .exact_mass = 0,
+    .prepare = prepare,
+    .eval = NULL,
+    .release = release,
+    .elements = elements,
+    .shell = shell,
+    .hit = hit,
+};
