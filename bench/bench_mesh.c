@@ -2,7 +2,7 @@
  * (64 sectors x 16 rings, 1984 triangles), the 100-s run in process (default numerics: the
  * adaptive 8(7) pair), with bounces = 1 and 2, against the same run with the smooth cone; and
  * the ray queries alone: rays per second through the Embree scene (each element's reflected
- * ray and its shadow ray toward the source), single rays on one thread.
+ * ray and its shadow ray toward the source, past the clear cones), single rays on one thread.
  * usage: bench_mesh [repeats=3] */
 #include <math.h>
 #include <stdio.h>
@@ -99,15 +99,16 @@ int main(int argc, char **argv)
     const int n = m->el.n, rounds = 200;
     long rays = 0, hits = 0;
     double t0 = now();
+    /* the shape's own query, past the clear cones: every ray goes through Embree */
+    const vec3 off = m->surface_offset;
     for (int k = 0; k < rounds; k++)
         for (int i = 0; i < n; i++) {
-            vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]), u, q, nq;
+            vec3 p = v3_add(v3(m->el.px[i], m->el.py[i], m->el.pz[i]), off), u, q, nq;
             vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]);
-            br_beam_incident(&v, p, &u);
-            hits += br_element_shadowed(m, &v, i, u);
-            int facet = i;
-            hits += br_ray_hit_from(m, p, v3_sub(u, v3_scale(nv, 2 * v3_dot(u, nv))), &facet,
-                                    &q, &nq);
+            br_beam_incident(&v, v3_sub(p, off), &u);
+            hits += m->shape.type->hit(&m->shape, p, v3_scale(u, -1.0), INFINITY, i, &q, &nq) >= 0;
+            hits += m->shape.type->hit(&m->shape, p, v3_sub(u, v3_scale(nv, 2 * v3_dot(u, nv))),
+                                       INFINITY, i, &q, &nq) >= 0;
             rays += 2;
         }
     double dt = now() - t0;

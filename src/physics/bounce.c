@@ -101,6 +101,13 @@ static inline int mesh_hit(const struct br_model *m, vec3 o, vec3 r, double t_ma
     return t;
 }
 
+/* a mesh facet's clear cone (shapes/mesh.c): a ray from element i along r within it of -z
+ * meets no facet */
+static inline int in_clear_cone(const struct br_model *m, int i, vec3 r)
+{
+    return m->shape.clear && -r.z > m->shape.clear[i];
+}
+
 int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n)
 {
     if (m->shape.type->hit) {
@@ -113,7 +120,7 @@ int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *
 
 int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, int i, vec3 u)
 {
-    if (!m->shape.type->hit) return 0;
+    if (!m->shape.type->hit || (m->shape.clear && u.z > m->shape.clear[i])) return 0;
     vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]), q, n;
     /* toward the light: as far as the source, or without end for a collimated beam */
     double t_max = INFINITY;
@@ -131,8 +138,9 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
             vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
             vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), u, q, n;
             double I = br_beam_incident(b, pe, &u), un = v3_dot(u, nv);
-            flag[j] = I > 0.0 && un > 0.0 &&
-                      mesh_hit(m, pe, v3_sub(u, v3_scale(nv, 2.0 * un)), INFINITY, i, &q, &n) >= 0;
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
+            flag[j] = I > 0.0 && un > 0.0 && !in_clear_cone(m, i, r) &&
+                      mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
         }
         return;
     }
@@ -269,7 +277,8 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
             if (m->shape.type->hit && br_element_shadowed(m, &b, i, u)) continue;
             total += power;
             int hit = power > 0.0 && (m->shape.type->hit
-                                          ? mesh_hit(m, pe, r, INFINITY, i, &q, &nq) >= 0
+                                          ? !in_clear_cone(m, i, r) &&
+                                                mesh_hit(m, pe, r, INFINITY, i, &q, &nq) >= 0
                                           : strikes_again(m, &g, cone, tol, pe, r));
             count += hit;
             again += hit ? power : 0.0;

@@ -10,6 +10,8 @@
  * reflected and transmitted light is not traced. The back of the film has the front's optics. */
 #include <math.h>
 
+#include <string.h>
+
 #include "model.h"
 
 enum { TRACE_BLOCK = 256 };
@@ -69,7 +71,24 @@ static void shadow_block(const struct br_model *m, const struct br_beam_view *v,
                                block[5], block[6], block[7], block[8], block[9], NULL};
     const double *from[10] = {el->px, el->py, el->pz, el->nx, el->ny,
                               el->nz, el->mx, el->my, el->mz, el->w};
+    /* the light's direction first: within the facet's clear cone nothing can block it */
+    const double *clear = m->shape.clear;
+    if (clear && v->beam->type->family == BR_BEAM_COLLIMATED) {
+        const double uz = v->axis.z;
+        for (int j = 0; j < len; j++) shadow[j] = uz <= clear[base + j];
+    } else if (clear) {
+        const double dx = v->d.x, dy = v->d.y, dz = v->d.z;
+#pragma omp simd
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            double sx = el->px[i] + dx, sy = el->py[i] + dy, sz = el->pz[i] + dz;
+            shadow[j] = sz <= clear[i] * sqrt(sx * sx + sy * sy + sz * sz);
+        }
+    } else {
+        memset(shadow, 1, (size_t)len);
+    }
     for (int j = 0; j < len; j++) {
+        if (!shadow[j]) continue; /* (1 here: may be shadowed) */
         const int i = base + j;
         vec3 p = v3(el->px[i], el->py[i], el->pz[i]), u;
         double I = br_beam_incident(v, p, &u);

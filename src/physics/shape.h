@@ -28,6 +28,9 @@ struct br_shape {
     /* mesh: its triangles and ray-query scene (shapes/mesh.c), and its lowest point */
     void *mesh;
     double zlow;
+    /* per facet: light arriving along u with u_z above this (shape coordinates) is never
+     * shadowed (a clear cone about +z); NULL: none known */
+    const double *clear;
 };
 
 struct br_elements;

@@ -375,6 +375,43 @@ static void memo_cone(void)
     }
 }
 
+/* the clear cones only skip rays that would meet nothing: the memo cone mesh's force, torque
+ * and power book with bounces = 2 at tilted poses (some of its light outside the cones), the
+ * same bit for bit with the cones taken away */
+static void clear_cones(void)
+{
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    br_params_set(&p, "shape", "mesh", NULL);
+    br_params_set(&p, "mesh_file", path_of("memo-cone-64.stl"), NULL);
+    p.bounces = 2;
+    struct br_model *m = test_model(&p);
+    int skipped = 0;
+    for (int k = 0; k < 4; k++) {
+        struct br_initial ic;
+        memset(&ic, 0, sizeof ic);
+        ic.position[0] = 0.02 * k;
+        ic.attitude_deg[1] = 20.0 * k;
+        ic.attitude_deg[0] = 7.0 * k;
+        struct br_state s;
+        br_state_from_initial(m, &ic, &s);
+        struct br_beam_view v = br_beam_view(m, s.t, s.x, m->power);
+        double f[3], t[3], f0[3], t0[3];
+        struct br_power_book b, b0;
+        br_model_forces(m, &v, f, t, &b);
+        const double *clear = m->shape.clear;
+        for (int i = 0; i < m->el.n; i++) skipped += clear[i] < 1.0;
+        m->shape.clear = NULL;
+        br_model_forces(m, &v, f0, t0, &b0);
+        m->shape.clear = clear;
+        CHECK(!memcmp(f, f0, sizeof f) && !memcmp(t, t0, sizeof t) &&
+                  b.escaped == b0.escaped && b.remainder == b0.remainder,
+              "clear cones: the same force, torque and power book as casting every ray");
+    }
+    CHECK(skipped > 0, "the memo cone's facets have clear cones");
+    br_model_free(m);
+}
+
 /* two parallel plates in an axial beam, the upper 5 cm above the lower and moved along x by
  * half its width: the lower one's shadow darkens half of the upper, so the thrust is that of
  * 1.5 plates, 2 I (1.5 L^2) / c; side by side (no overlap) both are lit, 2 I (2 L^2) / c */
@@ -468,6 +505,7 @@ int main(void)
     v_groove();
     forty_five_degrees();
     memo_cone();
+    clear_cones();
     shadows();
     bad_meshes();
     remove_dir();

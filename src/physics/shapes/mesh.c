@@ -24,6 +24,7 @@ struct mesh {
     int triangles;
     double *v;       /* 9 per triangle: its three vertices, shape coordinates */
     double *n;       /* 3 per triangle: unit normal, n_z >= 0 */
+    double *clear;   /* per triangle: light with u_z above this cannot be shadowed (2: none) */
     RTCDevice device;
     RTCScene scene;
     double size;     /* the largest extent, m */
@@ -58,9 +59,10 @@ static enum br_status copy_triangles(const struct aiScene *sc, const char *path,
     for (unsigned k = 0; k < sc->mNumMeshes; k++) count += sc->mMeshes[k]->mNumFaces;
     if (count == 0) return bad(err, path, "no triangles in the file (an empty mesh, or no mesh file)", -1);
     if (count > 10000000) return bad(err, path, "more than 10 million triangles", -1);
-    me->v = malloc((size_t)count * 12 * sizeof(double));
+    me->v = malloc((size_t)count * 13 * sizeof(double));
     if (!me->v) return br_fail(err, BR_ERR_NOMEM, "mesh_file", "no memory for %ld triangles", count);
     me->n = me->v + 9 * count;
+    me->clear = me->v + 12 * count;
     int t = 0;
     for (unsigned k = 0; k < sc->mNumMeshes; k++) {
         const struct aiMesh *mh = sc->mMeshes[k];
@@ -122,6 +124,119 @@ static enum br_status orient(const char *path, struct mesh *me, struct br_shape 
     s->b = fmax(fabs(lo[1]), fabs(hi[1]));
     s->zlow = lo[2];
     return BR_OK;
+}
+
+/* ---- the clear cone of each facet ----------------------------------------------------------
+ * Light that reaches facet i's centroid p travels back along a ray d = -u from p. Every facet
+ * j is seen from p within an angular region; the smallest angle between -z and that region is
+ * the angle of the clear cone: light from directions closer to -z than every such angle (u
+ * within it of +z) cannot be blocked, and needs no shadow ray. Exact per facet pair: 0 when the
+ * ray p - t z meets facet j, else the least angle to the arcs its edges project to (cones are
+ * sought up to 70 degrees; a reflected ray within the cone escapes, for the same reason). A facet on
+ * or behind facet i's plane is left out (a ray toward the lit side never meets it). The cheap
+ * bound of j's bounding sphere skips most pairs. */
+
+/* the least angle between unit axis a and the great-circle arc from unit d1 to unit d2 */
+static double arc_angle(vec3 a, vec3 d1, vec3 d2)
+{
+    double best = acos(fmax(-1.0, fmin(1.0, fmax(v3_dot(a, d1), v3_dot(a, d2)))));
+    vec3 m = v3_cross(d1, d2);
+    double lm = v3_norm(m);
+    if (!(lm > 1e-15)) return best;
+    m = v3_scale(m, 1.0 / lm);
+    vec3 q = v3_sub(a, v3_scale(m, v3_dot(a, m)));
+    double lq = v3_norm(q);
+    if (!(lq > 1e-15)) return best;
+    q = v3_scale(q, 1.0 / lq);
+    if (v3_dot(v3_cross(d1, q), m) >= 0.0 && v3_dot(v3_cross(q, d2), m) >= 0.0)
+        best = fmin(best, acos(fmax(-1.0, fmin(1.0, v3_dot(a, q)))));
+    return best;
+}
+
+/* does the ray p + t a (t > 0) meet the triangle v0 v1 v2 (Moller-Trumbore, double)? */
+static int ray_meets(vec3 p, vec3 a, vec3 v0, vec3 v1, vec3 v2)
+{
+    vec3 e1 = v3_sub(v1, v0), e2 = v3_sub(v2, v0), h = v3_cross(a, e2);
+    double det = v3_dot(e1, h);
+    if (fabs(det) < 1e-300) return 0;
+    vec3 s = v3_sub(p, v0);
+    double u = v3_dot(s, h) / det;
+    if (u < 0.0 || u > 1.0) return 0;
+    vec3 q = v3_cross(s, e1);
+    double v = v3_dot(a, q) / det;
+    if (v < 0.0 || u + v > 1.0) return 0;
+    return v3_dot(e2, q) / det > 0.0;
+}
+
+static vec3 vertex(const struct mesh *me, int t, int c)
+{
+    const double *v = me->v + 9 * t + 3 * c;
+    return v3(v[0], v[1], v[2]);
+}
+
+static void clear_cones(struct mesh *me)
+{
+    const int n = me->triangles;
+    const vec3 a = v3(0, 0, -1);
+    double *centre = malloc((size_t)n * 4 * sizeof *centre);
+    if (!centre) return; /* no cones: every lit element casts its shadow ray */
+    for (int j = 0; j < n; j++) {
+        vec3 c = v3_scale(v3_add(v3_add(vertex(me, j, 0), vertex(me, j, 1)), vertex(me, j, 2)),
+                          1.0 / 3.0);
+        double r = 0.0;
+        for (int k = 0; k < 3; k++) r = fmax(r, v3_norm(v3_sub(vertex(me, j, k), c)));
+        centre[4 * j] = c.x;
+        centre[4 * j + 1] = c.y;
+        centre[4 * j + 2] = c.z;
+        centre[4 * j + 3] = r * (1.0 + 1e-12);
+    }
+    const double flat = 1e-12 * me->size;
+    for (int i = 0; i < n; i++) {
+        vec3 p = v3(centre[4 * i], centre[4 * i + 1], centre[4 * i + 2]);
+        vec3 ni = v3(me->n[3 * i], me->n[3 * i + 1], me->n[3 * i + 2]);
+        /* cones wider than 70 degrees are not sought: rays farther off -z_A are cast */
+        double alpha = 70.0 * M_PI / 180.0, ca = cos(alpha), sa = sin(alpha);
+        for (int j = 0; j < n && alpha > 0.0; j++) {
+            if (j == i) continue;
+            vec3 d = v3_sub(v3(centre[4 * j], centre[4 * j + 1], centre[4 * j + 2]), p);
+            double dist = v3_norm(d), r = centre[4 * j + 3];
+            /* the bounding sphere's cone (half angle beta about d at angle theta from -z): the
+             * facet lies no nearer to -z than theta - beta; past alpha when
+             * cos theta <= cos(alpha + beta) */
+            if (dist > r) {
+                double sb = r / dist, cb = sqrt(1.0 - sb * sb);
+                if (v3_dot(d, a) / dist <= ca * cb - sa * sb) continue;
+            }
+            vec3 v0 = vertex(me, j, 0), v1 = vertex(me, j, 1), v2 = vertex(me, j, 2);
+            /* on or behind facet i's plane (the lit side is -n): never in the way */
+            if (v3_dot(v3_sub(v0, p), ni) >= -flat && v3_dot(v3_sub(v1, p), ni) >= -flat &&
+                v3_dot(v3_sub(v2, p), ni) >= -flat)
+                continue;
+            if (ray_meets(p, a, v0, v1, v2)) {
+                alpha = 0.0;
+                break;
+            }
+            vec3 w0 = v3_sub(v0, p), w1 = v3_sub(v1, p), w2 = v3_sub(v2, p);
+            double l0 = v3_norm(w0), l1 = v3_norm(w1), l2 = v3_norm(w2);
+            if (!(l0 > flat && l1 > flat && l2 > flat)) {
+                alpha = 0.0; /* a facet through the centroid: no clear cone */
+                break;
+            }
+            w0 = v3_scale(w0, 1.0 / l0);
+            w1 = v3_scale(w1, 1.0 / l1);
+            w2 = v3_scale(w2, 1.0 / l2);
+            double seen = fmin(arc_angle(a, w0, w1), fmin(arc_angle(a, w1, w2), arc_angle(a, w2, w0)));
+            if (seen < alpha) {
+                alpha = seen;
+                ca = cos(alpha);
+                sa = sin(alpha);
+            }
+        }
+        /* a margin for the rounding of the angles and of Embree's floats */
+        alpha -= 1e-6;
+        me->clear[i] = alpha > 0.0 ? cos(alpha) : 2.0;
+    }
+    free(centre);
 }
 
 static enum br_status build_scene(const char *path, struct mesh *me, struct br_error *err)
@@ -191,7 +306,12 @@ static enum br_status prepare(const struct br_params *p, struct br_shape *s, str
         mesh_free(me);
         return st;
     }
+    for (int t = 0; t < me->triangles; t++) me->clear[t] = 2.0;
+    /* the pairs cost N^2: up to 20000 facets (about a second); beyond, every lit element
+     * casts its shadow ray */
+    if (me->triangles <= 20000) clear_cones(me);
     s->mesh = me;
+    s->clear = me->clear;
     return BR_OK;
 }
 
