@@ -105,7 +105,11 @@ static inline int mesh_hit(const struct br_model *m, vec3 o, vec3 r, double t_ma
  * meets no facet */
 static inline int in_clear_cone(const struct br_model *m, int i, vec3 r)
 {
-    return m->shape.clear && -r.z > m->shape.clear[i];
+    if (!m->shape.clear) return 0;
+    if (-r.z > m->shape.clear[i]) return 1;
+    /* against the mirror image of +z in the facet, z - 2 n_z n (a unit vector) */
+    const double nx = m->el.nx[i], ny = m->el.ny[i], nz = m->el.nz[i];
+    return r.z - 2 * nz * (r.x * nx + r.y * ny + r.z * nz) > m->shape.mirror_clear[i];
 }
 
 int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n)
@@ -131,25 +135,27 @@ int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, 
 void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
                           int len, unsigned char *flag)
 {
-    if (m->shape.type->hit) {
-        /* a mesh: every lit element's reflected ray cast through the scene */
-        for (int j = 0; j < len; j++) {
-            const int i = base + j;
-            vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
-            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), u, q, n;
-            double I = br_beam_incident(b, pe, &u), un = v3_dot(u, nv);
-            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
-            flag[j] = I > 0.0 && un > 0.0 && !in_clear_cone(m, i, r) &&
-                      mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
-        }
-        return;
-    }
     const struct region g = region_of(m);
     const double tol = 1e-12 * (m->shape.a + m->shape.b);
     const double *px = m->el.px + base, *py = m->el.py + base, *pz = m->el.pz + base;
     const double *nx = m->el.nx + base, *ny = m->el.ny + base, *nz = m->el.nz + base;
     const int point = b->beam->type->family == BR_BEAM_POINT;
     const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
+    if (m->shape.type->hit) {
+        /* a mesh: every lit element's reflected ray cast through the scene */
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
+            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), q, n;
+            /* the light's direction, then the clear cone, then the beam and the ray */
+            vec3 u = point ? v3_unit(v3_add(pe, b->d)) : b->axis;
+            double un = v3_dot(u, nv);
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
+            flag[j] = un > 0.0 && !in_clear_cone(m, i, r) && br_beam_incident(b, pe, &u) > 0.0 &&
+                      mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
+        }
+        return;
+    }
     if (is_cone(m)) {
         const double c0 = m->p.shape[0], c1 = m->p.shape[1];
 #pragma omp simd

@@ -31,6 +31,9 @@ struct br_shape {
     /* per facet: light arriving along u with u_z above this (shape coordinates) is never
      * shadowed (a clear cone about +z); NULL: none known */
     const double *clear;
+    /* per facet: a ray leaving it toward the lit side within this cosine of the mirror image
+     * of +z in the facet meets no facet; NULL: none known */
+    const double *mirror_clear;
 };
 
 struct br_elements;

@@ -25,6 +25,7 @@ struct mesh {
     double *v;       /* 9 per triangle: its three vertices, shape coordinates */
     double *n;       /* 3 per triangle: unit normal, n_z >= 0 */
     double *clear;   /* per triangle: light with u_z above this cannot be shadowed (2: none) */
+    double *mirror_clear; /* per triangle: rays within this cosine of +z's mirror image escape */
     RTCDevice device;
     RTCScene scene;
     double size;     /* the largest extent, m */
@@ -59,10 +60,11 @@ static enum br_status copy_triangles(const struct aiScene *sc, const char *path,
     for (unsigned k = 0; k < sc->mNumMeshes; k++) count += sc->mMeshes[k]->mNumFaces;
     if (count == 0) return bad(err, path, "no triangles in the file (an empty mesh, or no mesh file)", -1);
     if (count > 10000000) return bad(err, path, "more than 10 million triangles", -1);
-    me->v = malloc((size_t)count * 13 * sizeof(double));
+    me->v = malloc((size_t)count * 14 * sizeof(double));
     if (!me->v) return br_fail(err, BR_ERR_NOMEM, "mesh_file", "no memory for %ld triangles", count);
     me->n = me->v + 9 * count;
     me->clear = me->v + 12 * count;
+    me->mirror_clear = me->v + 13 * count;
     int t = 0;
     for (unsigned k = 0; k < sc->mNumMeshes; k++) {
         const struct aiMesh *mh = sc->mMeshes[k];
@@ -174,12 +176,59 @@ static vec3 vertex(const struct mesh *me, int t, int c)
     return v3(v[0], v[1], v[2]);
 }
 
+/* the clear cone of facet i (centroid p, normal ni) about unit axis a, as the cosine of its
+ * half angle (2: none); centre holds each facet's centroid and bounding radius */
+static double clear_cone(const struct mesh *me, const double *centre, int i, vec3 a)
+{
+    const int n = me->triangles;
+    const double flat = 1e-12 * me->size;
+    vec3 p = v3(centre[4 * i], centre[4 * i + 1], centre[4 * i + 2]);
+    vec3 ni = v3(me->n[3 * i], me->n[3 * i + 1], me->n[3 * i + 2]);
+    /* cones wider than 70 degrees are not sought: rays farther off the axis are cast */
+    double alpha = 70.0 * M_PI / 180.0, ca = cos(alpha), sa = sin(alpha);
+    for (int j = 0; j < n && alpha > 0.0; j++) {
+        if (j == i) continue;
+        vec3 d = v3_sub(v3(centre[4 * j], centre[4 * j + 1], centre[4 * j + 2]), p);
+        double dist = v3_norm(d), r = centre[4 * j + 3];
+        /* the bounding sphere's cone (half angle beta about d at angle theta from a): the
+         * facet lies no nearer to a than theta - beta; past alpha when
+         * cos theta <= cos(alpha + beta) */
+        if (dist > r) {
+            double sb = r / dist, cb = sqrt(1.0 - sb * sb);
+            if (v3_dot(d, a) / dist <= ca * cb - sa * sb) continue;
+        }
+        vec3 v0 = vertex(me, j, 0), v1 = vertex(me, j, 1), v2 = vertex(me, j, 2);
+        /* on or behind facet i's plane: never met by a ray toward the lit side (-n), the only
+         * rays asked about */
+        if (v3_dot(v3_sub(v0, p), ni) >= -flat && v3_dot(v3_sub(v1, p), ni) >= -flat &&
+            v3_dot(v3_sub(v2, p), ni) >= -flat)
+            continue;
+        if (ray_meets(p, a, v0, v1, v2)) return 2.0;
+        vec3 w0 = v3_sub(v0, p), w1 = v3_sub(v1, p), w2 = v3_sub(v2, p);
+        double l0 = v3_norm(w0), l1 = v3_norm(w1), l2 = v3_norm(w2);
+        if (!(l0 > flat && l1 > flat && l2 > flat)) return 2.0; /* a facet through p */
+        w0 = v3_scale(w0, 1.0 / l0);
+        w1 = v3_scale(w1, 1.0 / l1);
+        w2 = v3_scale(w2, 1.0 / l2);
+        double seen = fmin(arc_angle(a, w0, w1), fmin(arc_angle(a, w1, w2), arc_angle(a, w2, w0)));
+        if (seen < alpha) {
+            alpha = seen;
+            ca = cos(alpha);
+            sa = sin(alpha);
+        }
+    }
+    /* a margin for the rounding of the angles and of Embree's floats */
+    alpha -= 1e-6;
+    return alpha > 0.0 ? cos(alpha) : 2.0;
+}
+
+/* two cones per facet: about -z (the light's way back from an axial beam) and about the
+ * mirror image of +z in the facet (where an axial beam's light is reflected) */
 static void clear_cones(struct mesh *me)
 {
     const int n = me->triangles;
-    const vec3 a = v3(0, 0, -1);
     double *centre = malloc((size_t)n * 4 * sizeof *centre);
-    if (!centre) return; /* no cones: every lit element casts its shadow ray */
+    if (!centre) return; /* no cones: every ray is cast */
     for (int j = 0; j < n; j++) {
         vec3 c = v3_scale(v3_add(v3_add(vertex(me, j, 0), vertex(me, j, 1)), vertex(me, j, 2)),
                           1.0 / 3.0);
@@ -190,51 +239,11 @@ static void clear_cones(struct mesh *me)
         centre[4 * j + 2] = c.z;
         centre[4 * j + 3] = r * (1.0 + 1e-12);
     }
-    const double flat = 1e-12 * me->size;
     for (int i = 0; i < n; i++) {
-        vec3 p = v3(centre[4 * i], centre[4 * i + 1], centre[4 * i + 2]);
-        vec3 ni = v3(me->n[3 * i], me->n[3 * i + 1], me->n[3 * i + 2]);
-        /* cones wider than 70 degrees are not sought: rays farther off -z_A are cast */
-        double alpha = 70.0 * M_PI / 180.0, ca = cos(alpha), sa = sin(alpha);
-        for (int j = 0; j < n && alpha > 0.0; j++) {
-            if (j == i) continue;
-            vec3 d = v3_sub(v3(centre[4 * j], centre[4 * j + 1], centre[4 * j + 2]), p);
-            double dist = v3_norm(d), r = centre[4 * j + 3];
-            /* the bounding sphere's cone (half angle beta about d at angle theta from -z): the
-             * facet lies no nearer to -z than theta - beta; past alpha when
-             * cos theta <= cos(alpha + beta) */
-            if (dist > r) {
-                double sb = r / dist, cb = sqrt(1.0 - sb * sb);
-                if (v3_dot(d, a) / dist <= ca * cb - sa * sb) continue;
-            }
-            vec3 v0 = vertex(me, j, 0), v1 = vertex(me, j, 1), v2 = vertex(me, j, 2);
-            /* on or behind facet i's plane (the lit side is -n): never in the way */
-            if (v3_dot(v3_sub(v0, p), ni) >= -flat && v3_dot(v3_sub(v1, p), ni) >= -flat &&
-                v3_dot(v3_sub(v2, p), ni) >= -flat)
-                continue;
-            if (ray_meets(p, a, v0, v1, v2)) {
-                alpha = 0.0;
-                break;
-            }
-            vec3 w0 = v3_sub(v0, p), w1 = v3_sub(v1, p), w2 = v3_sub(v2, p);
-            double l0 = v3_norm(w0), l1 = v3_norm(w1), l2 = v3_norm(w2);
-            if (!(l0 > flat && l1 > flat && l2 > flat)) {
-                alpha = 0.0; /* a facet through the centroid: no clear cone */
-                break;
-            }
-            w0 = v3_scale(w0, 1.0 / l0);
-            w1 = v3_scale(w1, 1.0 / l1);
-            w2 = v3_scale(w2, 1.0 / l2);
-            double seen = fmin(arc_angle(a, w0, w1), fmin(arc_angle(a, w1, w2), arc_angle(a, w2, w0)));
-            if (seen < alpha) {
-                alpha = seen;
-                ca = cos(alpha);
-                sa = sin(alpha);
-            }
-        }
-        /* a margin for the rounding of the angles and of Embree's floats */
-        alpha -= 1e-6;
-        me->clear[i] = alpha > 0.0 ? cos(alpha) : 2.0;
+        const double *nv = me->n + 3 * i;
+        vec3 mirror = v3(-2 * nv[2] * nv[0], -2 * nv[2] * nv[1], 1 - 2 * nv[2] * nv[2]);
+        me->clear[i] = clear_cone(me, centre, i, v3(0, 0, -1));
+        me->mirror_clear[i] = clear_cone(me, centre, i, mirror);
     }
     free(centre);
 }
@@ -306,12 +315,13 @@ static enum br_status prepare(const struct br_params *p, struct br_shape *s, str
         mesh_free(me);
         return st;
     }
-    for (int t = 0; t < me->triangles; t++) me->clear[t] = 2.0;
+    for (int t = 0; t < me->triangles; t++) me->clear[t] = me->mirror_clear[t] = 2.0;
     /* the pairs cost N^2: up to 20000 facets (about a second); beyond, every lit element
      * casts its shadow ray */
     if (me->triangles <= 20000) clear_cones(me);
     s->mesh = me;
     s->clear = me->clear;
+    s->mirror_clear = me->mirror_clear;
     return BR_OK;
 }
 
