@@ -60,6 +60,7 @@ target_include_directories(beamrider
 target_link_libraries(beamrider PUBLIC PkgConfig::GSL PkgConfig::LAPACKE OpenMP::OpenMP_C m)
 target_link_libraries(beamrider PRIVATE PkgConfig::ASSIMP embree)
 set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
+  ${PROJECT_SOURCE_DIR}/src/physics/shapes/mesh.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 

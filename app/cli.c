@@ -341,8 +341,8 @@ void cli_help_beams(FILE *fp)
 void cli_help_shapes(FILE *fp)
 {
     fprintf(fp, "Reflector shapes for --set shape=NAME (docs/shapes.md), over the base of semi-axes\n"
-                "a, b (span sets both; every kind but polynomial needs a = b). Concave kinds open\n"
-                "toward the beam like the memo's cone.\n\n");
+                "a, b (span sets both; every kind but polynomial needs a = b; a mesh's base is\n"
+                "its extent). Concave kinds open toward the beam like the memo's cone.\n\n");
     for (int i = 0; i < br_shape_count(); i++)
         fprintf(fp, "  %-12s %s\n", br_shape_name(i), br_shape_description(i));
 }

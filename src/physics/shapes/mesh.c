@@ -134,7 +134,7 @@ static enum br_status orient(const char *path, struct mesh *me, struct br_shape 
  * the angle of the clear cone: light from directions closer to -z than every such angle (u
  * within it of +z) cannot be blocked, and needs no shadow ray. Exact per facet pair: 0 when the
  * ray p - t z meets facet j, else the least angle to the arcs its edges project to (cones are
- * sought up to 70 degrees; a reflected ray within the cone escapes, for the same reason). A facet on
+ * sought up to 45 degrees; a reflected ray within the cone escapes, for the same reason). A facet on
  * or behind facet i's plane is left out (a ray toward the lit side never meets it). The cheap
  * bound of j's bounding sphere skips most pairs. */
 
@@ -178,16 +178,29 @@ static vec3 vertex(const struct mesh *me, int t, int c)
 
 /* the clear cone of facet i (centroid p, normal ni) about unit axis a, as the cosine of its
  * half angle (2: none); centre holds each facet's centroid and bounding radius */
-static double clear_cone(const struct mesh *me, const double *centre, int i, vec3 a)
+static double clear_cone(const struct mesh *me, const double *centre, unsigned char *near, int i,
+                         vec3 a)
 {
     const int n = me->triangles;
     const double flat = 1e-12 * me->size;
     vec3 p = v3(centre[4 * i], centre[4 * i + 1], centre[4 * i + 2]);
     vec3 ni = v3(me->n[3 * i], me->n[3 * i + 1], me->n[3 * i + 2]);
-    /* cones wider than 70 degrees are not sought: rays farther off the axis are cast */
-    double alpha = 70.0 * M_PI / 180.0, ca = cos(alpha), sa = sin(alpha);
+    /* cones wider than 45 degrees are not sought (a point source's spread and the tilts of a
+     * riding sail stay inside): rays farther off the axis are cast */
+    double alpha = M_PI / 4, ca = cos(alpha), sa = sin(alpha);
+    /* first, in one vectorised pass, the facets whose bounding spheres reach into that cap */
+    const double px = p.x, py = p.y, pz = p.z, cap_c = ca, cap_s = sa, ax = a.x, ay = a.y,
+                 az = a.z;
+#pragma omp simd
+    for (int j = 0; j < n; j++) {
+        double dx = centre[4 * j] - px, dy = centre[4 * j + 1] - py, dz = centre[4 * j + 2] - pz;
+        double dist = sqrt(dx * dx + dy * dy + dz * dz), sb = centre[4 * j + 3] / dist;
+        double c2 = 1.0 - sb * sb, cb = sqrt(c2 > 0.0 ? c2 : 0.0);
+        double reach = dx * ax + dy * ay + dz * az - dist * (cap_c * cb - cap_s * sb);
+        near[j] = (unsigned char)((sb >= 1.0) | (reach > 0.0));
+    }
     for (int j = 0; j < n && alpha > 0.0; j++) {
-        if (j == i) continue;
+        if (j == i || !near[j]) continue;
         vec3 d = v3_sub(v3(centre[4 * j], centre[4 * j + 1], centre[4 * j + 2]), p);
         double dist = v3_norm(d), r = centre[4 * j + 3];
         /* the bounding sphere's cone (half angle beta about d at angle theta from a): the
@@ -228,7 +241,12 @@ static void clear_cones(struct mesh *me)
 {
     const int n = me->triangles;
     double *centre = malloc((size_t)n * 4 * sizeof *centre);
-    if (!centre) return; /* no cones: every ray is cast */
+    unsigned char *near = n > 0 ? malloc((size_t)n) : NULL;
+    if (!centre || !near) { /* no cones: every ray is cast */
+        free(centre);
+        free(near);
+        return;
+    }
     for (int j = 0; j < n; j++) {
         vec3 c = v3_scale(v3_add(v3_add(vertex(me, j, 0), vertex(me, j, 1)), vertex(me, j, 2)),
                           1.0 / 3.0);
@@ -242,10 +260,11 @@ static void clear_cones(struct mesh *me)
     for (int i = 0; i < n; i++) {
         const double *nv = me->n + 3 * i;
         vec3 mirror = v3(-2 * nv[2] * nv[0], -2 * nv[2] * nv[1], 1 - 2 * nv[2] * nv[2]);
-        me->clear[i] = clear_cone(me, centre, i, v3(0, 0, -1));
-        me->mirror_clear[i] = clear_cone(me, centre, i, mirror);
+        me->clear[i] = clear_cone(me, centre, near, i, v3(0, 0, -1));
+        me->mirror_clear[i] = clear_cone(me, centre, near, i, mirror);
     }
     free(centre);
+    free(near);
 }
 
 static enum br_status build_scene(const char *path, struct mesh *me, struct br_error *err)
@@ -316,9 +335,8 @@ static enum br_status prepare(const struct br_params *p, struct br_shape *s, str
         return st;
     }
     for (int t = 0; t < me->triangles; t++) me->clear[t] = me->mirror_clear[t] = 2.0;
-    /* the pairs cost N^2: up to 20000 facets (about a second); beyond, every lit element
-     * casts its shadow ray */
-    if (me->triangles <= 20000) clear_cones(me);
+    /* the pairs cost N^2: up to 10000 facets (1 s for 8000); beyond, every ray is cast */
+    if (me->triangles <= 10000) clear_cones(me);
     s->mesh = me;
     s->clear = me->clear;
     s->mirror_clear = me->mirror_clear;
