@@ -24,3 +24,7 @@ set_source_files_properties(bench_peak.c bench_prerefactor.c
 
 add_executable(bench_record bench_record.c)
 target_link_libraries(bench_record PRIVATE beamrider)
+
+add_executable(bench_mesh bench_mesh.c)
+target_include_directories(bench_mesh PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(bench_mesh PRIVATE beamrider)

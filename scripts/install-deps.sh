@@ -17,6 +17,8 @@ packages=(
   python3-cffi python3-numpy        # the Python package (python/beamrider): bindings, arrays
   python3-pytest                    # its tests (tests/python)
   python3-matplotlib                # its examples' figures (examples/python)
+  libembree-dev                     # ray queries against mesh reflectors (Embree 3)
+  libassimp-dev                     # reading mesh files (STL, OBJ, PLY)
 )
 
 missing=()

@@ -104,3 +104,4 @@ add_test(NAME python
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CMAKE_BINARY_DIR}
           $<TARGET_FILE:beamrider-cli> $<TARGET_FILE:python_reference>)
 set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+br_test(test_mesh physics/test_mesh.c)

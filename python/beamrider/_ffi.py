@@ -87,6 +87,8 @@ struct br_params {
     double focal_length;
     int convex;
     char profile_table[1024];
+    char mesh_file[1024];
+    double mesh_scale;
     enum br_quadrature quadrature;
     int gauss_radial, gauss_angular;
     enum br_integrator_kind integrator;

@@ -110,6 +110,47 @@ static inline double cone_hit(double c0, double c1, double ia, double ib, double
     return hit * t + hit - 1.0;
 }
 
+/* a mesh: the facet a ray from element (or facet) `from` meets, in frame A; -1 none */
+static inline int mesh_hit(const struct br_model *m, vec3 o, vec3 r, double t_max, int from,
+                           vec3 *q, vec3 *n)
+{
+    const vec3 off = m->surface_offset;
+    int t = m->shape.type->hit(&m->shape, v3_add(o, off), r, t_max, from, q, n);
+    if (t >= 0) *q = v3_sub(*q, off);
+    return t;
+}
+
+/* a mesh facet's clear cone (shapes/mesh.c): a ray from element i along r within it of -z
+ * meets no facet */
+static inline int in_clear_cone(const struct br_model *m, int i, vec3 r)
+{
+    if (!m->shape.clear) return 0;
+    if (-r.z > m->shape.clear[i]) return 1;
+    /* against the mirror image of +z in the facet, z - 2 n_z n (a unit vector) */
+    const double nx = m->el.nx[i], ny = m->el.ny[i], nz = m->el.nz[i];
+    return r.z - 2 * nz * (r.x * nx + r.y * ny + r.z * nz) > m->shape.mirror_clear[i];
+}
+
+int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n)
+{
+    if (m->shape.type->hit) {
+        *facet = mesh_hit(m, o, r, INFINITY, *facet, q, n);
+        return *facet >= 0;
+    }
+    *facet = -1;
+    return br_ray_hit(m, o, r, q, n);
+}
+
+int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, int i, vec3 u)
+{
+    if (!m->shape.type->hit || (m->shape.clear && u.z > m->shape.clear[i])) return 0;
+    vec3 p = v3(m->el.px[i], m->el.py[i], m->el.pz[i]), q, n;
+    /* toward the light: as far as the source, or without end for a collimated beam */
+    double t_max = INFINITY;
+    if (b->beam->type->family == BR_BEAM_POINT) t_max = v3_norm(v3_add(p, b->d));
+    return mesh_hit(m, p, v3_scale(u, -1.0), t_max, i, &q, &n) >= 0;
+}
+
 void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
                           int len, unsigned char *flag)
 {
@@ -119,6 +160,21 @@ void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b
     const double *nx = m->el.nx + base, *ny = m->el.ny + base, *nz = m->el.nz + base;
     const int point = b->beam->type->family == BR_BEAM_POINT;
     const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
+    if (m->shape.type->hit) {
+        /* a mesh: every lit element's reflected ray cast through the scene */
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
+            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), q, n;
+            /* the light's direction, then the clear cone, then the beam and the ray */
+            vec3 u = point ? v3_unit(v3_add(pe, b->d)) : b->axis;
+            double un = v3_dot(u, nv);
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
+            flag[j] = un > 0.0 && !in_clear_cone(m, i, r) && br_beam_incident(b, pe, &u) > 0.0 &&
+                      mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
+        }
+        return;
+    }
     if (is_cone(m)) {
         const double c0 = m->p.shape[0], c1 = m->p.shape[1];
         const double fp = point ? 1.0 : 0.0, fc = 1.0 - fp;
@@ -156,6 +212,7 @@ static vec3 surface_normal(const struct br_model *m, vec3 p)
 
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
 {
+    if (m->shape.type->hit) return mesh_hit(m, o, r, INFINITY, -1, q, n) >= 0;
     const struct region g = region_of(m);
     const double tol = 1e-12 * (m->shape.a + m->shape.b);
     if (is_cone(m)) {
@@ -248,9 +305,13 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
                 rho_s = 0.5 * cs;
             }
             double power = I * cpsi * w[i] * rho_s;
+            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi)), q, nq;
+            if (m->shape.type->hit && br_element_shadowed(m, &b, i, u)) continue;
             total += power;
-            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * cpsi));
-            int hit = power > 0.0 && strikes_again(m, &g, cone, tol, pe, r);
+            int hit = power > 0.0 && (m->shape.type->hit
+                                          ? !in_clear_cone(m, i, r) &&
+                                                mesh_hit(m, pe, r, INFINITY, i, &q, &nq) >= 0
+                                          : strikes_again(m, &g, cone, tol, pe, r));
             count += hit;
             again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;
