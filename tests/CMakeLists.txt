@@ -97,11 +97,14 @@ br_test(test_popova physics/test_popova.c)
 br_test(test_popova_widths physics/test_popova_widths.c)
 br_test(test_domain_key io/test_domain_key.c)
 
-# the Python package under pytest (skipped when python3-pytest or python3-cffi is missing)
-add_executable(python_reference python/reference.c)
-target_link_libraries(python_reference PRIVATE beamrider)
-add_test(NAME python
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CMAKE_BINARY_DIR}
-          $<TARGET_FILE:beamrider-cli> $<TARGET_FILE:python_reference>)
-set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+# the Python package under pytest (skipped when python3-pytest or python3-cffi is missing; not
+# in sanitizer builds, whose shared library needs the sanitizers' runtime loaded before Python)
+if(NOT BR_SANITIZE)
+  add_executable(python_reference python/reference.c)
+  target_link_libraries(python_reference PRIVATE beamrider)
+  add_test(NAME python
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python/run_pytest.sh ${CMAKE_BINARY_DIR}
+            $<TARGET_FILE:beamrider-cli> $<TARGET_FILE:python_reference>)
+  set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
 br_test(test_mesh physics/test_mesh.c)
