@@ -149,7 +149,8 @@ void br_params_domain_bounds(struct br_params *p)
 
 /* ---- the parameter table ----------------------------------------------------------------- */
 
-enum kind { REAL, INTEGER, FLAG, CHOICE, TEXT };
+/* TEXT: a word (a kind's name, never empty); PATH: a file, empty for none */
+enum kind { REAL, INTEGER, FLAG, CHOICE, TEXT, PATH };
 
 struct entry {
     struct br_param_info info;
@@ -157,7 +158,7 @@ struct entry {
     double (*get)(const struct br_params *);
     void (*set)(struct br_params *, double);
     const char *const *choices; /* CHOICE: the words of values 0, 1, ... (NULL-terminated) */
-    size_t text_offset, text_size; /* TEXT: where the characters live */
+    size_t text_offset, text_size; /* TEXT, PATH: where the characters live */
 };
 
 /* name, unit, help, lvalue in terms of p: one row per directly stored parameter */
@@ -351,6 +352,9 @@ static const char *const frame_words[] = {"levitation", "free", NULL};
 #define TEXT_ROW(name, help, member) \
     {{#name, "", help, G, 1}, TEXT, NULL, NULL, NULL, offsetof(struct br_params, member), \
      sizeof(((struct br_params *)0)->member)},
+#define PATH_ROW(name, help, member) \
+    {{#name, "", help, G, 1}, PATH, NULL, NULL, NULL, offsetof(struct br_params, member), \
+     sizeof(((struct br_params *)0)->member)},
 static const struct entry table[] = {
     {{"span", "m", "reflector span w = 2a = 2b (circular base)", NULL, 0}, REAL, get_span,
      set_span, NULL, 0, 0},
@@ -377,13 +381,13 @@ static const struct entry table[] = {
      get_power, set_power, NULL, 0, 0},
     DIRECT_PARAMS(ROW)
     TEXT_ROW(beam, "beam kind (beamrider help beams lists them; cosn: the memo's)", beam)
-    TEXT_ROW(beam_table, "table beams: file of I(rho) (m) or G(theta) (deg)", beam_table)
+    PATH_ROW(beam_table, "table beams: file of I(rho) (m) or G(theta) (deg)", beam_table)
     {{"power_waveform", "", "power modulation: sine or pulse", G, 1}, CHOICE, get_waveform,
      set_waveform, waveform_words, 0, 0},
     {{"jitter", "", "pointing jitter: none, sine (along X) or ou (Ornstein-Uhlenbeck, X and Y)",
       G, 1},
      CHOICE, get_jitter, set_jitter, jitter_words, 0, 0},
-    TEXT_ROW(optics_table, "file of rho_s, rho_d, tau against the incidence angle (deg)",
+    PATH_ROW(optics_table, "file of rho_s, rho_d, tau against the incidence angle (deg)",
              optics_table)
     {{"frame", "", "levitation (in gravity, power trimmed) or free (free flight, power given)",
       G, 1},
@@ -401,12 +405,12 @@ static const struct entry table[] = {
     {{"convex", "", "sphere, paraboloid: 1 bulges toward the beam (0: concave, like the cone)",
       BR_SHAPE_GROUP, 0},
      FLAG, get_convex, set_convex, NULL, 0, 0},
-    {{"profile_table", "", "profile: file of z(r) (r, z in m)", BR_SHAPE_GROUP, 1}, TEXT, NULL,
+    {{"profile_table", "", "profile: file of z(r) (r, z in m)", BR_SHAPE_GROUP, 1}, PATH, NULL,
      NULL, NULL, offsetof(struct br_params, profile_table),
      sizeof(((struct br_params *)0)->profile_table)},
     {{"mesh_file", "", "mesh: triangle mesh file (STL, OBJ, PLY; frame A, lit side toward -z)",
       BR_SHAPE_GROUP, 1},
-     TEXT, NULL, NULL, NULL, offsetof(struct br_params, mesh_file),
+     PATH, NULL, NULL, NULL, offsetof(struct br_params, mesh_file),
      sizeof(((struct br_params *)0)->mesh_file)},
     {{"mesh_scale", "", "mesh: factor from the file's units to metres (0.001: millimetres)",
       BR_SHAPE_GROUP, 0},
@@ -415,6 +419,7 @@ static const struct entry table[] = {
 #undef G
 #undef BEYOND_ROW
 #undef TEXT_ROW
+#undef PATH_ROW
 #undef ROW
 
 enum { TABLE_SIZE = sizeof table / sizeof table[0] };
@@ -460,7 +465,7 @@ enum br_status br_params_set_value(struct br_params *p, const char *name, double
 {
     const struct entry *e = find(name);
     if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
-    if (e->kind == TEXT)
+    if (e->kind == TEXT || e->kind == PATH)
         return br_fail(err, BR_ERR_INPUT, name, "%s takes a word or a path, not a number", name);
     if (!isfinite(value) && !(e->set == set_power && isnan(value)))
         return br_fail(err, BR_ERR_INPUT, name, "%s: value must be finite", name);
@@ -483,7 +488,9 @@ enum br_status br_params_set(struct br_params *p, const char *name, const char *
 {
     const struct entry *e = find(name);
     if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
-    if (e->kind == TEXT) {
+    if (e->kind == TEXT || e->kind == PATH) {
+        if (e->kind == TEXT && !text[0])
+            return br_fail(err, BR_ERR_INPUT, name, "%s: expected a name, got nothing", name);
         if (strlen(text) >= e->text_size)
             return br_fail(err, BR_ERR_INPUT, name, "%s: longer than %zu characters", name,
                            e->text_size - 1);
@@ -518,7 +525,7 @@ void br_params_format(const struct br_params *p, const char *name, char *buf, si
         snprintf(buf, size, "?");
         return;
     }
-    if (e->kind == TEXT) {
+    if (e->kind == TEXT || e->kind == PATH) {
         snprintf(buf, size, "%s", (const char *)p + e->text_offset);
         return;
     }

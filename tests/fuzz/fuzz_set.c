@@ -61,7 +61,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         /* what was set reads back */
         char shown[64];
         br_params_format(&p, line, shown, sizeof shown);
-        if (!shown[0] || !strcmp(shown, "?")) fuzz_fail("a parameter set but not shown", line);
+        /* (a file parameter set to nothing, "no file", shows as nothing) */
+        if ((!shown[0] && eq[1]) || !strcmp(shown, "?"))
+            fuzz_fail("a parameter set but not shown", line);
     }
     free(text);
 
