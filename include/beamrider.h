@@ -21,6 +21,9 @@ extern "C" {
 #endif
 
 #define BR_VERSION "0.1.0"
+/* The layout of the public structs: raised whenever one of them changes, so that a binding or a
+ * program built against another header can tell (br_abi_version). */
+#define BR_ABI_VERSION 1
 
 /* Largest number of shape polynomial coefficients c0..c(N-1). */
 #define BR_SHAPE_MAX 9
@@ -53,6 +56,11 @@ struct br_error {
     char field[64];
     char message[512];
 };
+
+/* The library's version ("0.1.0") and the struct layout it was built with (BR_ABI_VERSION of
+ * its header), at run time: a program compares them with the header it was compiled against. */
+const char *br_version(void);
+int br_abi_version(void);
 
 /* A short English name for a status ("ok", "fell over", ...). */
 const char *br_status_string(enum br_status s);

@@ -15,7 +15,7 @@ from ._params import Params, ParamInfo, param_table, case_names, case_descriptio
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, COLUMNS,
                         simulate, linearize, floquet, sweep, boundary, domain)
 
-__version__ = "0.1.0"
+__version__ = ffi.string(lib.br_version()).decode()
 
 __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",

@@ -7,6 +7,8 @@ import cffi
 # the declarations this package uses, as beamrider.h gives them (tests/python checks the
 # sizes and offsets of every struct here against the C compiler's)
 CDEF = r"""
+const char *br_version(void);
+int br_abi_version(void);
 typedef int sig_atomic_t;
 
 enum br_status {
@@ -338,3 +340,9 @@ def _open():
 
 
 lib, LIBRARY_PATH = _open()
+
+# the struct layout these declarations mirror (beamrider.h's BR_ABI_VERSION)
+ABI_VERSION = 1
+if lib.br_abi_version() != ABI_VERSION:
+    raise ImportError(f"beamrider: {LIBRARY_PATH} has struct layout {lib.br_abi_version()}, this "
+                      f"package mirrors layout {ABI_VERSION}: use the package built with it")

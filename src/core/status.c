@@ -36,3 +36,6 @@ enum br_status br_fail(struct br_error *err, enum br_status status, const char *
     va_end(ap);
     return status;
 }
+
+const char *br_version(void) { return BR_VERSION; }
+int br_abi_version(void) { return BR_ABI_VERSION; }

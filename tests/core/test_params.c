@@ -202,6 +202,8 @@ int main(void)
     struct br_params p = br_params_default();
     struct br_error err;
     CHECK(br_params_check(&p, &err) == BR_OK, "defaults are valid");
+    CHECK(!strcmp(br_version(), BR_VERSION) && br_abi_version() == BR_ABI_VERSION,
+          "the library says the version and struct layout of the header it was built with");
 
     /* the table holds exactly the expected names, each with its unit */
     CHECK(br_param_count() == NEXPECTED, "as many names as expected");

@@ -52,3 +52,11 @@ def test_constants_match_the_library():
     assert _ffi.BR_SAMPLE_COLUMNS == len(br.COLUMNS)
     assert br.lib.br_sample_column_name(_ffi.BR_SAMPLE_COLUMNS) == br.ffi.NULL
     assert br.ffi.string(br.lib.br_status_string(br.lib.BR_STALLED)) != b""
+
+
+def test_version_and_layout_at_run_time():
+    """the library says its version and struct layout; the header's macros agree"""
+    header = open(os.path.join(SOURCE, "include", "beamrider.h")).read()
+    assert f'#define BR_VERSION "{br.__version__}"' in header
+    assert f"#define BR_ABI_VERSION {br.lib.br_abi_version()}" in header
+    assert br.lib.br_abi_version() == _ffi.ABI_VERSION
