@@ -115,8 +115,7 @@ enum br_status br_track_read_csv(const char *dir, struct br_track *tr, struct br
     return s;
 }
 
-/* a JSON string; '<' escaped so that no text can close the page's script element */
-static void json_string(FILE *fp, const char *s)
+void br_page_string(FILE *fp, const char *s)
 {
     fputc('"', fp);
     for (; s && *s; s++) {
@@ -128,7 +127,7 @@ static void json_string(FILE *fp, const char *s)
     fputc('"', fp);
 }
 
-static void json_numbers(FILE *fp, const double *v, long n, int prec)
+void br_page_numbers(FILE *fp, const double *v, long n, int prec)
 {
     char buf[40];
     fputc('[', fp);
@@ -143,7 +142,7 @@ static void json_numbers(FILE *fp, const double *v, long n, int prec)
 static void json_vec(FILE *fp, const char *name, const double *v)
 {
     fprintf(fp, "\"%s\":", name);
-    json_numbers(fp, v, 3, 10);
+    br_page_numbers(fp, v, 3, 10);
 }
 
 static void base64(FILE *fp, const unsigned char *b, size_t n)
@@ -170,22 +169,22 @@ static const char *part_kind(enum br_part_kind k)
 static void put_geometry(FILE *fp, const struct br_drawing *d)
 {
     fprintf(fp, "{\"frames\":%d,\"surface_frame\":%d,\"span\":", d->frames, d->surface_frame);
-    json_numbers(fp, &d->span, 1, 8);
+    br_page_numbers(fp, &d->span, 1, 8);
     fputs(",\"parts\":[", fp);
     for (int i = 0; i < d->nparts; i++) {
         const struct br_drawing_part *p = &d->parts[i];
         fprintf(fp, "%s{\"kind\":\"%s\",\"name\":", i ? "," : "", part_kind(p->kind));
-        json_string(fp, p->name);
+        br_page_string(fp, p->name);
         fprintf(fp, ",\"frame\":%d,", p->frame);
         json_vec(fp, "a", p->a);
         fputc(',', fp);
         json_vec(fp, "b", p->b);
         fputs(",\"radius\":", fp);
-        json_numbers(fp, &p->radius, 1, 8);
+        br_page_numbers(fp, &p->radius, 1, 8);
         fprintf(fp, ",\"locked\":%d}", p->locked);
     }
     fputs("],\"vertices\":", fp);
-    json_numbers(fp, d->vertices, 3L * d->nvertices, 7);
+    br_page_numbers(fp, d->vertices, 3L * d->nvertices, 7);
     fputs(",\"triangles\":[", fp);
     for (long i = 0; i < 3L * d->ntriangles; i++) fprintf(fp, "%s%d", i ? "," : "", d->triangles[i]);
     fputs("],\"rim\":[", fp);
@@ -300,40 +299,40 @@ enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struc
                  par->tube_radius * 1e3);
 
     fputs("{\"title\":", fp);
-    json_string(fp, title);
+    br_page_string(fp, title);
     fputs(",\"outcome\":", fp);
-    json_string(fp, outcome);
+    br_page_string(fp, outcome);
     fputs(",\"note\":", fp);
-    json_string(fp, note);
+    br_page_string(fp, note);
     fprintf(fp, ",\"rows\":%ld,\"shown\":%ld,\"every\":%ld,\"t\":", tr->n, shown, every);
-    json_numbers(fp, t, shown, 10);
+    br_page_numbers(fp, t, shown, 10);
     fputs(",\"pose\":", fp);
-    json_numbers(fp, pose, 7L * F * shown, 7);
+    br_page_numbers(fp, pose, 7L * F * shown, 7);
     fputs(",\"tilt\":", fp);
-    json_numbers(fp, tilt, shown, 5);
+    br_page_numbers(fp, tilt, shown, 5);
     fputs(",\"flux\":", fp);
-    json_numbers(fp, flux, shown, 5);
+    br_page_numbers(fp, flux, shown, 5);
     fputs(",\"ray_targets\":[", fp);
     for (int k = 0; k < nt; k++) fprintf(fp, "%s%d", k ? "," : "", targets[k]);
     fputc(']', fp);
     if (origins_move) {
         fputs(",\"ray_origins\":", fp);
-        json_numbers(fp, origins, 3L * nt * shown, 7);
+        br_page_numbers(fp, origins, 3L * nt * shown, 7);
     }
     fprintf(fp, ",\"irradiance\":{\"every\":%ld,\"max\":", irr_every);
-    json_numbers(fp, &irr_max, 1, 6);
+    br_page_numbers(fp, &irr_max, 1, 6);
     fputs(",\"bytes\":", fp);
     base64(fp, irr8, (size_t)d->nvertices * (size_t)nirr);
     fputc('}', fp);
     double centre[2] = {par->source[0], par->source[1]};
     fputs(",\"bounds\":{\"radius\":", fp);
-    json_numbers(fp, &par->bound_radius, 1, 8);
+    br_page_numbers(fp, &par->bound_radius, 1, 8);
     fputs(",\"height\":", fp);
-    json_numbers(fp, &par->bound_height, 1, 8);
+    br_page_numbers(fp, &par->bound_height, 1, 8);
     fputs(",\"z0\":", fp);
-    json_numbers(fp, &tr->row[0].pos[2], 1, 10);
+    br_page_numbers(fp, &tr->row[0].pos[2], 1, 10);
     fputs(",\"centre\":", fp);
-    json_numbers(fp, centre, 2, 10);
+    br_page_numbers(fp, centre, 2, 10);
     fputs("},\"geometry\":", fp);
     put_geometry(fp, d);
     fputc('}', fp);

@@ -17,29 +17,6 @@ struct domain_data {
     int nchosen;
 };
 
-static void put_numbers(FILE *fp, const double *v, long n, int prec)
-{
-    char buf[40];
-    fputc('[', fp);
-    for (long i = 0; i < n; i++) {
-        br_format_g(buf, isfinite(v[i]) ? v[i] : 0.0, prec);
-        fprintf(fp, "%s%s", i ? "," : "", buf);
-    }
-    fputc(']', fp);
-}
-
-static void put_text(FILE *fp, const char *s)
-{
-    fputc('"', fp);
-    for (; s && *s; s++) {
-        unsigned char c = (unsigned char)*s;
-        if (c == '"' || c == '\\') fprintf(fp, "\\%c", c);
-        else if (c < 0x20 || c == '<' || c == '>' || c == '&') fprintf(fp, "\\u%04x", c);
-        else fputc(c, fp);
-    }
-    fputc('"', fp);
-}
-
 /* one start's run again, rows kept in memory */
 static enum br_status run_start(const struct br_model *m, const struct br_domain_page *pg,
                                 const double at[2], struct br_track *tr, char *outcome,
@@ -75,24 +52,24 @@ static enum br_status domain_data(void *ctx, FILE *fp, struct br_error *err)
     const struct domain_data *dd = ctx;
     const struct br_domain_page *pg = dd->pg;
     fputs("{\"title\":", fp);
-    put_text(fp, pg->title);
+    br_page_string(fp, pg->title);
     fputs(",\"axes\":[", fp);
     for (int a = 0; a < 2; a++) {
         const struct br_param_info *info = br_param_find(pg->names[a]);
         fputs(a ? ",{\"name\":" : "{\"name\":", fp);
-        put_text(fp, pg->names[a]);
+        br_page_string(fp, pg->names[a]);
         fputs(",\"unit\":", fp);
-        put_text(fp, info ? info->unit : "");
+        br_page_string(fp, info ? info->unit : "");
         fputc('}', fp);
     }
     fputs("],\"final_time\":", fp);
-    put_numbers(fp, &pg->final_time, 1, 10);
+    br_page_numbers(fp, &pg->final_time, 1, 10);
     fputs(",\"cell\":", fp);
-    put_numbers(fp, pg->cell, 2, 10);
+    br_page_numbers(fp, pg->cell, 2, 10);
     fputs(",\"codes\":[", fp);
     for (int c = BR_OK; c <= BR_STALLED; c++) {
         if (c) fputc(',', fp);
-        put_text(fp, br_status_string((enum br_status)c));
+        br_page_string(fp, br_status_string((enum br_status)c));
     }
     fputs("],\"points\":[", fp);
     char buf[40];
@@ -109,9 +86,9 @@ static enum br_status domain_data(void *ctx, FILE *fp, struct br_error *err)
     fputs("],\"boundary\":", fp);
     if (pg->nboundary > 0 && pg->boundary_x && pg->boundary_y) {
         fputc('[', fp);
-        put_numbers(fp, pg->boundary_x, pg->nboundary, 10);
+        br_page_numbers(fp, pg->boundary_x, pg->nboundary, 10);
         fputc(',', fp);
-        put_numbers(fp, pg->boundary_y, pg->nboundary, 10);
+        br_page_numbers(fp, pg->boundary_y, pg->nboundary, 10);
         fputc(']', fp);
     } else
         fputs("null", fp);
@@ -122,7 +99,7 @@ static enum br_status domain_data(void *ctx, FILE *fp, struct br_error *err)
         enum br_status s = run_start(dd->m, pg, dd->chosen[k], &tr, outcome, sizeof outcome, err);
         if (s) return s;
         fprintf(fp, "%s{\"at\":", k ? "," : "");
-        put_numbers(fp, dd->chosen[k], 2, 10);
+        br_page_numbers(fp, dd->chosen[k], 2, 10);
         fputs(",\"run\":", fp);
         s = br_track_put_json(fp, dd->m, &tr, pg->title, outcome,
                               pg->max_frames > 0 ? pg->max_frames : RUN_FRAMES_DEFAULT, err);

@@ -32,6 +32,12 @@ enum br_status br_run_gnuplot(const char *dir, const char *script, const char *p
 int br_format_e(char *buf, double x, int prec, int space);
 int br_format_g(char *buf, double x, int prec);
 
+/* s as a JSON string for a page's script: '<', '>' and '&' escaped too, so that no text can
+ * close the script element (animation.c) */
+void br_page_string(FILE *fp, const char *s);
+/* v[0 .. n-1] as a JSON array at `prec` significant digits (a non-finite value as 0) */
+void br_page_numbers(FILE *fp, const double *v, long n, int prec);
+
 /* the shortest decimal text that reads back as exactly x */
 void br_format_exact(double x, char *buf, size_t size);
 
