@@ -265,8 +265,7 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
     const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz, *w = m->el.w;
     const int n = m->el.n;
     const double tol = 1e-12 * (p->half_span[0] + p->half_span[1]);
-    int cone = m->shape.type == br_shape_type_find("polynomial") && p->shape[1] <= 0.0;
-    for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= p->shape[k] == 0.0;
+    const int cone = is_cone(m);
     int count = 0, lowest = n;
     double total = 0.0, again = 0.0;
     if (cone && m->beam.type == br_beam_type_find("cosn") && !m->optics.table) {
