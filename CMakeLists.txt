@@ -49,7 +49,7 @@ set(BR_SOURCES
   src/core/status.c src/core/params.c src/core/table.c
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/optics.c src/physics/reflections.c
   ${BR_BEAM_SOURCES} ${BR_SHAPE_SOURCES}
-  src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/model.c
+  src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/striking.c src/physics/model.c
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
   src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
@@ -96,7 +96,7 @@ foreach(lib beamrider beamrider_shared)
   target_link_libraries(${lib} PRIVATE PkgConfig::ASSIMP embree)
 endforeach()
 set_source_files_properties(${BR_BEAM_SOURCES} src/physics/bounce.c
-  ${PROJECT_SOURCE_DIR}/src/physics/shapes/mesh.c
+  ${PROJECT_SOURCE_DIR}/src/physics/shapes/mesh.c src/physics/striking.c
   PROPERTIES COMPILE_OPTIONS "${BR_KERNEL_FLAGS}")
 set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 

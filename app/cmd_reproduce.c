@@ -1229,6 +1229,46 @@ static void popova(struct study *s)
     md(s, "\n");
 }
 
+/* the deep cone's force and torque against the node count: the striking region integrated on
+ * its own converges as fast as the rest */
+static void deep_cone_convergence(struct study *s)
+{
+    md(s, "\nThe rays that strike again leave from a region with a sharp edge; beamrider finds "
+          "that edge in every sector and integrates the region on its own, so that the traced "
+          "force converges with the node count as the rest does. P* with h = 9 cm, two bounces, "
+          "1 cm off the axis and tilted 2 degrees:\n\n| nodes | F_z (N) | lateral torque (N m) | "
+          "F_z vs 128 x 512 | T_lat vs 128 x 512 |\n|---|---|---|---|---|\n");
+    double fz[6], tl[6];
+    for (int k = 0; k < 6; k++) {
+        struct br_params p;
+        br_params_case("p-star", &p, NULL);
+        p.shape[1] = -0.09;
+        p.bounces = 2;
+        p.gauss_radial = 4 << k;
+        p.gauss_angular = 16 << k;
+        struct br_model *m = NULL;
+        struct br_error err = {0};
+        if (br_model_create(&p, &m, &err)) {
+            md(s, "\nFAILED: %s\n\n", err.message);
+            s->failures++;
+            return;
+        }
+        struct br_initial ic = p.initial;
+        ic.position[0] += 0.01;
+        ic.attitude_deg[1] += 2.0;
+        struct br_state st;
+        br_state_from_initial(m, &ic, &st);
+        double f[3], t[3];
+        br_model_radiation(m, &st, f, t);
+        fz[k] = f[2];
+        tl[k] = hypot(t[0], t[1]);
+        br_model_free(m);
+    }
+    for (int k = 0; k < 5; k++)
+        md(s, "| %d x %d | %.10e | %.10e | %.1e | %.1e |\n", 4 << k, 16 << k, fz[k], tl[k],
+           fabs(fz[k] - fz[5]) / fabs(fz[5]), fabs(tl[k] - tl[5]) / tl[5]);
+}
+
 static void deep_cones(struct study *s)
 {
     if (stopping(s)) return;
@@ -1258,6 +1298,7 @@ static void deep_cones(struct study *s)
            v1 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v1), g1,
            v2 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v2), g2);
     }
+    deep_cone_convergence(s);
     /* the Figure-18 vehicle's apex rays */
     struct br_params p;
     br_params_case("fig18", &p, NULL);

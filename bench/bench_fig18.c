@@ -2,7 +2,8 @@
  * N = 25, 1961 elements, RK4 at 5 ms) and in beamrider's defaults (polar Gauss 8 x 32, the
  * adaptive 8(7) pair); best and median of repeats, and their ratio. Then the default run with
  * its 1001 output rows written (pos_data, vel_data, simulation.csv into a temporary
- * directory): what a row costs against the computation between two rows.
+ * directory): what a row costs against the computation between two rows. Last, both runs with
+ * bounces = 2 against the single bounce.
  * usage: bench_fig18 [repeats=5] */
 #include <stdio.h>
 #include <stdlib.h>
@@ -90,5 +91,17 @@ int main(int argc, char **argv)
     printf("figure-18 run, default numerics with its %d rows written: best %.4f s; a row costs "
            "%.1f us, %.2f x the %.1f us of computation between two rows\n",
            rows, wb, 1e6 * (wb - db) / rows, (wb - db) / db, 1e6 * db / rows);
+
+    /* the same runs with bounces = 2 (the striking region traced), against bounces = 1 */
+    struct br_params memo2 = memo, dflt2 = dflt;
+    memo2.bounces = dflt2.bounces = 2;
+    double m2b, m2m, d2b, d2m;
+    long m2s, d2s;
+    run(&memo2, reps, NULL, &m2b, &m2m, &m2s);
+    run(&dflt2, reps * 4, NULL, &d2b, &d2m, &d2s);
+    printf("figure-18 run with bounces = 2, memo numerics (%ld steps): best %.4f s, %.2f x the "
+           "single-bounce run\n", m2s, m2b, m2b / mb);
+    printf("figure-18 run with bounces = 2, default numerics (%ld steps): best %.4f s, %.2f x "
+           "the single-bounce run\n", d2s, d2b, d2b / db);
     return 0;
 }

@@ -22,15 +22,8 @@ static inline double surface_z(const struct br_shape *sh, vec3 off, double x, do
     return f - off.z;
 }
 
-/* the search region of a reflected ray: the rim cylinder u = 1 and the lowest surface point */
-struct region {
-    double ia, ib;   /* 1/a, 1/b */
-    vec3 off;        /* reflector CM in the shape's coordinates */
-    double zmin;
-};
-
 /* where the ray p + t r leaves the region (t > 0) */
-static inline double ray_end(const struct region *g, vec3 p, vec3 r)
+static inline double ray_end(const struct br_ray_region *g, vec3 p, vec3 r)
 {
     double px = (p.x + g->off.x) * g->ia, py = (p.y + g->off.y) * g->ib;
     double dx = r.x * g->ia, dy = r.y * g->ib;
@@ -56,31 +49,91 @@ static inline double reflected_power(const struct br_beam_view *b, double hx, do
     return (by + cos2phi * (bx - by)) * w * sn / (s2 * sqrt(s2));
 }
 
-/* does the ray p + t r (t > 0) meet the surface again before it leaves the region? A cone's
- * end point decides exactly; other shapes are sampled */
-static inline int strikes_again(const struct br_model *m, const struct region *g, int cone,
-                                double tol, vec3 pe, vec3 r)
+/* a cone: how far above the surface the ray p + t r is at its end t (shape coordinates of the
+ * end point's base: its height q.z in frame A) */
+static inline double cone_margin(const struct br_ray_region *g, double c0, double c1, vec3 p,
+                                 vec3 r, double t)
 {
-    double t = ray_end(g, pe, r);
-    if (!(t > 0.0)) return 0;
-    if (cone) {
-        vec3 q = v3_add(pe, v3_scale(r, t));
-        double qx = (q.x + g->off.x) * g->ia, qy = (q.y + g->off.y) * g->ib;
-        const double *c = m->p.shape;
-        return q.z - (c[0] + c[1] * sqrt(qx * qx + qy * qy) - g->off.z) >= tol;
-    }
-    for (int k = 1; k <= SAMPLES; k++) {
-        vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
-        if (q.z - surface_z(&m->shape, g->off, q.x, q.y) >= tol) return 1;
-    }
-    return 0;
+    double qx = (p.x + t * r.x + g->off.x) * g->ia, qy = (p.y + t * r.y + g->off.y) * g->ib;
+    return p.z + t * r.z - (c0 + c1 * sqrt(qx * qx + qy * qy) - g->off.z) - g->tol;
 }
 
-/* the region of the reflector's rays, frame A */
-static struct region region_of(const struct br_model *m)
+/* how far past the surface the ray p + t r (t > 0) reaches before it leaves the region, less
+ * the tolerance: >= 0 when it meets the surface again. A cone's end point decides exactly (g is
+ * convex along the ray); other shapes take the largest of their samples. Continuous in p and r */
+static inline double strike_margin(const struct br_model *m, const struct br_ray_region *g,
+                                   vec3 pe, vec3 r)
 {
-    return (struct region){1.0 / m->shape.a, 1.0 / m->shape.b, m->surface_offset,
-                           m->surface_zmin};
+    double t = ray_end(g, pe, r);
+    if (!(t > 0.0)) return -g->tol;
+    if (g->cone) return cone_margin(g, m->p.shape[0], m->p.shape[1], pe, r, t);
+    double most = -INFINITY;
+    for (int k = 1; k <= SAMPLES; k++) {
+        vec3 q = v3_add(pe, v3_scale(r, t * k / SAMPLES));
+        most = fmax(most, q.z - surface_z(&m->shape, g->off, q.x, q.y));
+    }
+    return most - g->tol;
+}
+
+static inline int strikes_again(const struct br_model *m, const struct br_ray_region *g, vec3 pe,
+                                vec3 r)
+{
+    return strike_margin(m, g, pe, r) >= 0.0;
+}
+
+/* the direction of the light at frame-A point p: from the source, or the collimated beam's
+ * axis; 0 when p is behind a point source */
+static inline int light_at(const struct br_beam_view *b, vec3 p, vec3 *d)
+{
+    if (b->beam->type->family != BR_BEAM_POINT) {
+        *d = b->axis;
+        return 1;
+    }
+    vec3 s = v3_add(p, b->d);
+    *d = v3_unit(s);
+    return v3_dot(s, b->axis) > 0.0;
+}
+
+double br_strike_margin(const struct br_model *m, const struct br_ray_region *g,
+                        const struct br_beam_view *b, vec3 p, vec3 n)
+{
+    vec3 d;
+    int lit = light_at(b, p, &d);
+    double dn = v3_dot(d, n);
+    if (!lit || !(dn > 0.0)) return -1.0;
+    return strike_margin(m, g, p, v3_sub(d, v3_scale(n, 2.0 * dn)));
+}
+
+void br_strike_margins(const struct br_model *m, const struct br_ray_region *g,
+                       const struct br_beam_view *b, const struct br_elements *pts,
+                       double *margin)
+{
+    const double *px = pts->px, *py = pts->py, *pz = pts->pz;
+    const double *nx = pts->nx, *ny = pts->ny, *nz = pts->nz;
+    const int n = pts->n;
+    if (!g->cone) {
+        for (int i = 0; i < n; i++)
+            margin[i] = br_strike_margin(m, g, b, v3(px[i], py[i], pz[i]), v3(nx[i], ny[i], nz[i]));
+        return;
+    }
+    /* as br_strike_margin, written without branches so that it vectorises */
+    const double c0 = m->p.shape[0], c1 = m->p.shape[1];
+    const int point = b->beam->type->family == BR_BEAM_POINT;
+    const double fp = point ? 1.0 : 0.0, fc = 1.0 - fp;
+    const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
+#pragma omp simd
+    for (int i = 0; i < n; i++) {
+        double sx = px[i] + b->d.x, sy = py[i] + b->d.y, sz = pz[i] + b->d.z;
+        double inv = fp / sqrt(sx * sx + sy * sy + sz * sz);
+        double ux = sx * inv + fc * ex, uy = sy * inv + fc * ey, uz = sz * inv + fc * ez;
+        int lit = !point | (sx * ex + sy * ey + sz * ez > 0.0);
+        double un = ux * nx[i] + uy * ny[i] + uz * nz[i];
+        vec3 p = v3(px[i], py[i], pz[i]);
+        vec3 r = v3(ux - 2 * un * nx[i], uy - 2 * un * ny[i], uz - 2 * un * nz[i]);
+        double t = ray_end(g, p, r);
+        double end = t > 0.0 ? cone_margin(g, c0, c1, p, r, t) : -g->tol;
+        margin[i] = lit & (un > 0.0) ? end : -1.0;
+    }
 }
 
 /* a polynomial cone: the end point of a ray decides exactly */
@@ -89,6 +142,13 @@ static int is_cone(const struct br_model *m)
     int cone = m->shape.type == br_shape_type_find("polynomial") && m->p.shape[1] <= 0.0;
     for (int k = 2; k < BR_SHAPE_MAX; k++) cone &= m->p.shape[k] == 0.0;
     return cone;
+}
+
+struct br_ray_region br_ray_region_of(const struct br_model *m)
+{
+    return (struct br_ray_region){1.0 / m->shape.a, 1.0 / m->shape.b, m->surface_offset,
+                                  m->surface_zmin, 1e-12 * (m->shape.a + m->shape.b),
+                                  is_cone(m)};
 }
 
 /* A cone z = c0 + c1 u (c1 < 0): a ray from a point on it meets it again where
@@ -151,54 +211,20 @@ int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, 
     return mesh_hit(m, p, v3_scale(u, -1.0), t_max, i, &q, &n) >= 0;
 }
 
-void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
-                          int len, unsigned char *flag)
+void br_facet_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
+                         int len, unsigned char *flag)
 {
-    const struct region g = region_of(m);
-    const double tol = 1e-12 * (m->shape.a + m->shape.b);
-    const double *px = m->el.px + base, *py = m->el.py + base, *pz = m->el.pz + base;
-    const double *nx = m->el.nx + base, *ny = m->el.ny + base, *nz = m->el.nz + base;
     const int point = b->beam->type->family == BR_BEAM_POINT;
-    const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
-    if (m->shape.type->hit) {
-        /* a mesh: every lit element's reflected ray cast through the scene */
-        for (int j = 0; j < len; j++) {
-            const int i = base + j;
-            vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
-            vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), q, n;
-            /* the light's direction, then the clear cone, then the beam and the ray */
-            vec3 u = point ? v3_unit(v3_add(pe, b->d)) : b->axis;
-            double un = v3_dot(u, nv);
-            vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
-            flag[j] = un > 0.0 && !in_clear_cone(m, i, r) && br_beam_incident(b, pe, &u) > 0.0 &&
-                      mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
-        }
-        return;
-    }
-    if (is_cone(m)) {
-        const double c0 = m->p.shape[0], c1 = m->p.shape[1];
-        const double fp = point ? 1.0 : 0.0, fc = 1.0 - fp;
-#pragma omp simd
-        for (int i = 0; i < len; i++) {
-            /* the light's direction u: from the source, or along the axis (blended, so that
-             * the loop has no branch and vectorises) */
-            double sx = px[i] + b->d.x, sy = py[i] + b->d.y, sz = pz[i] + b->d.z;
-            double inv = fp / sqrt(sx * sx + sy * sy + sz * sz);
-            double ux = sx * inv + fc * ex, uy = sy * inv + fc * ey, uz = sz * inv + fc * ez;
-            int lit = !point | (sx * ex + sy * ey + sz * ez > 0.0);
-            double un = ux * nx[i] + uy * ny[i] + uz * nz[i];
-            double rx = ux - 2 * un * nx[i], ry = uy - 2 * un * ny[i], rz = uz - 2 * un * nz[i];
-            double t = cone_hit(c0, c1, g.ia, g.ib, px[i] + g.off.x, py[i] + g.off.y,
-                                pz[i] + g.off.z, rx, ry, rz, tol);
-            flag[i] = (unsigned char)(lit & (un > 0.0) & (t > 0.0));
-        }
-        return;
-    }
-    for (int i = 0; i < len; i++) {
-        vec3 pe = v3(px[i], py[i], pz[i]), nv = v3(nx[i], ny[i], nz[i]), u;
-        double I = br_beam_incident(b, pe, &u), un = v3_dot(u, nv);
-        flag[i] = I > 0.0 && un > 0.0 &&
-                  strikes_again(m, &g, 0, tol, pe, v3_sub(u, v3_scale(nv, 2.0 * un)));
+    for (int j = 0; j < len; j++) {
+        const int i = base + j;
+        vec3 pe = v3(m->el.px[i], m->el.py[i], m->el.pz[i]);
+        vec3 nv = v3(m->el.nx[i], m->el.ny[i], m->el.nz[i]), q, n;
+        /* the light's direction, then the clear cone, then the beam and the ray */
+        vec3 u = point ? v3_unit(v3_add(pe, b->d)) : b->axis;
+        double un = v3_dot(u, nv);
+        vec3 r = v3_sub(u, v3_scale(nv, 2.0 * un));
+        flag[j] = un > 0.0 && !in_clear_cone(m, i, r) && br_beam_incident(b, pe, &u) > 0.0 &&
+                  mesh_hit(m, pe, r, INFINITY, i, &q, &n) >= 0;
     }
 }
 
@@ -213,12 +239,11 @@ static vec3 surface_normal(const struct br_model *m, vec3 p)
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
 {
     if (m->shape.type->hit) return mesh_hit(m, o, r, INFINITY, -1, q, n) >= 0;
-    const struct region g = region_of(m);
-    const double tol = 1e-12 * (m->shape.a + m->shape.b);
-    if (is_cone(m)) {
+    const struct br_ray_region g = m->rays;
+    if (g.cone) {
         vec3 O = v3_add(o, g.off);
         double t = cone_hit(m->p.shape[0], m->p.shape[1], g.ia, g.ib, O.x, O.y, O.z, r.x, r.y,
-                            r.z, tol);
+                            r.z, g.tol);
         if (!(t > 0.0)) return 0;
         *q = v3_add(o, v3_scale(r, t));
         *n = surface_normal(m, *q);
@@ -233,7 +258,7 @@ int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n)
     for (int k = 1; k <= samples; k++) {
         double t = t_end * k / samples;
         vec3 p = v3_add(o, v3_scale(r, t));
-        if (p.z - surface_z(&m->shape, g.off, p.x, p.y) >= tol) {
+        if (p.z - surface_z(&m->shape, g.off, p.x, p.y) >= g.tol) {
             hi = t;
             break;
         }
@@ -259,16 +284,13 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
 {
     const struct br_beam_view b = br_beam_view(m, s->t, s->x, 1.0);
     const struct br_params *p = &m->p;
-    const struct region g = {1.0 / p->half_span[0], 1.0 / p->half_span[1], m->surface_offset,
-                             m->surface_zmin};
+    const struct br_ray_region g = m->rays;
     const double *px = m->el.px, *py = m->el.py, *pz = m->el.pz;
     const double *nx = m->el.nx, *ny = m->el.ny, *nz = m->el.nz, *w = m->el.w;
     const int n = m->el.n;
-    const double tol = 1e-12 * (p->half_span[0] + p->half_span[1]);
-    const int cone = is_cone(m);
     int count = 0, lowest = n;
     double total = 0.0, again = 0.0;
-    if (cone && m->beam.type == br_beam_type_find("cosn") && !m->optics.table) {
+    if (g.cone && m->beam.type == br_beam_type_find("cosn") && !m->optics.table) {
         const double c0 = p->shape[0], c1 = p->shape[1];
         const double hx = m->beam.k[0], hy = m->beam.k[1];
 #pragma omp simd reduction(+ : count, total, again) reduction(min : lowest)
@@ -283,7 +305,7 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
             double t = ray_end(&g, v3(px[i], py[i], pz[i]), v3(rx, ry, rz));
             double qx = (px[i] + t * rx + g.off.x) * g.ia, qy = (py[i] + t * ry + g.off.y) * g.ib;
             double surface = c0 + c1 * sqrt(qx * qx + qy * qy) - g.off.z;
-            int hit = (lit > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= tol);
+            int hit = (lit > 0.0) & (t > 0.0) & (pz[i] + t * rz - surface >= g.tol);
             double power = lit * reflected_power(&b, hx, hy, sx, sy, sz, sn, w[i]);
             total += power;
             again += hit ? power : 0.0;
@@ -310,7 +332,7 @@ void br_model_bounce_measure(const struct br_model *m, const struct br_state *s,
             int hit = power > 0.0 && (m->shape.type->hit
                                           ? !in_clear_cone(m, i, r) &&
                                                 mesh_hit(m, pe, r, INFINITY, i, &q, &nq) >= 0
-                                          : strikes_again(m, &g, cone, tol, pe, r));
+                                          : strikes_again(m, &g, pe, r));
             count += hit;
             again += hit ? power : 0.0;
             if (hit && i < lowest) lowest = i;

@@ -222,6 +222,12 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     br_elements_recentre(&m->el, m->surface_offset);
     m->surface_zmin = kind->eval ? lowest_surface_point(&m->shape, m->surface_offset.z)
                                  : m->shape.zlow - m->surface_offset.z;
+    m->rays = br_ray_region_of(m);
+    if (kind->eval) s = br_striking_prepare(m, err);
+    if (s) {
+        br_model_free(m);
+        return s;
+    }
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
     if (kind->exact_mass) m->area = moments[0];
@@ -258,6 +264,7 @@ void br_model_free(struct br_model *m)
     br_shape_free(&m->shape);
     br_beam_free(&m->beam);
     br_optics_free(&m->optics);
+    br_striking_free(m);
     free(m);
 }
 

@@ -46,6 +46,15 @@ struct br_tree_body {
     mat3 inertia;
 };
 
+/* where a reflected ray is looked for (frame A): the rim cylinder u = 1 and the lowest surface
+ * point; cone: a polynomial cone, whose rays' end points decide exactly */
+struct br_ray_region {
+    double ia, ib; /* 1/a, 1/b */
+    vec3 off;      /* reflector CM in the shape's coordinates */
+    double zmin, tol;
+    int cone;
+};
+
 struct br_model {
     struct br_params p;
     struct br_elements el;
@@ -53,6 +62,9 @@ struct br_model {
     double area;                 /* true area, m^2 */
     vec3 surface_offset;         /* reflector CM in the shape's own coordinates */
     double surface_zmin;         /* lowest surface point, frame A */
+    struct br_ray_region rays;   /* where its reflected rays are looked for (bounce.c) */
+    struct br_elements strike_grid; /* the striking region's samples (striking.c) */
+    double *strike_rule;         /* and its Gauss-Legendre rules on [0, 1] */
 
     struct br_mass_props body[BR_BODY_COUNT];
     double mass;                 /* vehicle */
@@ -115,16 +127,38 @@ void br_tree_frames(const struct br_model *m, const double *x, vec3 *pos, mat3 *
 /* the coordinate and rate of joint j at state x (locked: held values) */
 void br_joint_state(const struct br_model *m, int j, const double *x, double *q, double *u);
 
-/* the rays the reflector reflects onto itself (bounce.c): flags for elements base .. base +
- * len - 1 whose specular ray strikes the reflector again (exact for cones, sampled otherwise);
- * the first hit of a ray from a surface point o along r, with the surface normal there (frame
- * A); 0 when it escapes */
-void br_bounce_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
-                          int len, unsigned char *flag);
+/* the rays the reflector reflects onto itself (bounce.c): a mesh's flags for facets base ..
+ * base + len - 1 whose specular ray strikes it again; the first hit of a ray from a surface
+ * point o along r, with the surface normal there (frame A), 0 when it escapes; the model's
+ * ray region */
+void br_facet_candidates(const struct br_model *m, const struct br_beam_view *b, int base,
+                         int len, unsigned char *flag);
 int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n);
+struct br_ray_region br_ray_region_of(const struct br_model *m);
+/* how far past an analytic surface the specular ray from its point p (normal n, frame A) in
+ * the beam b reaches before it leaves the region (m): >= 0 when it strikes again; continuous in
+ * p and n where lit, -1 where unlit; and the same for every point of a set (vectorised for
+ * cones) */
+double br_strike_margin(const struct br_model *m, const struct br_ray_region *g,
+                        const struct br_beam_view *b, vec3 p, vec3 n);
+void br_strike_margins(const struct br_model *m, const struct br_ray_region *g,
+                       const struct br_beam_view *b, const struct br_elements *pts,
+                       double *margin);
 /* the same from the facet *facet (a mesh's triangle the ray leaves, skipped; -1: none), which
  * becomes the facet hit (-1 for the analytic shapes) */
 int br_ray_hit_from(const struct br_model *m, vec3 o, vec3 r, int *facet, vec3 *q, vec3 *n);
+/* the striking region on its own (striking.c): the Gauss-Legendre nodes over the surface points
+ * of an analytic shape whose specular rays strike it again, each with its position and normal
+ * (frame A) and area w (m^2), handed to sink */
+struct br_strike_node {
+    vec3 p, n;
+    double w;
+};
+typedef void (*br_strike_sink)(void *ctx, const struct br_strike_node *node);
+enum br_status br_striking_prepare(struct br_model *m, struct br_error *err);
+void br_striking_free(struct br_model *m);
+void br_striking_region(const struct br_model *m, const struct br_beam_view *v,
+                        br_strike_sink sink, void *ctx);
 /* a mesh: 1 when another facet blocks element i's light, arriving along u (its incident ray
  * traced back to the beam); 0 for the analytic shapes */
 int br_element_shadowed(const struct br_model *m, const struct br_beam_view *b, int i, vec3 u);

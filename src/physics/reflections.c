@@ -2,8 +2,9 @@
  * sends onto itself, traced hit by hit.
  *
  * The kernel applies each element's incident light and lets its specular reflection escape.
- * With bounces = K > 1, every element whose reflected ray strikes the reflector again (a
- * conservative test per element, exact for cones) is traced: at each hit the ray of power P
+ * With bounces = K > 1, the rays that strike the reflector again are traced - on an analytic
+ * shape those of the striking region's own rule (striking.c), on a mesh each facet's whose
+ * test says so (bounce.c): at each hit the ray of power P
  * along r meets the surface with normal n (turned to face it), cos psi = r.n, and gives
  *   dF = (P / c) [(alpha + rho_d) r + (2 rho_s cos psi + (2/3) rho_d + alpha E) n]
  * at the hit point, then goes on with power rho_s P along r - 2 (r.n) n, up to K hits. Diffusely
@@ -105,41 +106,94 @@ static void shadow_block(const struct br_model *m, const struct br_beam_view *v,
     *T = v3_sub(*T, v3(t[0], t[1], t[2]));
 }
 
+/* the power book's share of the light an element takes in: P = I cos(psi) dA; returns the
+ * specular part rho_s P (0 when unlit), and the direction r it leaves along */
+static double take_in(const struct br_model *m, const struct br_beam_view *v, vec3 p, vec3 n,
+                      double w, vec3 *r, struct br_power_book *book)
+{
+    vec3 u;
+    double I = br_beam_incident(v, p, &u), c = v3_dot(u, n);
+    if (!(I > 0.0) || !(c > 0.0)) return 0.0;
+    double P = I * c * w, rs, rd, tau;
+    br_optics_fractions(&m->optics, c, &rs, &rd, &tau);
+    if (book) {
+        book->incident += P;
+        book->absorbed += fmax(0.0, 1.0 - rs - rd - tau) * P;
+        book->transmitted += tau * P;
+        book->diffuse += rd * P;
+    }
+    *r = v3_sub(u, v3_scale(n, 2.0 * c));
+    return rs * P;
+}
+
+/* a mesh: each lit facet's ray, traced when the facet's test says it strikes again */
+static void trace_facets(const struct br_model *m, const struct br_beam_view *v, vec3 *F,
+                         vec3 *T, struct br_power_book *book)
+{
+    const struct br_elements *el = &m->el;
+    unsigned char flag[TRACE_BLOCK], shadow[TRACE_BLOCK];
+    for (int base = 0; base < el->n; base += TRACE_BLOCK) {
+        const int len = el->n - base < TRACE_BLOCK ? el->n - base : TRACE_BLOCK;
+        shadow_block(m, v, base, len, shadow, F, T);
+        if (m->p.bounces <= 1 && !book) continue;
+        br_facet_candidates(m, v, base, len, flag);
+        for (int j = 0; j < len; j++) {
+            const int i = base + j;
+            if ((!flag[j] && !book) || shadow[j]) continue;
+            vec3 p = v3(el->px[i], el->py[i], el->pz[i]), r;
+            double out = take_in(m, v, p, v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book);
+            if (!(out > 0.0)) continue;
+            if (flag[j] && m->p.bounces > 1) trace(m, p, r, i, out, F, T, book);
+            else if (book && flag[j]) book->remainder += out;
+            else if (book) book->escaped += out;
+        }
+    }
+}
+
+/* an analytic shape: the striking region on its own (striking.c) */
+struct region_trace {
+    const struct br_model *m;
+    const struct br_beam_view *v;
+    vec3 F, T;
+    struct br_power_book *book;
+    double striking; /* the specular power that strikes again */
+};
+
+static void trace_node(void *ctx, const struct br_strike_node *node)
+{
+    struct region_trace *rt = ctx;
+    vec3 r;
+    double out = take_in(rt->m, rt->v, node->p, node->n, node->w, &r, NULL);
+    if (!(out > 0.0)) return;
+    rt->striking += out;
+    if (rt->m->p.bounces > 1) trace(rt->m, node->p, r, -1, out, &rt->F, &rt->T, rt->book);
+    else if (rt->book) rt->book->remainder += out;
+}
+
 void br_model_forces(const struct br_model *m, const struct br_beam_view *v, double f[3],
                      double t[3], struct br_power_book *book)
 {
     br_radiation_kernel(&m->el, v, f, t);
-    const int shadows = m->shape.type->hit != NULL;
-    if (m->p.bounces <= 1 && !book && !shadows) return;
+    const int mesh = m->shape.type->hit != NULL;
+    if (m->p.bounces <= 1 && !book && !mesh) return;
     if (book) *book = (struct br_power_book){0};
-    const struct br_elements *el = &m->el;
     vec3 F = v3(0, 0, 0), T = v3(0, 0, 0);
-    unsigned char flag[TRACE_BLOCK], shadow[TRACE_BLOCK] = {0};
-    for (int base = 0; base < el->n; base += TRACE_BLOCK) {
-        const int len = el->n - base < TRACE_BLOCK ? el->n - base : TRACE_BLOCK;
-        if (shadows) shadow_block(m, v, base, len, shadow, &F, &T);
-        if (m->p.bounces <= 1 && !book) continue;
-        br_bounce_candidates(m, v, base, len, flag);
-        for (int j = 0; j < len; j++) {
-            const int i = base + j;
-            if ((!flag[j] && !book) || shadow[j]) continue;
-            vec3 p = v3(el->px[i], el->py[i], el->pz[i]), n = v3(el->nx[i], el->ny[i], el->nz[i]);
-            vec3 u;
-            double I = br_beam_incident(v, p, &u), c = v3_dot(u, n);
-            if (!(I > 0.0) || !(c > 0.0)) continue;
-            double P = I * c * el->w[i], rs, rd, tau;
-            br_optics_fractions(&m->optics, c, &rs, &rd, &tau);
-            if (book) {
-                book->incident += P;
-                book->absorbed += fmax(0.0, 1.0 - rs - rd - tau) * P;
-                book->transmitted += tau * P;
-                book->diffuse += rd * P;
-            }
-            vec3 r = v3_sub(u, v3_scale(n, 2.0 * c));
-            if (flag[j] && m->p.bounces > 1) trace(m, p, r, shadows ? i : -1, rs * P, &F, &T, book);
-            else if (book && flag[j]) book->remainder += rs * P;
-            else if (book) book->escaped += rs * P;
+    if (mesh) {
+        trace_facets(m, v, &F, &T, book);
+    } else {
+        /* the elements' light in the book, less what the striking region sends on */
+        const struct br_elements *el = &m->el;
+        double reflected = 0.0;
+        for (int i = 0; book && i < el->n; i++) {
+            vec3 r;
+            reflected += take_in(m, v, v3(el->px[i], el->py[i], el->pz[i]),
+                                 v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book);
         }
+        struct region_trace rt = {m, v, F, T, book, 0.0};
+        br_striking_region(m, v, trace_node, &rt);
+        F = rt.F;
+        T = rt.T;
+        if (book) book->escaped += reflected - rt.striking;
     }
     f[0] += F.x;
     f[1] += F.y;

@@ -111,10 +111,65 @@ static void memo_unchanged(void)
     br_model_free(m2);
 }
 
+/* a deep cone (h = 9 cm on P*'s 22-cm span, past the memo's 0.577 b), two bounces, off the axis
+ * and tilted: force and torque at the elements' node counts */
+static void deep_cone_forces(int radial, int angular, double tilt, double f[3], double t[3])
+{
+    struct br_params p;
+    br_params_case("p-star", &p, NULL);
+    p.shape[1] = -0.09;
+    p.bounces = 2;
+    p.gauss_radial = radial;
+    p.gauss_angular = angular;
+    struct br_model *m = test_model(&p);
+    struct br_initial ic = p.initial;
+    ic.position[0] += 0.01;
+    ic.position[1] += 0.005;
+    ic.attitude_deg[0] += tilt;
+    ic.attitude_deg[1] += 0.5 * tilt;
+    struct br_state s;
+    br_state_from_initial(m, &ic, &s);
+    br_model_radiation(m, &s, f, t);
+    br_model_free(m);
+}
+
+/* the striking region integrated on its own: its edges found to 1e-12 in u and Gauss-Legendre
+ * on each interval, so the default 8 x 32 rule agrees with 8 times the nodes far inside the
+ * 1e-3 asked for (measured: 2e-9); a rule blind to the edge errs by tens of percent in the
+ * lateral torque, which the traced rays dominate */
+static void deep_cone_converges(void)
+{
+    double f0[3], t0[3], f1[3], t1[3];
+    deep_cone_forces(8, 32, 2.0, f0, t0);
+    deep_cone_forces(64, 256, 2.0, f1, t1);
+    CHECK_REL(f0[2], f1[2], 1e-6, "deep cone, 2 bounces: thrust at 8 x 32 as at 64 x 256");
+    CHECK_REL(hypot(t0[0], t0[1]), hypot(t1[0], t1[1]), 1e-6,
+              "deep cone, 2 bounces: lateral torque at 8 x 32 as at 64 x 256");
+    CHECK_NEAR(t0[0], t1[0], 1e-6 * hypot(t1[0], t1[1]), "and its direction (x)");
+    CHECK_NEAR(t0[1], t1[1], 1e-6 * hypot(t1[0], t1[1]), "and its direction (y)");
+    /* smooth in the pose: across 40 steps of 0.05 deg, over which the edge of the striking set
+     * sweeps past element nodes, the second differences stay at the curvature's (h^2 T'' ~
+     * 1e-6 T); a step as a node enters the set would leave one of about a hundredth of the
+     * torque (the traced rays' share over the hundred-odd striking elements) */
+    double worst = 0.0, prev[2][3], t[3], f[3];
+    for (int k = 0; k <= 40; k++) {
+        deep_cone_forces(8, 32, 2.0 + 0.05 * k, f, t);
+        if (k >= 2)
+            for (int a = 0; a < 2; a++)
+                worst = fmax(worst, fabs(t[a] - 2 * prev[1][a] + prev[0][a]));
+        memcpy(prev[0], prev[1], sizeof prev[0]);
+        memcpy(prev[1], t, sizeof t);
+    }
+    printf("  deep cone: largest second difference of the torque over 0.05-deg steps %.3g of "
+           "its size\n", worst / hypot(t[0], t[1]));
+    CHECK(worst < 1e-4 * hypot(t[0], t[1]), "the traced torque is smooth in the pose");
+}
+
 int main(void)
 {
     forty_five_degrees();
     power_book();
     memo_unchanged();
+    deep_cone_converges();
     return check_summary();
 }

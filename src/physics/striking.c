@@ -1,0 +1,227 @@
+/* the striking region on its own (project docs, multiple reflections)
+ *
+ * On a surface of revolution the specular rays that strike the reflector again leave from a
+ * region with a sharp edge, which the elements resolve only to first order. That region is
+ * integrated on its own: in each of gauss_angular sectors (at the sector's middle angle, as
+ * the elements), the margin of the ray leaving (u, phi) (bounce.c: >= 0 when it strikes again)
+ * is sampled at u = 0+, 1/N, .., 1 with N = gauss_radial (the samples fixed in frame A, their
+ * margins vectorised for cones); each change of sign is refined to 1e-12 in u by false
+ * position, and each interval of u whose rays strike gets Gauss-Legendre nodes - as many as the
+ * elements would put there, N times its width, rounded up to a power of two from 2 to N -
+ * weighted as the elements are (dA = a b u du dphi / n_z). Where the edge moves smoothly with
+ * the pose, so does the traced force. */
+#include <math.h>
+#include <stdlib.h>
+
+#include <gsl/gsl_integration.h>
+
+#include "core/error.h"
+#include "model.h"
+
+enum { BLOCK = 1024 };
+
+/* the rules: 2, 4, .., N nodes (the last may be N itself), each as nodes then weights */
+static int rule_count(int n)
+{
+    int count = 1;
+    for (int k = 2; k < n; k *= 2) count++;
+    return count;
+}
+static int rule_nodes(int n, int level) { return level + 1 < rule_count(n) ? 2 << level : n; }
+
+static double *rule_at(double *rules, int n, int level)
+{
+    for (int l = 0; l < level; l++) rules += 2 * rule_nodes(n, l);
+    return rules;
+}
+
+/* the surface point at (u, phi), frame A; w: 1 / n_z */
+static void surface_point(const struct br_model *m, double u, double c, double s,
+                          struct br_strike_node *node)
+{
+    double x = m->shape.a * u * c, y = m->shape.b * u * s, z, zx, zy;
+    br_shape_slope(&m->shape, x, y, &z, &zx, &zy);
+    const double len = sqrt(1.0 + zx * zx + zy * zy);
+    node->p = v3_sub(v3(x, y, z), m->surface_offset);
+    node->n = v3(-zx / len, -zy / len, 1.0 / len);
+    node->w = len;
+}
+
+static double sample_u(int k, int n) { return k ? (double)k / n : 1e-12; }
+
+enum br_status br_striking_prepare(struct br_model *m, struct br_error *err)
+{
+    const int n = m->p.gauss_radial, nt = m->p.gauss_angular, levels = rule_count(n);
+    size_t doubles = 0;
+    for (int l = 0; l < levels; l++) doubles += 2 * (size_t)rule_nodes(n, l);
+    m->strike_rule = malloc(doubles * sizeof *m->strike_rule);
+    if (!m->strike_rule) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the striking rules");
+    for (int l = 0; l < levels; l++) {
+        const int k = rule_nodes(n, l);
+        double *at = rule_at(m->strike_rule, n, l);
+        gsl_integration_glfixed_table *tab = gsl_integration_glfixed_table_alloc((size_t)k);
+        if (!tab) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the striking rules");
+        for (int j = 0; j < k; j++)
+            gsl_integration_glfixed_point(0.0, 1.0, (size_t)j, &at[j], &at[k + j], tab);
+        gsl_integration_glfixed_table_free(tab);
+    }
+    struct br_elements *grid = &m->strike_grid;
+    enum br_status s = br_elements_allocate(grid, nt * (n + 1), err);
+    if (s) return s;
+    for (int l = 0; l < nt; l++) {
+        const double phi = (l + 0.5) * 2.0 * M_PI / nt;
+        for (int k = 0; k <= n; k++) {
+            struct br_strike_node at;
+            surface_point(m, sample_u(k, n), cos(phi), sin(phi), &at);
+            const int i = grid->n++;
+            grid->px[i] = at.p.x;
+            grid->py[i] = at.p.y;
+            grid->pz[i] = at.p.z;
+            grid->nx[i] = at.n.x;
+            grid->ny[i] = at.n.y;
+            grid->nz[i] = at.n.z;
+        }
+    }
+    return BR_OK;
+}
+
+void br_striking_free(struct br_model *m)
+{
+    br_elements_free(&m->strike_grid);
+    free(m->strike_rule);
+    m->strike_rule = NULL;
+}
+
+/* an edge of the striking region in one sector (at cos, sin of its angle): where the margin
+ * changes sign between lo and hi (margins flo and fhi) */
+struct edge {
+    double c, s;
+    double lo, hi, flo, fhi, x;
+    int side; /* the end false position moved last (-1 hi, 1 lo), 2 when done */
+};
+
+enum { ROUND = 64 };
+
+/* every edge to 1e-12 in u by the Illinois variant of false position, the edges together: each
+ * round's trial points go through the vectorised margins (GSL's solvers take one root at a
+ * time, a chain of dependent steps) */
+static void refine(const struct br_model *m, const struct br_ray_region *g,
+                   const struct br_beam_view *v, struct edge *e, int count)
+{
+    double block[6][ROUND] __attribute__((aligned(64))), f[ROUND];
+    int which[ROUND];
+    struct br_elements pts = {0, block[0], block[1], block[2], block[3], block[4], block[5],
+                              NULL, NULL, NULL, NULL, NULL};
+    for (int round = 0, open = count; round < 60 && open; round++) {
+        open = 0;
+        for (int k0 = 0; k0 < count; k0 += ROUND) {
+            pts.n = 0;
+            for (int k = k0; k < count && k < k0 + ROUND; k++) {
+                struct edge *d = &e[k];
+                if (d->side == 2) continue;
+                /* the false-position point; a bisection where the margin jumps (an unlit point) */
+                double x = d->hi - d->fhi * (d->hi - d->lo) / (d->fhi - d->flo);
+                if (!(x > d->lo && x < d->hi) || round % 8 == 7) x = 0.5 * (d->lo + d->hi);
+                d->x = x;
+                struct br_strike_node at;
+                surface_point(m, x, d->c, d->s, &at);
+                const int i = pts.n++;
+                which[i] = k;
+                pts.px[i] = at.p.x;
+                pts.py[i] = at.p.y;
+                pts.pz[i] = at.p.z;
+                pts.nx[i] = at.n.x;
+                pts.ny[i] = at.n.y;
+                pts.nz[i] = at.n.z;
+            }
+            br_strike_margins(m, g, v, &pts, f);
+            for (int i = 0; i < pts.n; i++) {
+                struct edge *d = &e[which[i]];
+                if ((f[i] >= 0.0) == (d->fhi >= 0.0)) {
+                    d->hi = d->x;
+                    d->fhi = f[i];
+                    if (d->side == -1) d->flo *= 0.5;
+                    d->side = -1;
+                } else {
+                    d->lo = d->x;
+                    d->flo = f[i];
+                    if (d->side == 1) d->fhi *= 0.5;
+                    d->side = 1;
+                }
+                if (d->hi - d->lo < 1e-12) d->side = 2;
+                else open++;
+            }
+        }
+    }
+}
+
+/* one sector's striking intervals, bounded by its edges, into nodes for the sink */
+static void sector_nodes(const struct br_model *m, int sector, const double *margin,
+                         const struct edge *e, br_strike_sink sink, void *ctx)
+{
+    const int n = m->p.gauss_radial;
+    const double phi = (sector + 0.5) * 2.0 * M_PI / m->p.gauss_angular;
+    const double c = cos(phi), s = sin(phi);
+    const double ab_dphi = m->shape.a * m->shape.b * 2.0 * M_PI / m->p.gauss_angular;
+    double lo = 0.0;
+    int inside = margin[0] >= 0.0;
+    for (int k = 1; k <= n + 1; k++) {
+        int last = k == n + 1;
+        if (!last && (margin[k] >= 0.0) == inside) continue;
+        double at = last ? 1.0 : 0.5 * (e->lo + e->hi);
+        if (inside) {
+            const double du = at - lo;
+            int level = 0;
+            while (level + 1 < rule_count(n) && rule_nodes(n, level) < n * du) level++;
+            const int nodes = rule_nodes(n, level);
+            const double *rule = rule_at(m->strike_rule, n, level);
+            for (int j = 0; j < nodes; j++) {
+                const double u = lo + du * rule[j];
+                struct br_strike_node node;
+                surface_point(m, u, c, s, &node);
+                node.w *= ab_dphi * u * du * rule[nodes + j];
+                sink(ctx, &node);
+            }
+        }
+        if (last) break;
+        lo = at;
+        inside = !inside;
+        e++;
+    }
+}
+
+void br_striking_region(const struct br_model *m, const struct br_beam_view *v,
+                        br_strike_sink sink, void *ctx)
+{
+    const struct br_ray_region g = m->rays;
+    const int nt = m->p.gauss_angular, per = m->p.gauss_radial + 1;
+    const int block = BLOCK / per;
+    double margin[BLOCK];
+    struct edge edges[BLOCK];
+    for (int l0 = 0; l0 < nt; l0 += block) {
+        const int l1 = l0 + block < nt ? l0 + block : nt, base = l0 * per;
+        const struct br_elements *all = &m->strike_grid;
+        struct br_elements pts = {(l1 - l0) * per, all->px + base, all->py + base,
+                                  all->pz + base, all->nx + base, all->ny + base,
+                                  all->nz + base, NULL, NULL, NULL, NULL, NULL};
+        br_strike_margins(m, &g, v, &pts, margin);
+        /* the edges between samples of opposite sign, all refined together */
+        int count = 0;
+        for (int l = l0; l < l1; l++) {
+            const double *at = margin + (l - l0) * per, phi = (l + 0.5) * 2.0 * M_PI / nt;
+            for (int k = 1; k < per; k++)
+                if ((at[k] >= 0.0) != (at[k - 1] >= 0.0))
+                    edges[count++] = (struct edge){cos(phi), sin(phi), sample_u(k - 1, per - 1),
+                                                   sample_u(k, per - 1), at[k - 1], at[k], 0.0, 0};
+        }
+        refine(m, &g, v, edges, count);
+        const struct edge *e = edges;
+        for (int l = l0; l < l1; l++) {
+            const double *at = margin + (l - l0) * per;
+            int any = 0;
+            for (int k = 0; k < per; k++) any |= at[k] >= 0.0;
+            if (any) sector_nodes(m, l, at, e, sink, ctx);
+            for (int k = 1; k < per; k++) e += (at[k] >= 0.0) != (at[k - 1] >= 0.0);
+        }
+    }
+}
