@@ -50,10 +50,10 @@ set(BR_SOURCES
   src/physics/shape.c src/physics/mass.c src/physics/beam.c src/physics/optics.c src/physics/reflections.c
   ${BR_BEAM_SOURCES} ${BR_SHAPE_SOURCES}
   src/physics/dynamics.c src/physics/multibody.c src/physics/bounce.c src/physics/striking.c src/physics/model.c
-  src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
+  src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c src/analysis/optimize.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
   src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
-  src/io/record.c)
+  src/io/record.c src/io/optimize_out.c)
 
 # the pages' templates (HTML and JavaScript kept as such) compiled in as strings
 set(BR_PAGES animation domain viewer)
@@ -102,7 +102,7 @@ set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
   app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c
-  app/cmd_reproduce.c app/cmd_animate.c)
+  app/cmd_reproduce.c app/cmd_animate.c app/cmd_optimize.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)

@@ -161,6 +161,7 @@ static int run(struct study *s, const char *id, const char *const *args, int n, 
     else if (is_simulate) rc = cmd_simulate(k, argv);
     else if (!strcmp(args[0], "sweep")) rc = cmd_sweep(k, argv);
     else if (!strcmp(args[0], "boundary")) rc = cmd_boundary(k, argv);
+    else if (!strcmp(args[0], "optimize")) rc = cmd_optimize(k, argv);
     else rc = EXIT_BAD_INPUT;
     fflush(stdout);
     fflush(stderr);
@@ -1327,6 +1328,55 @@ static void deep_cones(struct study *s)
     br_model_free(m2);
 }
 
+/* ---- beyond the memo: the hinge that damps fastest ------------------------------------------ */
+
+static void optimized_hinge(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 10. Beyond the memo: the hinge that damps fastest\n\nThe memo damps its 34 cm "
+          "vehicle with a hinge at the ball, 0.008 Hz and damping ratio 0.006 on both axes. "
+          "`beamrider optimize` searches the hinge's place along the mast, its spring and its "
+          "dashpot for the fastest decay of the slowest mode that should decay (every lateral "
+          "mode; hopping is vertical and no hinge damps it), keeping the vehicle stable, then "
+          "checks the optimum with a time run from the case's initial offset.\n\n");
+    const char *args[] = {"optimize", "--case", "damped34-released", "--vary",
+                          "hinge_freq=1e-5:30:log", "--vary", "hinge_damping=1e-3:100:log",
+                          "--vary", "hinge_position=0.05:0.33", "--stable", "--starts",
+                          s->quick ? "2" : "8", "--landscape", s->quick ? "11" : "31"};
+    const int n = sizeof args / sizeof args[0];
+    char reason[600];
+    int rc = run(s, "optimize-hinge", args, n, reason, sizeof reason);
+    if (rc == EXIT_INTERRUPTED) {
+        md(s, "Not run: interrupted.\n\n");
+        return;
+    }
+    if (rc != EXIT_OK) {
+        md(s, "FAILED: %s\n\n", reason);
+        s->failures++;
+        alone(s, args, n, "optimize-hinge");
+        return;
+    }
+    /* the command's own report, its headings one level down and its figure beside it */
+    char path[1300], line[4096];
+    snprintf(path, sizeof path, "%s/optimize-hinge/report.md", s->out);
+    FILE *fp = fopen(path, "r");
+    if (!fp) {
+        md(s, "FAILED: no %s\n\n", path);
+        s->failures++;
+        return;
+    }
+    while (fgets(line, sizeof line, fp)) {
+        if (!strncmp(line, "# ", 2)) continue;
+        if (!strncmp(line, "![landscape](landscape.png)", 27))
+            md(s, "![landscape](optimize-hinge/landscape.png)\n");
+        else
+            md(s, "%s", line);
+    }
+    fclose(fp);
+    md(s, "\n");
+    alone(s, args, n, "optimize-hinge");
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1406,15 +1456,16 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
            "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
-           "sections 7 to 9 go beyond the memo: a light sail on a laser beam, a spherical sail, and "
-           "deep cones with their reflections traced.\n\n",
+           "sections 7 to 10 go beyond the memo: a light sail on a laser beam, a spherical sail, "
+           "deep cones with their reflections traced, and the hinge that damps fastest.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
     static const char *const names[] = {"shapes",       "sweeps",     "boundaries",
                                         "simulations",  "convergence", "memo numbers",
-                                        "laser sail",   "spherical sail", "deep cones"};
+                                        "laser sail",   "spherical sail", "deep cones",
+                                        "hinge optimised"};
     void (*studies[])(struct study *) = {shapes,     sweeps, boundaries, simulations, convergence,
-                                         memo_table, laser,  popova,     deep_cones};
-    for (int k = 0; k < 9 && !stopping(&s); k++) {
+                                         memo_table, laser,  popova,     deep_cones, optimized_hinge};
+    for (int k = 0; k < (int)(sizeof studies / sizeof studies[0]) && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);

@@ -49,7 +49,7 @@ static const char usage[] =
 
 static const char *const commands[] = {"simulate", "info",     "init",    "linearize",
                                        "floquet",  "sweep",    "memo",    "boundary",
-                                       "domain",   "overlay",  "reproduce", "animate", NULL};
+                                       "domain",   "overlay",  "reproduce", "animate", "optimize", NULL};
 
 /* run the command argv[0]; -1 when there is no such command */
 static int dispatch(int argc, char **argv)
@@ -67,6 +67,7 @@ static int dispatch(int argc, char **argv)
     if (!strcmp(cmd, "overlay")) return cmd_overlay(argc, argv);
     if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc, argv);
     if (!strcmp(cmd, "animate")) return cmd_animate(argc, argv);
+    if (!strcmp(cmd, "optimize")) return cmd_optimize(argc, argv);
     return -1;
 }
 

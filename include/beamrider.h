@@ -256,6 +256,9 @@ enum br_status br_params_set(struct br_params *p, const char *name, const char *
 /* Set a numeric parameter. */
 enum br_status br_params_set_value(struct br_params *p, const char *name, double value,
                                    struct br_error *err);
+/* Read a numeric parameter (a choice as its index). */
+enum br_status br_params_get_value(const struct br_params *p, const char *name, double *value,
+                                   struct br_error *err);
 /* 1 when the parameter holds its br_params_default() value. */
 int br_params_is_default(const struct br_params *p, const char *name);
 /* Write the parameter's current value as text into `buf`. */
@@ -951,6 +954,142 @@ int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sa
  * components (zero beyond the state's n) into *states (either may be NULL); returns count. */
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
+
+/* ---- design optimisation ------------------------------------------------------------------ */
+
+/* What a design is judged by: the slowest decay rate of the modes that should decay (-max Re
+ * lambda over every mode but the structural zeros, and the hopping mode unless the slider is
+ * free; 1/s, larger is better), the domain's radius along +X (the boundary along one ray, m,
+ * larger), the levitation power (W, smaller), the vehicle's mass (kg, smaller). */
+enum br_objective { BR_OBJECTIVE_DECAY, BR_OBJECTIVE_DOMAIN, BR_OBJECTIVE_POWER, BR_OBJECTIVE_MASS };
+const char *br_objective_name(enum br_objective o); /* "decay", "domain", "power", "mass" */
+const char *br_objective_unit(enum br_objective o);
+/* GSL's Nelder-Mead simplex, or BFGS on finite-difference gradients (smooth objectives) */
+enum br_optimizer { BR_OPTIMIZER_SIMPLEX, BR_OPTIMIZER_GRADIENT };
+
+#define BR_DESIGN_MAX 8
+#define BR_STARTS_MAX 64
+
+/* A design parameter of the table (numeric), its bounds, and whether it is searched in its
+ * logarithm (positive bounds; for a value that spans decades, such as a spring's frequency). */
+struct br_design_var {
+    char name[32];
+    double lo, hi;
+    int log;
+};
+
+struct br_design_problem {
+    int nvar;
+    struct br_design_var var[BR_DESIGN_MAX];
+    enum br_objective objective;
+    /* constraints (0 or less: none): stable (the verdict not unstable), the levitation power
+     * within a budget, the single-bounce share of the reflected power below a limit */
+    int require_stable;
+    double power_budget_w;
+    double bounce_fraction_max;
+    /* the domain objective: the ray along +X bracketed at steps of dr out to rmax, bisected to
+     * tol (m) */
+    double domain_rmax, domain_dr, domain_tol;
+    /* the search: method, starts (the first from the base's own values, clamped into the
+     * bounds; the others drawn uniformly with `seed`), iterations per start and the size of the
+     * simplex (or the gradient's norm) at which a start has converged */
+    enum br_optimizer method;
+    int starts, max_iter;
+    double tol;
+    unsigned long seed;
+};
+
+/* One design judged. status: BR_OK, or the physical outcome that keeps it from being judged
+ * (cannot levitate, ...); feasible: it meets the constraints. */
+struct br_design_eval {
+    double x[BR_DESIGN_MAX];
+    enum br_status status;
+    int feasible;
+    double objective;       /* in the objective's unit; NAN when not judged */
+    double power_w, mass_kg, bounce_fraction, domain_radius;
+    double decay;           /* the slowest decay rate, 1/s */
+    double growth;          /* the largest growth rate of a mode (Floquet's when spinning), 1/s */
+    enum br_verdict verdict;
+};
+
+/* Judge one design: the base with the design parameters set to x. An error only for inputs no
+ * design could have (an unknown or text parameter, ...). */
+enum br_status br_design_evaluate(const struct br_params *base, const struct br_design_problem *pb,
+                                  const double *x, struct br_design_eval *out,
+                                  struct br_error *err);
+
+struct br_optimize_hooks {
+    void *ctx;
+    /* every design judged, with its start and iteration */
+    void (*evaluated)(void *ctx, int start, int iter, const struct br_design_eval *e);
+    const volatile sig_atomic_t *cancel;
+};
+
+struct br_optimize_result {
+    struct br_design_eval start;  /* the base's own design (clamped into the bounds) */
+    struct br_design_eval best;   /* the best feasible design found */
+    int found;                    /* 0: no start reached a feasible design */
+    int starts;
+    struct br_design_eval start_best[BR_STARTS_MAX]; /* each start's optimum */
+    int start_iterations[BR_STARTS_MAX];
+    long evaluations;
+};
+
+/* Maximise (decay, domain) or minimise (power, mass) the objective over the design parameters
+ * within their bounds (mapped onto an unbounded search by x = lo + (hi - lo)(1 + sin y)/2, or
+ * its logarithm the same way),
+ * from several starts; an infeasible design scores below every feasible one. BR_INTERRUPTED
+ * when cancelled, with the best so far in `out`. */
+enum br_status br_optimize(const struct br_params *base, const struct br_design_problem *pb,
+                           const struct br_optimize_hooks *hooks, struct br_optimize_result *out,
+                           struct br_error *err);
+
+/* A design checked by a time run from the case's "Reflector Initial State": the vehicle CM's
+ * lateral distance from the start of the beam's axis, its largest value in each of 20 windows
+ * of the run, and the decay rate of those peaks fitted (least squares on their logarithm) over
+ * the run's second half, where the slowest mode is left. */
+struct br_decay_run {
+    enum br_status status;   /* the run's: BR_OK, or the physical outcome that ended it */
+    double t_end;
+    double first_peak, last_peak; /* m */
+    double rate;             /* fitted decay rate of the peaks, 1/s (NAN if the run ended early) */
+};
+enum br_status br_design_decay_run(const struct br_params *base, const struct br_design_problem *pb,
+                                   const double *x, double final_time, struct br_decay_run *out,
+                                   const volatile sig_atomic_t *cancel, struct br_error *err);
+
+/* The objective over a grid of two design parameters (ix, iy; nx x ny points from lo to hi,
+ * evenly or evenly in the logarithm, ix fastest), the others at x: a landscape (in parallel with
+ * OpenMP). */
+enum br_status br_design_landscape(const struct br_params *base, const struct br_design_problem *pb,
+                                   const double *x, int ix, int iy, int nx, int ny,
+                                   struct br_design_eval *out, struct br_error *err);
+
+/* One design the search judged, with its start and iteration. */
+struct br_optimize_step {
+    int start, iter;
+    struct br_design_eval e;
+};
+
+/* What an optimisation writes: its history, the optimum against the base's design (their
+ * eigenvalues and time runs, each may be NULL) and a landscape over design parameters ix, iy
+ * (NULL: none). */
+struct br_optimize_report {
+    const struct br_design_problem *problem;
+    const struct br_optimize_result *result;
+    const struct br_optimize_step *history;
+    long nhistory;
+    const struct br_stability *before, *after;
+    const struct br_decay_run *run_before, *run_after;
+    double run_time;
+    const struct br_design_eval *landscape;
+    int ix, iy, nx, ny;
+};
+/* history.csv (every design judged), optimum.csv (the base's design and the optimum),
+ * eigenvalues.csv (before and after), landscape.csv with landscape.gp and landscape.png (plot),
+ * and report.md */
+enum br_status br_write_optimize(const char *dir, const struct br_optimize_report *r, int plot,
+                                 struct br_error *err);
 
 #ifdef __cplusplus
 }

@@ -32,6 +32,7 @@ br_test(test_integrator analysis/test_integrator.c)
 br_test(test_rk8pd analysis/test_rk8pd.c)
 br_test(test_stability analysis/test_stability.c)
 br_test(test_run_bounds analysis/test_run_bounds.c)
+br_test(test_optimize analysis/test_optimize.c)
 br_test(test_floquet_spin analysis/test_floquet_spin.c)
 br_test(test_accuracy analysis/test_accuracy.c)
 br_test(test_domain_limits analysis/test_domain_limits.c)
@@ -63,6 +64,8 @@ add_test(NAME domain_limits
 add_test(NAME animation_browser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/io/test_animation.sh $<TARGET_FILE:beamrider-cli>)
 set_tests_properties(animation_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+add_test(NAME cli_optimize
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_optimize.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME cli_laser
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_laser.sh $<TARGET_FILE:beamrider-cli>
           ${PROJECT_SOURCE_DIR}/examples)

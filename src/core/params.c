@@ -296,6 +296,26 @@ static void set_mast_length(struct br_params *p, double v)
     p->r1[0] = p->r1[1] = 0.0;
     p->r1[2] = -v;
 }
+/* the hinge moved along the mast with the ball where it is: r1 = (0, 0, -s), r2 = r1 - ball */
+static double get_hinge_position(const struct br_params *p) { return -p->r1[2]; }
+static void set_hinge_position(struct br_params *p, double v)
+{
+    for (int i = 0; i < 3; i++) {
+        double ball = p->r1[i] - p->r2[i];
+        p->r1[i] = i == 2 ? -v : 0.0;
+        p->r2[i] = p->r1[i] - ball;
+    }
+}
+static double get_hinge_freq(const struct br_params *p) { return p->hinge_freq_hz[0]; }
+static void set_hinge_freq(struct br_params *p, double v)
+{
+    p->hinge_freq_hz[0] = p->hinge_freq_hz[1] = v;
+}
+static double get_hinge_damping(const struct br_params *p) { return p->hinge_damping_ratio[0]; }
+static void set_hinge_damping(struct br_params *p, double v)
+{
+    p->hinge_damping_ratio[0] = p->hinge_damping_ratio[1] = v;
+}
 static double get_power_index(const struct br_params *p) { return p->power_index[0]; }
 static void set_power_index(struct br_params *p, double v)
 {
@@ -371,6 +391,13 @@ static const struct entry table[] = {
      set_distance, NULL, 0, 0},
     {{"mast_length", "m", "mast length L: hinge at (0, 0, -L) in frame A", NULL, 0}, REAL,
      get_mast_length, set_mast_length, NULL, 0, 0},
+    {{"hinge_position", "m",
+      "hinge at (0, 0, -s) in frame A, moved along the mast with the ball where it is", NULL, 0},
+     REAL, get_hinge_position, set_hinge_position, NULL, 0, 0},
+    {{"hinge_freq", "Hz", "both hinge axes' springs as a natural frequency", NULL, 0}, REAL,
+     get_hinge_freq, set_hinge_freq, NULL, 0, 0},
+    {{"hinge_damping", "", "both hinge axes' damping ratio", NULL, 0}, REAL, get_hinge_damping,
+     set_hinge_damping, NULL, 0, 0},
     {{"power_index", "", "beam power index n = n_x = n_y", NULL, 0}, REAL, get_power_index,
      set_power_index, NULL, 0, 0},
     {{"spin", "deg/s", "spin about z_A, initial and linearization states", NULL, 0}, REAL,
@@ -480,6 +507,17 @@ enum br_status br_params_set_value(struct br_params *p, const char *name, double
         return br_fail(err, BR_ERR_INPUT, name, "%s: no choice %g", name, value);
     e->set(p, value);
     track_shape_terms(p);
+    return BR_OK;
+}
+
+enum br_status br_params_get_value(const struct br_params *p, const char *name, double *value,
+                                   struct br_error *err)
+{
+    const struct entry *e = find(name);
+    if (!e) return br_fail(err, BR_ERR_INPUT, name, "unknown parameter '%s'", name);
+    if (e->kind == TEXT || e->kind == PATH)
+        return br_fail(err, BR_ERR_INPUT, name, "%s is a word or a path, not a number", name);
+    *value = e->get(p);
     return BR_OK;
 }
 

@@ -33,6 +33,13 @@ static const struct expected expected[] = {
     {"integrator", "", "rk4", {{FI(integrator), BR_INTEGRATOR_RK4}}},
     {"distance", "m", "0.375", {{FD(source[2]), -0.375}}},
     {"mast_length", "m", "0.375", {{FD(r1[0]), 0}, {FD(r1[1]), 0}, {FD(r1[2]), -0.375}}},
+    /* the ball stays at (0, 0, -0.33): r2 = r1 - ball */
+    {"hinge_position", "m", "0.375", {{FD(r1[2]), -0.375}, {FD(r2[2]), -0.375 - -0.33}}},
+    {"hinge_freq", "Hz", "0.375", {{FD(hinge_freq_hz[0]), 0.375}, {FD(hinge_freq_hz[1]), 0.375}}},
+    {"hinge_damping",
+     "",
+     "0.375",
+     {{FD(hinge_damping_ratio[0]), 0.375}, {FD(hinge_damping_ratio[1]), 0.375}}},
     {"power_index", "", "0.375", {{FD(power_index[0]), 0.375}, {FD(power_index[1]), 0.375}}},
     {"spin",
      "deg/s",
