@@ -12,13 +12,14 @@ from ._ffi import ffi, lib, LIBRARY_PATH
 from ._errors import (BeamriderError, InputError, UnknownParameter, CannotLevitate,
                       Unsupported, FileError, Interrupted)
 from ._params import Params, ParamInfo, param_table, case_names, case_description
-from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, COLUMNS,
-                        simulate, linearize, floquet, sweep, boundary, domain)
+from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, Design, Optimum,
+                        COLUMNS, simulate, linearize, floquet, sweep, boundary, domain, optimize)
 
 __version__ = ffi.string(lib.br_version()).decode()
 
 __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
-           "linearize", "floquet", "sweep", "boundary", "domain", "BeamriderError",
+           "linearize", "floquet", "sweep", "boundary", "domain", "Design", "Optimum",
+           "optimize", "BeamriderError",
            "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
            "Interrupted", "LIBRARY_PATH"]

@@ -464,3 +464,113 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     if st:
         raise model._error(st, err)
     return DomainMap([k for k, _ in items], counts, pts, total[0])
+
+
+_OBJECTIVES = {"decay": lib.BR_OBJECTIVE_DECAY, "domain": lib.BR_OBJECTIVE_DOMAIN,
+               "power": lib.BR_OBJECTIVE_POWER, "mass": lib.BR_OBJECTIVE_MASS}
+_METHODS = {"simplex": lib.BR_OPTIMIZER_SIMPLEX, "gradient": lib.BR_OPTIMIZER_GRADIENT}
+
+
+class Design:
+    """One design judged: `values` (name: value), `objective` (in the objective's unit; NaN
+    when not judged), `feasible`, `status` ("ok" or why it was not judged), `verdict`, `decay`
+    and `growth` (1/s), `power` (W), `mass` (kg), `bounce_fraction`, `domain_radius` (m)."""
+
+    def __init__(self, names, e):
+        self.values = {name: e.x[i] for i, name in enumerate(names)}
+        self.objective = e.objective
+        self.feasible = bool(e.feasible)
+        self.status = status_name(e.status)
+        self.verdict = _string(lib.br_verdict_name(e.verdict)) if not e.status else None
+        self.decay, self.growth = e.decay, e.growth
+        self.power, self.mass = e.power_w, e.mass_kg
+        self.bounce_fraction, self.domain_radius = e.bounce_fraction, e.domain_radius
+
+    def __repr__(self):
+        vals = ", ".join(f"{k}={v:.6g}" for k, v in self.values.items())
+        return f"Design({vals}; objective {self.objective:.6g}, {self.verdict or self.status})"
+
+
+class Optimum:
+    """An optimisation: `base` (the case's own design, clamped into the bounds), `best` (the
+    best allowed design, None when no start reached one), `starts` (each start's best),
+    `evaluations`, `factor` (best over base objective) and `history`, a dict of arrays over
+    every design judged: "start", "iteration", each design parameter, "objective",
+    "feasible"."""
+
+    def __init__(self, names, res, history):
+        self.names = names
+        self.base = Design(names, res.start)
+        self.best = Design(names, res.best) if res.found else None
+        self.starts = [Design(names, res.start_best[k]) for k in range(res.starts)]
+        self.evaluations = res.evaluations
+        self.factor = (self.best.objective / self.base.objective
+                       if self.best is not None and self.base.objective else math.nan)
+        cols = {"start": [], "iteration": [], "objective": [], "feasible": []}
+        cols.update({n: [] for n in names})
+        for start, it, e in history:
+            cols["start"].append(start)
+            cols["iteration"].append(it)
+            cols["objective"].append(e.objective)
+            cols["feasible"].append(e.feasible)
+            for i, n in enumerate(names):
+                cols[n].append(e.values[n])
+        self.history = {k: np.array(v) for k, v in cols.items()}
+
+
+def optimize(params, vary, objective="decay", stable=False, power_budget=None, bounce_max=None,
+             domain=None, method="simplex", starts=4, iterations=300, tolerance=1e-5, seed=1,
+             progress=None):
+    """Search the design parameters `vary` = {"hinge_freq": (1e-5, 30, "log"), ...} (bounds,
+    optionally searched in the logarithm) for the best `objective`: "decay" (the slowest decay
+    rate, 1/s, largest), "domain" (the radius along +X, m, largest; `domain` = (rmax, step,
+    tol), default from the case's bound radius), "power" or "mass" (least). Constraints:
+    `stable`, `power_budget` (W), `bounce_max`. `progress(start, iteration, design)` for every
+    design judged; True stops the search (beamrider.Interrupted)."""
+    if not isinstance(params, Params):
+        raise TypeError("optimize(params, ...): a beamrider.Params")
+    if objective not in _OBJECTIVES:
+        raise ValueError(f"objective: one of {', '.join(_OBJECTIVES)}")
+    if method not in _METHODS:
+        raise ValueError(f"method: one of {', '.join(_METHODS)}")
+    items = list(vary.items())
+    if not 1 <= len(items) <= 8:
+        raise ValueError("vary: one to eight of name: (lo, hi[, 'log'])")
+    pb = ffi.new("struct br_design_problem *")
+    pb.nvar = len(items)
+    for i, (name, bounds) in enumerate(items):
+        if len(bounds) not in (2, 3) or (len(bounds) == 3 and bounds[2] != "log"):
+            raise ValueError(f"vary[{name!r}]: (lo, hi) or (lo, hi, 'log')")
+        pb.var[i].name = name.encode()
+        pb.var[i].lo, pb.var[i].hi = float(bounds[0]), float(bounds[1])
+        pb.var[i].log = len(bounds) == 3
+    pb.objective = _OBJECTIVES[objective]
+    pb.require_stable = bool(stable)
+    pb.power_budget_w = power_budget or 0.0
+    pb.bounce_fraction_max = bounce_max or 0.0
+    if objective == "domain":
+        rmax = Model(params).bounds[0]
+        pb.domain_rmax, pb.domain_dr, pb.domain_tol = domain or (rmax, rmax / 20, rmax / 1000)
+    pb.method = _METHODS[method]
+    pb.starts, pb.max_iter, pb.tol, pb.seed = int(starts), int(iterations), float(tolerance), seed
+    names = [n for n, _ in items]
+    history = []
+    control = Control(progress)
+
+    def evaluated(ctx, start, it, e):
+        d = Design(names, e)
+        history.append((start, it, d))
+        control.report(start, it, d)
+
+    cb = ffi.callback("void(*)(void *, int, int, const struct br_design_eval *)", evaluated)
+    hooks = ffi.new("struct br_optimize_hooks *", {"ctx": ffi.NULL, "evaluated": cb,
+                                                    "cancel": control.cancel})
+    res = ffi.new("struct br_optimize_result *")
+    err = ffi.new("struct br_error *")
+    st = control.run(lambda: lib.br_optimize(params._p, pb, hooks, res, err))
+    control.raise_pending()
+    if control.keyboard:
+        raise Interrupted(None)
+    if st:
+        raise error_from(st, err, params._provenance)
+    return Optimum(names, res, history)

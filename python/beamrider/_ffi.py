@@ -288,6 +288,58 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
                             struct br_error *err);
 enum br_status br_case_write(const char *dir, const struct br_params *p, struct br_error *err);
 
+enum br_objective { BR_OBJECTIVE_DECAY, BR_OBJECTIVE_DOMAIN, BR_OBJECTIVE_POWER,
+                    BR_OBJECTIVE_MASS };
+enum br_optimizer { BR_OPTIMIZER_SIMPLEX, BR_OPTIMIZER_GRADIENT };
+struct br_design_var {
+    char name[32];
+    double lo, hi;
+    int log;
+};
+struct br_design_problem {
+    int nvar;
+    struct br_design_var var[8];
+    enum br_objective objective;
+    int require_stable;
+    double power_budget_w;
+    double bounce_fraction_max;
+    double domain_rmax, domain_dr, domain_tol;
+    enum br_optimizer method;
+    int starts, max_iter;
+    double tol;
+    unsigned long seed;
+};
+struct br_design_eval {
+    double x[8];
+    enum br_status status;
+    int feasible;
+    double objective;
+    double power_w, mass_kg, bounce_fraction, domain_radius;
+    double decay;
+    double growth;
+    enum br_verdict verdict;
+};
+enum br_status br_design_evaluate(const struct br_params *base,
+                                  const struct br_design_problem *pb, const double *x,
+                                  struct br_design_eval *out, struct br_error *err);
+struct br_optimize_hooks {
+    void *ctx;
+    void (*evaluated)(void *ctx, int start, int iter, const struct br_design_eval *e);
+    const volatile sig_atomic_t *cancel;
+};
+struct br_optimize_result {
+    struct br_design_eval start;
+    struct br_design_eval best;
+    int found;
+    int starts;
+    struct br_design_eval start_best[64];
+    int start_iterations[64];
+    long evaluations;
+};
+enum br_status br_optimize(const struct br_params *base, const struct br_design_problem *pb,
+                           const struct br_optimize_hooks *hooks,
+                           struct br_optimize_result *out, struct br_error *err);
+
 const char *br_sample_column_name(int index);
 struct br_sim_record;
 struct br_sim_record *br_sim_record_create(long rows);
@@ -305,7 +357,9 @@ BR_BODY_VEHICLE = 6
 # the structs and the sizes, offsets compared against C by the tests
 STRUCTS = ["br_error", "br_initial", "br_params", "br_param_info", "br_mass_props", "br_state",
            "br_sample", "br_sim_observer", "br_sim_report", "br_mode", "br_stability",
-           "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks"]
+           "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks",
+           "br_design_var", "br_design_problem", "br_design_eval", "br_optimize_hooks",
+           "br_optimize_result"]
 
 ffi = cffi.FFI()
 ffi.cdef(CDEF)

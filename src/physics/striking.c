@@ -35,12 +35,20 @@ static double *rule_at(double *rules, int n, int level)
     return rules;
 }
 
-/* the surface point at (u, phi), frame A; w: 1 / n_z */
+/* the surface point at (u, phi), frame A; w: 1 / n_z (a cone's written out: its slope is the
+ * same all along a sector) */
 static void surface_point(const struct br_model *m, double u, double c, double s,
                           struct br_strike_node *node)
 {
-    double x = m->shape.a * u * c, y = m->shape.b * u * s, z, zx, zy;
-    br_shape_slope(&m->shape, x, y, &z, &zx, &zy);
+    const double a = m->shape.a, b = m->shape.b;
+    double x = a * u * c, y = b * u * s, z, zx, zy;
+    if (m->rays.cone) {
+        z = m->p.shape[0] + m->p.shape[1] * u;
+        zx = m->p.shape[1] * c / a;
+        zy = m->p.shape[1] * s / b;
+    } else {
+        br_shape_slope(&m->shape, x, y, &z, &zx, &zy);
+    }
     const double len = sqrt(1.0 + zx * zx + zy * zy);
     node->p = v3_sub(v3(x, y, z), m->surface_offset);
     node->n = v3(-zx / len, -zy / len, 1.0 / len);

@@ -143,3 +143,35 @@ def test_model_as_the_cli_echoes_it(cli):
     assert f"levitation power {m.power * 1e-6:.6g} MW" in line
     # the model's start is the case's initial state: the reflector CM at (x0, y0, z0)
     assert list(m.state("initial")[:3]) == [0.04, 0.02, 0.0]
+
+
+def test_optimize_as_the_cli(cli):
+    vary = ["--vary", "hinge_freq=1e-3:0.1:log", "--vary", "hinge_damping=1e-3:1:log"]
+    cli("optimize", "--case", "damped34-released", *vary, "--stable", "--starts", "2",
+        "--iterations", "40", "--landscape", "0", "--check-run", "0", "--quiet", "--out", "op")
+    calls = []
+    op = br.optimize(br.Params.case("damped34-released"),
+                     {"hinge_freq": (1e-3, 0.1, "log"), "hinge_damping": (1e-3, 1, "log")},
+                     stable=True, starts=2, iterations=40,
+                     progress=lambda start, it, d: calls.append((start, it)))
+    header, rows = read_csv(cli.dir / "op" / "optimum.csv")
+    best = next(r for r in rows if r[0] == "optimum")
+    # the same search: the optimum to the CSV's ten digits, every design judged reported
+    assert float(best[1]) == pytest.approx(op.best.values["hinge_freq"], rel=1e-9)
+    assert float(best[2]) == pytest.approx(op.best.values["hinge_damping"], rel=1e-9)
+    assert float(best[3]) == pytest.approx(op.best.objective, rel=1e-9)
+    _, hist = read_csv(cli.dir / "op" / "history.csv")
+    assert len(hist) == len(calls) == op.evaluations == len(op.history["objective"])
+    assert op.best.feasible and op.best.objective >= op.base.objective > 0
+    assert op.factor == pytest.approx(op.best.objective / op.base.objective)
+
+
+def test_optimize_refuses_and_stops():
+    p = br.Params.case("damped34-released")
+    with pytest.raises(br.InputError):
+        br.optimize(p, {"no_such_parameter": (0, 1)})
+    with pytest.raises(ValueError):
+        br.optimize(p, {"hinge_damping": (0.1, 1, "logarithmic")})
+    with pytest.raises(br.BeamriderError) as e:
+        br.optimize(p, {"hinge_damping": (1e-3, 1, "log")}, progress=lambda s, i, d: True)
+    assert e.value.status_name == "interrupted"
