@@ -95,7 +95,11 @@ static int check_effect(const struct cli_case *c, const char *name)
         why = "the point source's; this run's beam is collimated (beam_x, beam_y, beam_tilt_x, "
               "beam_tilt_y place its axis)";
     else if (strcmp(p->shape_kind, "polynomial") &&
-             (!strncmp(name, "shape_c", 7) || !strcmp(name, "height")))
+             (!strncmp(name, "shape_c", 7) || !strcmp(name, "height")) &&
+             /* the groove has the cone's two: its faces z = c0 + c1 |x| / a */
+             !(!strcmp(p->shape_kind, "groove") &&
+               (!strcmp(name, "height") || !strcmp(name, "shape_c0") ||
+                !strcmp(name, "shape_c1"))))
         why = "the polynomial's coefficients; this run's shape is another kind (shape=polynomial "
               "selects the memo's)";
     else if (p->frame == BR_FRAME_FREE && !strcmp(name, "gravity"))

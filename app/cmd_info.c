@@ -31,6 +31,13 @@ static void report(const char *name, const struct br_model *m)
     if (!strcmp(p->shape_kind, "mesh"))
         printf("elements: %d (the triangles of %s, centroid rule), true area %.4f cm^2\n",
                br_model_element_count(m), p->mesh_file, br_model_area(m) * 1e4);
+    else if (!strcmp(p->shape_kind, "groove"))
+        printf("elements: %d (two faces of %d x %d, %s), true area %.4f cm^2\n",
+               br_model_element_count(m), p->quadrature == BR_QUAD_MEMO_GRID ? p->elements[0]
+                                                                             : p->gauss_radial,
+               p->quadrature == BR_QUAD_MEMO_GRID ? 2 * p->elements[1] : p->gauss_angular,
+               p->quadrature == BR_QUAD_MEMO_GRID ? "midpoints" : "Gauss-Legendre",
+               br_model_area(m) * 1e4);
     else if (p->quadrature == BR_QUAD_MEMO_GRID)
         printf("elements: %d (memo grid, %d x %d per half-span), true area %.4f cm^2\n",
                br_model_element_count(m), p->elements[0], p->elements[1], br_model_area(m) * 1e4);

@@ -2,10 +2,10 @@
  * sends onto itself, traced hit by hit.
  *
  * The kernel applies each element's incident light and lets its specular reflection escape.
- * With bounces = K > 1, the rays that strike the reflector again are traced - on an analytic
- * shape those of the striking region's own rule (striking.c), on a mesh each facet's whose
- * test says so (bounce.c): at each hit the ray of power P
- * along r meets the surface with normal n (turned to face it), cos psi = r.n, and gives
+ * With bounces = K > 1, the rays that strike the reflector again are traced - on a surface of
+ * revolution those of the striking region's own rule (striking.c), on a mesh or a groove (the
+ * kinds with ray queries) each facet's whose test says so (bounce.c): at each hit the ray of
+ * power P along r meets the surface with normal n (turned to face it), cos psi = r.n, and gives
  *   dF = (P / c) [(alpha + rho_d) r + (2 rho_s cos psi + (2/3) rho_d + alpha E) n]
  * at the hit point, then goes on with power rho_s P along r - 2 (r.n) n, up to K hits. Diffusely
  * reflected and transmitted light is not traced. The back of the film has the front's optics. */
@@ -59,9 +59,9 @@ static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P,
     }
 }
 
-/* a mesh's shadows (project docs, shadowing): the kernel lit every element whose normal
- * faces the light; those of the block whose incident ray another facet blocks are marked, and
- * their share (the kernel over them alone) is taken back */
+/* a mesh's shadows (project docs, shadowing), and any kind's with ray queries: the kernel lit
+ * every element whose normal faces the light; those of the block whose incident ray another
+ * facet blocks are marked, and their share (the kernel over them alone) is taken back */
 static void shadow_block(const struct br_model *m, const struct br_beam_view *v, int base, int len,
                          unsigned char *shadow, vec3 *F, vec3 *T)
 {
@@ -126,7 +126,8 @@ static double take_in(const struct br_model *m, const struct br_beam_view *v, ve
     return rs * P;
 }
 
-/* a mesh: each lit facet's ray, traced when the facet's test says it strikes again */
+/* a mesh or another kind with ray queries: each lit facet's ray, traced when the facet's test
+ * says it strikes again */
 static void trace_facets(const struct br_model *m, const struct br_beam_view *v, vec3 *F,
                          vec3 *T, struct br_power_book *book)
 {
@@ -174,11 +175,12 @@ void br_model_forces(const struct br_model *m, const struct br_beam_view *v, dou
                      double t[3], struct br_power_book *book)
 {
     br_radiation_kernel(&m->el, v, f, t);
-    const int mesh = m->shape.type->hit != NULL;
-    if (m->p.bounces <= 1 && !book && !mesh) return;
+    /* a kind with its own ray queries (a mesh, the groove): facet by facet, shadows too */
+    const int facets = m->shape.type->hit != NULL;
+    if (m->p.bounces <= 1 && !book && !facets) return;
     if (book) *book = (struct br_power_book){0};
     vec3 F = v3(0, 0, 0), T = v3(0, 0, 0);
-    if (mesh) {
+    if (facets) {
         trace_facets(m, v, &F, &T, book);
     } else {
         /* the elements' light in the book, less what the striking region sends on */

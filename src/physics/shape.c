@@ -10,12 +10,12 @@
 #include "model.h"
 
 extern const struct br_shape_type br_shape_polynomial, br_shape_sphere, br_shape_paraboloid,
-    br_shape_profile, br_shape_mesh;
+    br_shape_profile, br_shape_mesh, br_shape_groove;
 
 /* every shape kind: one entry each */
 static const struct br_shape_type *const kinds[] = {&br_shape_polynomial, &br_shape_sphere,
                                                     &br_shape_paraboloid, &br_shape_profile,
-                                                    &br_shape_mesh};
+                                                    &br_shape_mesh, &br_shape_groove};
 enum { KIND_COUNT = sizeof kinds / sizeof kinds[0] };
 
 int br_shape_count(void) { return KIND_COUNT; }

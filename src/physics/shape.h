@@ -7,9 +7,11 @@
  * and inertia are known exactly says so, and the reflector's mass comes from them instead of
  * from the elements (the memo's polynomial keeps the memo's element sums).
  *
- * A kind that is no surface of revolution (the mesh) builds its elements itself, gives its
- * exact thin-shell integrals as a whole tensor and answers ray queries: the hooks elements,
- * shell and hit, with eval NULL. */
+ * A kind that is no surface of revolution (the mesh, the V-groove) builds its elements itself,
+ * gives its exact thin-shell integrals as a whole tensor and answers ray queries: the hooks
+ * elements, shell and hit, with eval NULL. Its elements are its facets: hit names the element
+ * whose piece of the surface the ray meets, and a ray leaving an element skips it by that
+ * index (a kind may skip more, e.g. the groove the whole flat face). */
 #ifndef BR_SHAPE_H
 #define BR_SHAPE_H
 
@@ -28,6 +30,8 @@ struct br_shape {
     /* mesh: its triangles and ray-query scene (shapes/mesh.c), and its lowest point */
     void *mesh;
     double zlow;
+    /* a kind's own data, freed by its release (groove: its two rules, shapes/groove.c) */
+    void *data;
     /* per facet: light arriving along u with u_z above this (shape coordinates) is never
      * shadowed (a clear cone about +z); NULL: none known */
     const double *clear;
