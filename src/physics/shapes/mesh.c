@@ -287,6 +287,8 @@ static enum br_status build_scene(const char *path, struct mesh *me, struct br_e
     rtcCommitGeometry(g);
     rtcAttachGeometry(me->scene, g);
     rtcReleaseGeometry(g);
+    /* watertight: a ray that meets an edge shared by two triangles meets one of them */
+    rtcSetSceneFlags(me->scene, RTC_SCENE_FLAG_ROBUST);
     rtcSetSceneBuildQuality(me->scene, RTC_BUILD_QUALITY_HIGH);
     rtcCommitScene(me->scene);
     if (rtcGetDeviceError(me->device) != RTC_ERROR_NONE)
@@ -423,13 +425,16 @@ static int hit(const struct br_shape *s, vec3 o, vec3 r, double t_max, int skip,
         rtcIntersect1(me->scene, &ctx, &rh);
         if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return -1;
         const int t = (int)rh.hit.primID;
-        if (t == skip) {
-            t_near = rh.ray.tfar * (1.0 + 1e-6) + 1e-9 * me->size;
-            continue;
-        }
         /* the hit point on the triangle's plane, in double */
         vec3 nv = v3(me->n[3 * t], me->n[3 * t + 1], me->n[3 * t + 2]);
         const double *a = me->v + 9 * t;
+        /* nor any facet whose plane holds the ray's origin (a neighbour in the plane of the
+         * facet left, met at a shared edge by the floats' rounding): met only at t = 0 */
+        if (t == skip ||
+            fabs(v3_dot(v3_sub(o, v3(a[0], a[1], a[2])), nv)) <= 1e-9 * me->size) {
+            t_near = rh.ray.tfar * (1.0 + 1e-6) + 1e-9 * me->size;
+            continue;
+        }
         double rn = v3_dot(r, nv);
         double tt = fabs(rn) > 1e-12 ? v3_dot(v3_sub(v3(a[0], a[1], a[2]), o), nv) / rn
                                      : rh.ray.tfar;
