@@ -74,16 +74,35 @@ enum br_status br_model_drawing(const struct br_model *m, int rings, int segment
     }
 
     /* vertices on the shape z = f(u) over the elliptical base, apex first, then ring by ring;
-     * frame A is the shape's coordinates moved to the reflector CM */
+     * frame A is the shape's coordinates moved to the reflector CM. A kind with ray queries
+     * (a mesh, the groove) has the rectangle |x| <= a, |y| <= b for its base: each ring is
+     * stretched onto it (segments a multiple of 8 put vertices on its corners, a multiple of 4
+     * on the groove's fold), and the surface is found by a ray from below (a point a mesh
+     * leaves open goes on its lowest plane, facing +z_A) */
     const double a = sh->a, b = sh->b;
     vec3 o = m->surface_offset;
     double reach = 0.0;
     for (int k = 0; k <= rings; k++) {
-        double u = (double)k / rings, f, df;
-        br_shape_eval(sh, u, &f, &df);
+        double u = (double)k / rings, f = 0.0, df = 0.0;
+        if (sh->type->eval) br_shape_eval(sh, u, &f, &df);
         for (int l = 0; l < (k ? segments : 1); l++) {
             double t = 2.0 * M_PI * l / segments;
             int v = k ? 1 + (k - 1) * segments + l : 0;
+            if (!sh->type->eval) {
+                double stretch = u / fmax(fabs(cos(t)), fabs(sin(t)));
+                double hx = fmax(-a, fmin(a, a * stretch * cos(t))) - o.x;
+                double hy = fmax(-b, fmin(b, b * stretch * sin(t))) - o.y;
+                vec3 q, n;
+                if (!br_ray_hit(m, v3(hx, hy, m->surface_zmin - 1.0), v3(0, 0, 1), &q, &n)) {
+                    q = v3(hx, hy, m->surface_zmin);
+                    n = v3(0, 0, 1);
+                }
+                if (n.z < 0.0) n = v3_scale(n, -1.0);
+                v3_store(q, d->vertices + 3 * v);
+                v3_store(n, d->normals + 3 * v);
+                reach = fmax(reach, v3_norm(q));
+                continue;
+            }
             vec3 x = v3_sub(v3(a * u * cos(t), b * u * sin(t), f), o);
             v3_store(x, d->vertices + 3 * v);
             /* the normal from the gradient of f(u), as the elements have it (the apex's +z_A) */
