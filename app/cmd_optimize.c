@@ -10,7 +10,7 @@
 
 static const char optimize_help[] =
     "usage: beamrider optimize [CASE_DIR] --vary NAME=LO:HI[:log] [--vary ...]\n"
-    "                          [--objective decay|domain|power|mass] [--stable]\n"
+    "                          [--objective decay|domain|power|mass] [--modes LIST] [--stable]\n"
     "                          [--power-budget MW] [--bounce-max F] [--method simplex|gradient]\n"
     "                          [--starts N] [--iterations N] [--tolerance T] [--seed S]\n"
     "                          [--landscape N] [--check-run T] [--no-plot] [--out DIR] ...\n"
@@ -33,6 +33,8 @@ static const char optimize_help[] =
     "options:\n"
     "  --vary NAME=LO:HI[:log]  a design parameter and its bounds (up to 8)\n"
     "  --objective WHAT    decay (default), domain, power or mass\n"
+    "  --modes LIST        the decay objective over these mode kinds only (comma-separated:\n"
+    "                      hopping, pendulum-yo-yo, hinge, slider, other)\n"
     "  --stable            constraint: the verdict is not unstable\n"
     "  --power-budget MW   constraint: the levitation power at most this\n"
     "  --bounce-max F      constraint: at most this share of the reflected power strikes again\n"
@@ -131,6 +133,29 @@ static int parse_real(const char *opt, const char *arg, double lo, double *out)
     return 0;
 }
 
+/* "hinge,pendulum-yo-yo": a set of mode kinds by their names */
+static int parse_modes(const char *arg, unsigned *kinds)
+{
+    *kinds = 0;
+    char list[256];
+    snprintf(list, sizeof list, "%s", arg);
+    for (char *save = NULL, *w = strtok_r(list, ",", &save); w; w = strtok_r(NULL, ",", &save)) {
+        int k = 0;
+        while (k <= BR_MODE_OTHER && strcmp(w, br_mode_kind_name((enum br_mode_kind)k))) k++;
+        if (k > BR_MODE_OTHER) {
+            fprintf(stderr, "beamrider optimize: --modes: no mode kind '%s' (hopping, "
+                            "pendulum-yo-yo, hinge, slider, other, free rotation)\n", w);
+            return -1;
+        }
+        *kinds |= 1u << k;
+    }
+    if (!*kinds) {
+        fprintf(stderr, "beamrider optimize: --modes: give mode kinds, comma-separated\n");
+        return -1;
+    }
+    return 0;
+}
+
 /* the design x of the problem applied to the case: its eigenvalues (tangent form) */
 static int eigen_of(const struct br_params *base, const struct br_design_problem *pb,
                     const double *x, struct br_stability *out)
@@ -162,6 +187,7 @@ int cmd_optimize(int argc, char **argv)
         {"domain-rmax", required_argument, 0, 'R'},  {"domain-step", required_argument, 0, 'D'},
         {"domain-tol", required_argument, 0, 'T'},   {"no-plot", no_argument, 0, 'N'},
         {"threads", required_argument, 0, 'j'},      {"quiet", no_argument, 0, 'q'},
+        {"modes", required_argument, 0, 'K'},
         {"help", no_argument, 0, 'h'},               {0, 0, 0, 0}};
     struct cli_case c = {0};
     const char *out = NULL;
@@ -243,6 +269,9 @@ int cmd_optimize(int argc, char **argv)
         case 'D': if (parse_real("--domain-step", optarg, 0, &pb.domain_dr)) return EXIT_BAD_INPUT; break;
         case 'T': if (parse_real("--domain-tol", optarg, 0, &pb.domain_tol)) return EXIT_BAD_INPUT; break;
         case 'N': plot = 0; break;
+        case 'K':
+            if (parse_modes(optarg, &pb.mode_kinds)) return EXIT_BAD_INPUT;
+            break;
         case 'j':
             if (cli_parse_count("optimize", "--threads", optarg, 1, BR_MAX_THREADS, &threads))
                 return EXIT_BAD_INPUT;

@@ -959,7 +959,7 @@ long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
 
 /* What a design is judged by: the slowest decay rate of the modes that should decay (-max Re
  * lambda over every mode but the structural zeros, and the hopping mode unless the slider is
- * free; 1/s, larger is better), the domain's radius along +X (the boundary along one ray, m,
+ * free; or over the kinds of mode_kinds; 1/s, larger is better), the domain's radius along +X (the boundary along one ray, m,
  * larger), the levitation power (W, smaller), the vehicle's mass (kg, smaller). */
 enum br_objective { BR_OBJECTIVE_DECAY, BR_OBJECTIVE_DOMAIN, BR_OBJECTIVE_POWER, BR_OBJECTIVE_MASS };
 const char *br_objective_name(enum br_objective o); /* "decay", "domain", "power", "mass" */
@@ -997,6 +997,9 @@ struct br_design_problem {
     int starts, max_iter;
     double tol;
     unsigned long seed;
+    /* the decay objective's modes: a set of (1 << enum br_mode_kind); 0 the modes that should
+     * decay (above) */
+    unsigned mode_kinds;
 };
 
 /* One design judged. status: BR_OK, or the physical outcome that keeps it from being judged

@@ -520,11 +520,12 @@ class Optimum:
 
 def optimize(params, vary, objective="decay", stable=False, power_budget=None, bounce_max=None,
              domain=None, method="simplex", starts=4, iterations=300, tolerance=1e-5, seed=1,
-             progress=None):
+             modes=None, progress=None):
     """Search the design parameters `vary` = {"hinge_freq": (1e-5, 30, "log"), ...} (bounds,
     optionally searched in the logarithm) for the best `objective`: "decay" (the slowest decay
     rate, 1/s, largest), "domain" (the radius along +X, m, largest; `domain` = (rmax, step,
-    tol), default from the case's bound radius), "power" or "mass" (least). Constraints:
+    tol), default from the case's bound radius), "power" or "mass" (least); `modes` = ("hinge",
+    ...) restricts the decay to those kinds of mode. Constraints:
     `stable`, `power_budget` (W), `bounce_max`. `progress(start, iteration, design)` for every
     design judged; True stops the search (beamrider.Interrupted)."""
     if not isinstance(params, Params):
@@ -551,6 +552,12 @@ def optimize(params, vary, objective="decay", stable=False, power_budget=None, b
     if objective == "domain":
         rmax = Model(params).bounds[0]
         pb.domain_rmax, pb.domain_dr, pb.domain_tol = domain or (rmax, rmax / 20, rmax / 1000)
+    for kind in modes or ():
+        codes = [k for k in range(lib.BR_MODE_OTHER + 1)
+                 if _string(lib.br_mode_kind_name(k)) == kind]
+        if not codes:
+            raise ValueError(f"modes: no mode kind {kind!r}")
+        pb.mode_kinds |= 1 << codes[0]
     pb.method = _METHODS[method]
     pb.starts, pb.max_iter, pb.tol, pb.seed = int(starts), int(iterations), float(tolerance), seed
     names = [n for n, _ in items]

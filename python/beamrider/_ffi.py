@@ -308,6 +308,7 @@ struct br_design_problem {
     int starts, max_iter;
     double tol;
     unsigned long seed;
+    unsigned mode_kinds;
 };
 struct br_design_eval {
     double x[8];

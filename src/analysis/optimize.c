@@ -33,15 +33,21 @@ const char *br_objective_unit(enum br_objective o)
 
 static int maximised(enum br_objective o) { return o == BR_OBJECTIVE_DECAY || o == BR_OBJECTIVE_DOMAIN; }
 
-/* the slowest decay rate over the modes that should decay */
-static double slowest_decay(const struct br_model *m, const struct br_stability *st)
+/* the slowest decay rate over the modes of `kinds`, or over those that should decay */
+static double slowest_decay(const struct br_model *m, const struct br_stability *st,
+                            unsigned kinds)
 {
     double slowest = INFINITY;
     for (int i = 0; i < st->n; i++) {
         const enum br_mode_kind k = st->mode[i].kind;
-        if (k == BR_MODE_FREE_ROTATION || k == BR_MODE_QUATERNION_NORM || k == BR_MODE_LOCKED_JOINT)
-            continue;
-        if (k == BR_MODE_HOPPING && m->p.slider_locked) continue; /* only a slider damps it */
+        if (kinds) {
+            if (!(kinds & (1u << k))) continue;
+        } else {
+            if (k == BR_MODE_FREE_ROTATION || k == BR_MODE_QUATERNION_NORM ||
+                k == BR_MODE_LOCKED_JOINT)
+                continue;
+            if (k == BR_MODE_HOPPING && m->p.slider_locked) continue; /* only a slider damps it */
+        }
         slowest = fmin(slowest, -st->mode[i].re);
     }
     return isfinite(slowest) ? slowest : NAN;
@@ -94,7 +100,7 @@ enum br_status br_design_evaluate(const struct br_params *base, const struct br_
     if (!out->status) {
         out->verdict = eig.verdict;
         out->growth = eig.max_growth;
-        out->decay = slowest_decay(m, &eig);
+        out->decay = slowest_decay(m, &eig, pb->mode_kinds);
     }
     if (!out->status && pb->objective == BR_OBJECTIVE_DOMAIN) {
         struct br_domain_hooks hooks = {0};

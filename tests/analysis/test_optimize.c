@@ -1,6 +1,7 @@
-/* design optimisation: the optimum of a one-parameter problem against a dense scan of it, a
- * closed-form optimum (the lightest ball lies at the bound, lighter by rho 4/3 pi (r0^3 - lo^3)),
- * a constraint no design meets, and the time run that checks a decay rate */
+/* design optimisation: closed-form optima (the critical damping of the hinge mode: the ball
+ * turning about its centre on the hinge's spring; the lightest ball at the bound), the optimum
+ * of a one-parameter problem against a dense scan of it, a constraint no design meets, and the
+ * time run that checks a decay rate */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -114,10 +115,42 @@ static void time_run_confirms(const struct br_params *base)
     CHECK(run.last_peak < 0.2 * run.first_peak, "and its lateral motion has died down");
 }
 
+/* With the hinge at the ball's centre the hinge mode is the ball turning about its centre
+ * against the rest: two bodies on a spring k and dashpot c, with the reduced inertia
+ * mu = I_A I_B / (I_A + I_B) ~ I_B = (2/5) m r^2. Its slower root decays fastest at critical
+ * damping, c = 2 sqrt(k mu), at the rate sqrt(k / mu). I_B / I_A ~ 6e-4 and the beam's hold on
+ * the reflector move both by about that: 2e-3 */
+static void critical_hinge_damping(const struct br_params *base)
+{
+    struct br_design_problem pb = problem(BR_OBJECTIVE_DECAY);
+    pb.require_stable = 0;
+    pb.mode_kinds = 1u << BR_MODE_HINGE;
+    pb.tol = 1e-9;
+    add(&pb, "hinge_damping", 1e-4, 1, 1);
+    struct br_optimize_result r;
+    struct br_error err;
+    CHECK(br_optimize(base, &pb, NULL, &r, &err) == BR_OK && r.found, "the search finds an optimum");
+    struct br_params q = *base;
+    br_params_set_value(&q, "hinge_damping", r.best.x[0], &err);
+    struct br_model *m = test_model(&q);
+    double k, c;
+    br_model_joint_constants(m, 0, &k, &c);
+    struct br_mass_props ball;
+    br_model_mass_props(m, BR_BODY_BALL, &ball);
+    const double IB = 0.4 * ball.mass * q.ball_radius * q.ball_radius;
+    printf("  hinge mode: optimum zeta %.6g, c %.6g N m s (critical 2 sqrt(k I_B) %.6g), rate "
+           "%.6g 1/s (sqrt(k / I_B) %.6g)\n",
+           r.best.x[0], c, 2 * sqrt(k * IB), r.best.decay, sqrt(k / IB));
+    CHECK_REL(c, 2 * sqrt(k * IB), 2e-3, "the optimum is the hinge mode's critical damping");
+    CHECK_REL(r.best.decay, sqrt(k / IB), 2e-3, "decaying at sqrt(k / I_B)");
+    br_model_free(m);
+}
+
 int main(void)
 {
     struct br_params base;
     br_params_case("damped34-released", &base, NULL);
+    critical_hinge_damping(&base);
     damping_against_scan(&base);
     lightest_ball(&base);
     impossible_budget(&base);
