@@ -116,22 +116,28 @@ void br_strike_margins(const struct br_model *m, const struct br_ray_region *g,
             margin[i] = br_strike_margin(m, g, b, v3(px[i], py[i], pz[i]), v3(nx[i], ny[i], nz[i]));
         return;
     }
-    /* as br_strike_margin, written without branches so that it vectorises */
-    const double c0 = m->p.shape[0], c1 = m->p.shape[1];
+    /* A cone: as br_strike_margin, written without branches so that it vectorises, and
+     * cheaper. The light's direction need not be unit (the ray's end point is the same for any
+     * length of r), and the margin z' + |c1| rho at the end (z' the height above the apex
+     * plane, less the tolerance; rho the normalised radius) is replaced by the function of the
+     * same sign and zeros without the root: z'^2 + c1^2 rho^2 where z' >= 0, else
+     * c1^2 rho^2 - z'^2 (continuous, as the refinement of an edge needs). */
+    const double c0 = m->p.shape[0], c1 = m->p.shape[1], k = c1 * c1;
     const int point = b->beam->type->family == BR_BEAM_POINT;
     const double fp = point ? 1.0 : 0.0, fc = 1.0 - fp;
     const double ex = b->axis.x, ey = b->axis.y, ez = b->axis.z;
 #pragma omp simd
     for (int i = 0; i < n; i++) {
         double sx = px[i] + b->d.x, sy = py[i] + b->d.y, sz = pz[i] + b->d.z;
-        double inv = fp / sqrt(sx * sx + sy * sy + sz * sz);
-        double ux = sx * inv + fc * ex, uy = sy * inv + fc * ey, uz = sz * inv + fc * ez;
+        double ux = sx * fp + fc * ex, uy = sy * fp + fc * ey, uz = sz * fp + fc * ez;
         int lit = !point | (sx * ex + sy * ey + sz * ez > 0.0);
         double un = ux * nx[i] + uy * ny[i] + uz * nz[i];
         vec3 p = v3(px[i], py[i], pz[i]);
         vec3 r = v3(ux - 2 * un * nx[i], uy - 2 * un * ny[i], uz - 2 * un * nz[i]);
         double t = ray_end(g, p, r);
-        double end = t > 0.0 ? cone_margin(g, c0, c1, p, r, t) : -g->tol;
+        double qx = (p.x + t * r.x + g->off.x) * g->ia, qy = (p.y + t * r.y + g->off.y) * g->ib;
+        double z = p.z + t * r.z - c0 + g->off.z - g->tol, kr = k * (qx * qx + qy * qy);
+        double end = t > 0.0 ? (z >= 0.0 ? z * z + kr : kr - z * z) : -g->tol * g->tol;
         margin[i] = lit & (un > 0.0) ? end : -1.0;
     }
 }

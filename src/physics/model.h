@@ -137,8 +137,8 @@ int br_ray_hit(const struct br_model *m, vec3 o, vec3 r, vec3 *q, vec3 *n);
 struct br_ray_region br_ray_region_of(const struct br_model *m);
 /* how far past an analytic surface the specular ray from its point p (normal n, frame A) in
  * the beam b reaches before it leaves the region (m): >= 0 when it strikes again; continuous in
- * p and n where lit, -1 where unlit; and the same for every point of a set (vectorised for
- * cones) */
+ * p and n where lit, -1 where unlit; and for every point of a set a function of the same sign
+ * and zeros, continuous where lit (vectorised for cones, whose values are not lengths) */
 double br_strike_margin(const struct br_model *m, const struct br_ray_region *g,
                         const struct br_beam_view *b, vec3 p, vec3 n);
 void br_strike_margins(const struct br_model *m, const struct br_ray_region *g,
