@@ -53,7 +53,7 @@ set(BR_SOURCES
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
   src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
-  src/io/record.c)
+  src/io/record.c src/analysis/studies.c)
 
 # the pages' templates (HTML and JavaScript kept as such) compiled in as strings
 set(BR_PAGES animation domain viewer)

@@ -229,35 +229,6 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
     return EXIT_OK;
 }
 
-/* whether the search's quadrant (x >= 0, y >= 0) mirrors into the other three: the case must
- * be unchanged by the reflections x -> -x and y -> -y each. The reflector (its half-spans a, b
- * and beam exponents n_x, n_y may differ: each is even in its own coordinate), the beam and the
- * source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis, hinge axes along
- * x or y (a reflection maps them onto themselves, up to sign) at zero angle and rate, no slider
- * offset along a tilted mast, and a start at rest apart from the (x, y) offset: no velocity,
- * attitude or rate (a spin turns the other way in a mirror). The beam's axis neither moved nor
- * tilted, no jitter (a path across the beam has no mirror image), and a ring beam's lobes
- * even in number (x -> -x maps a lobe at angle a to pi - a, another lobe only when K is even). */
-static int symmetric(const struct br_params *p)
-{
-    const struct br_initial *ic = &p->initial;
-    int sym = 1;
-    for (int i = 0; i < 2; i++) sym &= p->beam_offset[i] == 0 && p->beam_tilt_deg[i] == 0;
-    sym &= p->jitter == BR_JITTER_NONE || p->jitter_rms == 0;
-    sym &= strcmp(p->beam, "ring") || p->ring_lobes % 2 == 0 || p->ring_radius == 0;
-    for (int i = 0; i < 3; i++)
-        sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
-    sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;
-    sym &= p->r1[0] == 0 && p->r1[1] == 0 && p->r2[0] == 0 && p->r2[1] == 0;
-    for (int j = 0; j < 2; j++) {
-        const double *e = p->joint_axis[j];
-        int along_x = e[1] == 0 && e[2] == 0, along_y = e[0] == 0 && e[2] == 0;
-        sym &= (p->hinge_locked[j] || along_x || along_y) && p->hinge_angle_deg[j] == 0 &&
-               p->hinge_rate_deg_s[j] == 0;
-    }
-    return sym;
-}
-
 static int finish_checkpoint(struct br_checkpoint *ck, enum br_status st, int rc)
 {
     br_checkpoint_close(ck, st == BR_OK && rc == EXIT_OK);
@@ -415,7 +386,8 @@ int cmd_boundary(int argc, char **argv)
         cli_report(&err);
         rc = cli_exit_code(st);
     } else {
-        if (br_write_boundary(r.rec.out, bx, by, n, symmetric(&r.c.p), r.plot, &err)) {
+        if (br_write_boundary(r.rec.out, bx, by, n, br_boundary_symmetric(&r.c.p), r.plot,
+                              &err)) {
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }

@@ -952,6 +952,20 @@ int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sa
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
 
+/* ---- the studies' decisions, made once for every client ------------------------------------ */
+
+/* 1 when the boundary search's quadrant (x >= 0, y >= 0) mirrors into the other three: the
+ * case is unchanged by the reflections x -> -x and y -> -y each (the reflector, the beam and
+ * its source on the z axis, no lateral gravity, the mast and hinge axes on the axes, a start
+ * at rest apart from the (x, y) offset, a steady beam whose axis is neither moved nor tilted). */
+int br_boundary_symmetric(const struct br_params *p);
+
+/* The first quadrant's boundary (x[i], y[i]), i < n, reflected into all four quadrants in order
+ * round the origin: 4 n points into x4, y4 - quadrant 1 as given, 2 reversed with x negated,
+ * 3 with both negated, 4 reversed with y negated - and into quadrant[] (may be NULL) 1 to 4. */
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant);
+
 #ifdef __cplusplus
 }
 #endif

@@ -403,34 +403,40 @@ void br_checkpoint_remove_all(const char *dir, const char *name)
 enum br_status br_write_boundary(const char *dir, const double *x, const double *y, int n,
                                  int symmetric, int plot, struct br_error *err)
 {
+    /* the points as written: the first quadrant's, or all four in order round the origin */
+    const int nq = symmetric ? 4 : 1, total = nq * n;
+    double *xs = malloc(sizeof *xs * (size_t)(total ? total : 1));
+    double *ys = malloc(sizeof *ys * (size_t)(total ? total : 1));
+    int *quad = malloc(sizeof *quad * (size_t)(total ? total : 1));
     struct br_atomic_file f;
-    enum br_status s = br_atomic_open(&f, dir, "bnd_data.m", err);
-    if (s) return s;
+    enum br_status s = BR_OK;
+    if (!xs || !ys || !quad) {
+        s = br_fail(err, BR_ERR_NOMEM, NULL, "no memory for %d boundary points", total);
+        goto done;
+    }
+    if (symmetric) br_boundary_mirror(x, y, n, xs, ys, quad);
+    else
+        for (int i = 0; i < n; i++) xs[i] = x[i], ys[i] = y[i], quad[i] = 1;
+    if ((s = br_atomic_open(&f, dir, "bnd_data.m", err))) goto done;
     fprintf(f.fp, "%% beamrider boundary search (the memo's mode 2): boundary points (x*, y*), m\n");
     fprintf(f.fp, "bndry = [\n");
     for (int i = 0; i < n; i++) fprintf(f.fp, " %.10g %.10g\n", x[i], y[i]);
     fprintf(f.fp, "];\n");
     if (symmetric) {
-        /* the four quadrants in order round the origin */
         fprintf(f.fp, "%% reflected into all quadrants (the case is symmetric in x and y)\n"
                       "bndry_full = [\n");
-        for (int q = 0; q < 4; q++)
-            for (int k = 0; k < n; k++) {
-                int i = q % 2 ? n - 1 - k : k;
-                fprintf(f.fp, " %.10g %.10g\n", (q == 1 || q == 2 ? -1 : 1) * x[i],
-                        (q >= 2 ? -1 : 1) * y[i]);
-            }
+        for (int j = 0; j < total; j++) fprintf(f.fp, " %.10g %.10g\n", xs[j], ys[j]);
         fprintf(f.fp, "];\n");
     }
-    if ((s = br_atomic_commit(&f, err))) return s;
-    if ((s = br_atomic_open(&f, dir, "boundary.csv", err))) return s;
+    if ((s = br_atomic_commit(&f, err))) goto done;
+    if ((s = br_atomic_open(&f, dir, "boundary.csv", err))) goto done;
     fprintf(f.fp, "x_m,y_m,quadrant\n");
-    for (int q = 0; q < (symmetric ? 4 : 1); q++)
-        for (int k = 0; k < n; k++) {
-            int i = q % 2 ? n - 1 - k : k;
-            fprintf(f.fp, "%.10g,%.10g,%d\n", (q == 1 || q == 2 ? -1 : 1) * x[i],
-                    (q >= 2 ? -1 : 1) * y[i], q + 1);
-        }
+    for (int j = 0; j < total; j++) fprintf(f.fp, "%.10g,%.10g,%d\n", xs[j], ys[j], quad[j]);
+done:
+    free(xs);
+    free(ys);
+    free(quad);
+    if (s) return s;
     if ((s = br_atomic_commit(&f, err)) || !plot) return s;
     if ((s = br_atomic_open(&f, dir, "boundary.gp", err))) return s;
     fprintf(f.fp, "# beamrider boundary; run again with: gnuplot boundary.gp (in this directory)\n"

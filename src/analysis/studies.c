@@ -1,0 +1,51 @@
+/* what the studies decide beyond running points: when a boundary mirrors into four quadrants,
+ * how the shares of a map run on several processes merge, the fast numerics and default axes of
+ * a map, a sweep's stable ranges and the distinct frequencies of a linearisation. Every client
+ * (the command line, the Python package) takes them from here, so that they agree. */
+#include <math.h>
+#include <string.h>
+
+#include "core/error.h"
+
+/* ---- the boundary's quadrants -------------------------------------------------------------- */
+
+/* the case must be unchanged by the reflections x -> -x and y -> -y each. The reflector (its
+ * half-spans a, b and beam exponents n_x, n_y may differ: each is even in its own coordinate),
+ * the beam and the source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis,
+ * hinge axes along x or y (a reflection maps them onto themselves, up to sign) at zero angle and
+ * rate, and a start at rest apart from the (x, y) offset: no velocity, attitude or rate (a spin
+ * turns the other way in a mirror). The beam's axis neither moved nor tilted, no jitter (a path
+ * across the beam has no mirror image), and a ring beam's lobes even in number (x -> -x maps a
+ * lobe at angle a to pi - a, another lobe only when K is even). */
+int br_boundary_symmetric(const struct br_params *p)
+{
+    const struct br_initial *ic = &p->initial;
+    int sym = 1;
+    for (int i = 0; i < 2; i++) sym &= p->beam_offset[i] == 0 && p->beam_tilt_deg[i] == 0;
+    sym &= p->jitter == BR_JITTER_NONE || p->jitter_rms == 0;
+    sym &= strcmp(p->beam, "ring") || p->ring_lobes % 2 == 0 || p->ring_radius == 0;
+    for (int i = 0; i < 3; i++)
+        sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
+    sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;
+    sym &= p->r1[0] == 0 && p->r1[1] == 0 && p->r2[0] == 0 && p->r2[1] == 0;
+    for (int j = 0; j < 2; j++) {
+        const double *e = p->joint_axis[j];
+        int along_x = e[1] == 0 && e[2] == 0, along_y = e[0] == 0 && e[2] == 0;
+        sym &= (p->hinge_locked[j] || along_x || along_y) && p->hinge_angle_deg[j] == 0 &&
+               p->hinge_rate_deg_s[j] == 0;
+    }
+    return sym;
+}
+
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant)
+{
+    /* quadrants 2 and 4 run backwards, so that the curve goes on round the origin */
+    for (int q = 0, j = 0; q < 4; q++)
+        for (int k = 0; k < n; k++, j++) {
+            int i = q % 2 ? n - 1 - k : k;
+            x4[j] = (q == 1 || q == 2 ? -1 : 1) * x[i];
+            y4[j] = (q >= 2 ? -1 : 1) * y[i];
+            if (quadrant) quadrant[j] = q + 1;
+        }
+}
