@@ -2,7 +2,6 @@
  * and complete maps). Under mpirun (Open MPI) the map's points and rays are shared by ranks. */
 #include <errno.h>
 #include <getopt.h>
-#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -433,38 +432,17 @@ static int agree(int mpi, int value)
 }
 
 #ifdef BR_WITH_MPI
-/* rank 0 gathers every rank's share; points not run by a rank carry INT_MAX / -inf */
-static void gather(struct br_domain_point *pts, int count, double *rays, int nrays, int rank,
+/* rank 0 gathers every rank's share: the library's buffers, merged by the largest value */
+static void gather(struct br_domain_point *pts, int64_t count, double *rays, int nrays, int rank,
                    int ranks)
 {
-    int *st = malloc(sizeof *st * (size_t)count), *st_all = malloc(sizeof *st * (size_t)count);
-    double *te = malloc(sizeof *te * (size_t)count), *te_all = malloc(sizeof *te * (size_t)count);
-    for (int i = 0; i < count; i++) {
-        int mine = i % ranks == rank;
-        st[i] = mine ? (int)pts[i].status : INT_MAX;
-        te[i] = mine ? pts[i].t_end : -INFINITY;
-    }
-    MPI_Reduce(st, st_all, count, MPI_INT, MPI_MIN, 0, MPI_COMM_WORLD);
-    MPI_Reduce(te, te_all, count, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
-    if (rank == 0)
-        for (int i = 0; i < count; i++) {
-            pts[i].status = (enum br_status)st_all[i];
-            pts[i].t_end = te_all[i];
-        }
-    if (nrays > 0) {
-        double *rr = malloc(sizeof *rr * (size_t)nrays), *rr_all = malloc(sizeof *rr * (size_t)nrays);
-        for (int k = 0; k < nrays; k++)
-            rr[k] = k % ranks == rank ? (isnan(rays[k]) ? -1.0 : rays[k]) : -INFINITY;
-        MPI_Reduce(rr, rr_all, nrays, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
-        if (rank == 0)
-            for (int k = 0; k < nrays; k++) rays[k] = rr_all[k] < 0 ? NAN : rr_all[k];
-        free(rr);
-        free(rr_all);
-    }
-    free(st);
-    free(st_all);
-    free(te);
-    free(te_all);
+    size_t size = br_domain_share_size(count, nrays);
+    double *mine = malloc(sizeof *mine * size), *all = malloc(sizeof *all * size);
+    br_domain_share_pack(pts, count, rays, nrays, rank, ranks, mine);
+    MPI_Reduce(mine, all, (int)size, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (rank == 0) br_domain_share_unpack(all, pts, count, rays, nrays);
+    free(mine);
+    free(all);
 }
 #endif
 
@@ -610,7 +588,7 @@ setup_done:;
     /* one outcome for all ranks before the gather, which every rank must join or none */
     enum br_status all = (enum br_status)agree(mpi, (int)st);
 #ifdef BR_WITH_MPI
-    if (mpi && all == BR_OK) gather(pts, (int)total, rays, nrays, r.rank, r.ranks);
+    if (mpi && all == BR_OK) gather(pts, total, rays, nrays, r.rank, r.ranks);
 #endif
     if (st == BR_INTERRUPTED || (!st && all == BR_INTERRUPTED)) {
         if (r.rank == 0 || st)

@@ -966,6 +966,19 @@ int br_boundary_symmetric(const struct br_params *p);
 void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
                         int *quadrant);
 
+/* A map (and its rays) run in shares, hooks->rank of hooks->ranks (point or ray k is rank
+ * k % ranks's), merges into the whole through one buffer of br_domain_share_size doubles per
+ * share: br_domain_share_pack puts a share's results in and -inf for the others',
+ * br_domain_share_merge takes the element-wise largest of two buffers (what MPI_MAX does in a
+ * reduction over the ranks), and br_domain_share_unpack writes the merged results into the
+ * points' status and t_end and the rays' radii (entries no share held are left as they are). */
+size_t br_domain_share_size(int64_t count, int nrays);
+void br_domain_share_pack(const struct br_domain_point *pts, int64_t count, const double *rays,
+                          int nrays, int rank, int ranks, double *buf);
+void br_domain_share_merge(double *into, const double *buf, size_t size);
+void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int64_t count,
+                            double *rays, int nrays);
+
 #ifdef __cplusplus
 }
 #endif

@@ -49,3 +49,46 @@ void br_boundary_mirror(const double *x, const double *y, int n, double *x4, dou
             if (quadrant) quadrant[j] = q + 1;
         }
 }
+
+/* ---- a map's shares ------------------------------------------------------------------------ */
+
+/* each point's status and t_end, then the rays; -inf where the share does not hold it, so that
+ * the largest over the shares is the one that does. A ray with no crossing (NaN) goes as -1,
+ * below every radius (a NaN would not survive a maximum) */
+size_t br_domain_share_size(int64_t count, int nrays)
+{
+    return 2 * (size_t)(count > 0 ? count : 0) + (size_t)(nrays > 0 ? nrays : 0);
+}
+
+void br_domain_share_pack(const struct br_domain_point *pts, int64_t count, const double *rays,
+                          int nrays, int rank, int ranks, double *buf)
+{
+    if (ranks < 1) ranks = 1;
+    for (int64_t i = 0; i < count; i++) {
+        int mine = i % ranks == rank;
+        buf[2 * i] = mine ? (double)pts[i].status : -INFINITY;
+        buf[2 * i + 1] = mine ? pts[i].t_end : -INFINITY;
+    }
+    double *r = buf + 2 * count;
+    for (int k = 0; k < nrays; k++)
+        r[k] = k % ranks == rank ? (isnan(rays[k]) ? -1.0 : rays[k]) : -INFINITY;
+}
+
+void br_domain_share_merge(double *into, const double *buf, size_t size)
+{
+    for (size_t i = 0; i < size; i++)
+        if (buf[i] > into[i]) into[i] = buf[i];
+}
+
+void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int64_t count,
+                            double *rays, int nrays)
+{
+    for (int64_t i = 0; i < count; i++) {
+        if (buf[2 * i] == -INFINITY) continue;
+        pts[i].status = (enum br_status)(int)buf[2 * i];
+        pts[i].t_end = buf[2 * i + 1];
+    }
+    const double *r = buf + 2 * count;
+    for (int k = 0; k < nrays; k++)
+        if (r[k] != -INFINITY) rays[k] = r[k] < 0 ? NAN : r[k];
+}

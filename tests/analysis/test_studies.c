@@ -56,8 +56,57 @@ static void mirror(void)
     CHECK(br_boundary_symmetric(&t), "four ring lobes do");
 }
 
+/* a map run in two shares and merged is the map run whole, point for point and ray for ray
+ * (each point's run depends on its own values only, so the results are exactly equal) */
+static void shares(void)
+{
+    struct br_params p;
+    br_params_case("p-star", &p, NULL);
+    p.final_time = 3;
+    p.gauss_radial = 4;
+    p.gauss_angular = 12;
+    p.tolerance = 1e-8;
+    struct br_model *m = test_model(&p);
+    const struct br_sweep_axis axes[2] = {{"x0", -0.09, 0.09, 0.045}, {"y0", 0.0, 0.09, 0.045}};
+    enum { COUNT = 15, RAYS = 3 };
+    struct br_domain_point whole[COUNT], part[2][COUNT];
+    double rays_whole[RAYS], rays_part[2][RAYS];
+    struct br_error err;
+    struct br_domain_hooks hooks = {0};
+    hooks.ranks = 1;
+    int failed = br_domain_map(m, axes, 2, whole, NULL, &hooks, &err) != BR_OK ||
+                 br_domain_rays(m, RAYS, 0.1, 0.025, 0.005, rays_whole, NULL, &hooks, &err);
+    size_t size = br_domain_share_size(COUNT, RAYS);
+    CHECK(size == 2 * COUNT + RAYS, "a share's buffer: status and t_end per point, one per ray");
+    double buf[2][2 * COUNT + RAYS];
+    for (int r = 0; r < 2; r++) {
+        hooks.rank = r;
+        hooks.ranks = 2;
+        failed |= br_domain_map(m, axes, 2, part[r], NULL, &hooks, &err) != BR_OK ||
+                  br_domain_rays(m, RAYS, 0.1, 0.025, 0.005, rays_part[r], NULL, &hooks, &err);
+        br_domain_share_pack(part[r], COUNT, rays_part[r], RAYS, r, 2, buf[r]);
+    }
+    CHECK(!failed, "the whole map and both shares ran");
+    br_domain_share_merge(buf[0], buf[1], size);
+    br_domain_share_unpack(buf[0], part[0], COUNT, rays_part[0], RAYS);
+    int same = 1, bounded = 0;
+    for (int i = 0; i < COUNT; i++) {
+        same &= part[0][i].status == whole[i].status && part[0][i].t_end == whole[i].t_end &&
+                part[0][i].value[0] == whole[i].value[0] && part[0][i].value[1] == whole[i].value[1];
+        bounded += whole[i].status == BR_OK;
+    }
+    for (int k = 0; k < RAYS; k++)
+        same &= rays_part[0][k] == rays_whole[k] || (isnan(rays_part[0][k]) && isnan(rays_whole[k]));
+    CHECK(same, "two shares merged: every point's status and t_end and every ray's radius as the "
+                "whole run's");
+    CHECK(bounded > 0 && bounded < COUNT, "the map holds bounded and unbounded points (so the "
+                                          "merge had both kinds to carry)");
+    br_model_free(m);
+}
+
 int main(void)
 {
     mirror();
+    shares();
     return check_summary();
 }
