@@ -213,13 +213,7 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
     cli_run_init(&r->rec, cmd, argc, argv, &r->c, r->out);
     int rc = cli_load(&r->c);
     if (rc) return rc;
-    if (r->fast) {
-        r->c.p.quadrature = BR_QUAD_POLAR_GAUSS;
-        r->c.p.integrator = BR_INTEGRATOR_RK8PD;
-        r->c.p.gauss_radial = 6;
-        r->c.p.gauss_angular = 24;
-        r->c.p.tolerance = 1e-8;
-    }
+    if (r->fast) br_params_use_fast_numerics(&r->c.p);
     if ((rc = cli_model(&r->c, m))) return rc;
     /* the bounds as the model resolved them (they depend on the beam) */
     r->c.p.bound_radius = br_model_params(*m)->bound_radius;
@@ -521,12 +515,7 @@ int cmd_domain(int argc, char **argv)
     int rc = prepare(&r, argc, argv, "domain", &m);
     if (rc) goto setup_done;
     p = br_model_params(m);
-    if (!naxes) {
-        double R = p->bound_radius;
-        axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
-        axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
-        naxes = 2;
-    }
+    if (!naxes) naxes = br_domain_default_axes(m, axes);
     dr = axes[0].step;
     rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
     tol = ray_tol > 0 ? ray_tol : dr / 64;

@@ -979,6 +979,14 @@ void br_domain_share_merge(double *into, const double *buf, size_t size);
 void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int64_t count,
                             double *rays, int nrays);
 
+/* The numerics for maps of many points (the domain command's --fast): polar Gauss 6 x 24 and
+ * the adaptive rk8pd at tolerance 1e-8. */
+void br_params_use_fast_numerics(struct br_params *p);
+
+/* A map's default grid: x0 and y0 each over -R to R in steps of R / 10, R the bound_radius the
+ * model resolved; fills axes[0], axes[1] and returns 2. */
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
+
 #ifdef __cplusplus
 }
 #endif

@@ -435,15 +435,13 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     24, rk8pd at 1e-8). `progress(done, total)`; True stops it."""
     if fast:
         params = params.copy()
-        params._p.quadrature = lib.BR_QUAD_POLAR_GAUSS
-        params._p.integrator = lib.BR_INTEGRATOR_RK8PD
-        params._p.gauss_radial = 6
-        params._p.gauss_angular = 24
-        params._p.tolerance = 1e-8
+        lib.br_params_use_fast_numerics(params._p)
     model = _model(params)
     if axes is None:
-        R = model._resolved.bound_radius
-        axes = {"x0": (-R, R, R / 10), "y0": (-R, R, R / 10)}
+        d = ffi.new("struct br_sweep_axis[2]")
+        n = lib.br_domain_default_axes(model._m, d)
+        axes = {ffi.string(d[i].name).decode(): (getattr(d[i], "from"), d[i].to, d[i].step)
+                for i in range(n)}
     items = _items(axes, 3)
     c, keep = _fill_axes(items)
     err = ffi.new("struct br_error *")

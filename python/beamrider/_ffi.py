@@ -295,6 +295,9 @@ void br_sim_record_free(struct br_sim_record *r);
 int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
+
+void br_params_use_fast_numerics(struct br_params *p);
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
 """
 
 # the header's macros used here

@@ -92,3 +92,13 @@ void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int6
     for (int k = 0; k < nrays; k++)
         if (r[k] != -INFINITY) rays[k] = r[k] < 0 ? NAN : r[k];
 }
+
+/* ---- a map's default grid ------------------------------------------------------------------ */
+
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2])
+{
+    const double R = br_model_params(m)->bound_radius;
+    axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
+    axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
+    return 2;
+}

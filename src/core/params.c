@@ -66,6 +66,15 @@ void br_params_use_memo_numerics(struct br_params *p)
     p->integrator = BR_INTEGRATOR_RK4;
 }
 
+void br_params_use_fast_numerics(struct br_params *p)
+{
+    p->quadrature = BR_QUAD_POLAR_GAUSS;
+    p->integrator = BR_INTEGRATOR_RK8PD;
+    p->gauss_radial = 6;
+    p->gauss_angular = 24;
+    p->tolerance = 1e-8;
+}
+
 const char *const br_case_names[] = {"fig18",           "p-star",         "damped34",
                                      "damped34-released", "damped34-slider", "laser-gaussian",
                                      NULL};

@@ -104,8 +104,34 @@ static void shares(void)
     br_model_free(m);
 }
 
+/* the fast numerics and a map's default grid */
+static void map_defaults(void)
+{
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    br_params_use_memo_numerics(&p);
+    br_params_use_fast_numerics(&p);
+    CHECK(p.quadrature == BR_QUAD_POLAR_GAUSS && p.integrator == BR_INTEGRATOR_RK8PD &&
+              p.tolerance == 1e-8,
+          "fast numerics: polar Gauss and rk8pd at 1e-8, whatever the case had");
+    struct br_model *m = test_model(&p);
+    CHECK(br_model_element_count(m) == 6 * 24, "fast numerics: 6 x 24 polar Gauss elements");
+    struct br_sweep_axis axes[2];
+    int n = br_domain_default_axes(m, axes);
+    const double R = 0.11; /* fig18's bound_radius resolves to max(a, b) = 11 cm */
+    CHECK(n == 2 && !strcmp(axes[0].name, "x0") && !strcmp(axes[1].name, "y0"),
+          "the default map is over x0 and y0");
+    for (int a = 0; a < 2; a++) {
+        CHECK_NEAR(axes[a].from, -R, 1e-15, "default axis from -bound_radius");
+        CHECK_NEAR(axes[a].to, R, 1e-15, "default axis to +bound_radius");
+        CHECK(br_sweep_axis_count(&axes[a]) == 21, "default axis in tenths of bound_radius: 21");
+    }
+    br_model_free(m);
+}
+
 int main(void)
 {
+    map_defaults();
     mirror();
     shares();
     return check_summary();
