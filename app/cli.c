@@ -440,23 +440,17 @@ double cli_now(void)
 
 void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char *out, size_t size)
 {
+    int count = br_sweep_stable_ranges(pt, n, floquet, NULL, 0);
+    double(*ranges)[2] = malloc(sizeof *ranges * (size_t)(count ? count : 1));
+    if (ranges) br_sweep_stable_ranges(pt, n, floquet, ranges, count);
     size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < n; i++) {
-        int j = i;
-        /* without spin the two tests agree: points with no Floquet result use the eigenvalues */
-        while (j < n && pt[j].status == BR_OK &&
-               (floquet && pt[j].has_floquet ? pt[j].floquet.verdict : pt[j].eig.verdict) !=
-                   BR_UNSTABLE)
-            j++;
-        if (j == i) continue;
+    for (int k = 0; ranges && k < count; k++)
         /* (past the end of `out` no pointer is formed: the text is only counted) */
         used += (size_t)snprintf(used < size ? out + used : NULL, used < size ? size - used : 0,
-                                 "%s%.6g to %.6g", used ? ", " : "", pt[i].value[0],
-                                 pt[j - 1].value[0]);
-        i = j - 1;
-    }
+                                 "%s%.6g to %.6g", used ? ", " : "", ranges[k][0], ranges[k][1]);
     if (!used) snprintf(out, size, "none");
+    free(ranges);
 }
 
 void cli_progress_start(struct cli_progress *pg, int quiet)

@@ -987,6 +987,13 @@ void br_params_use_fast_numerics(struct br_params *p);
  * model resolved; fills axes[0], axes[1] and returns 2. */
 int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
 
+/* The stable ranges of a one-axis sweep: runs of consecutive points that have a result whose
+ * verdict is not unstable - the Floquet test's where `floquet` is set and the point has one,
+ * the eigenvalues' otherwise - as the first and last value of the swept parameter in each.
+ * Writes up to `max` of them into `ranges` (may be NULL) and returns how many there are. */
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max);
+
 #ifdef __cplusplus
 }
 #endif

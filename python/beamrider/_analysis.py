@@ -293,6 +293,7 @@ class Sweep:
 
     def __init__(self, names, counts, pts, total):
         self.names = names
+        self._pts = pts  # (the library's points, for stable_ranges)
         shape = tuple(reversed(counts))
         self.shape = shape
         self.values = [np.array([pts[i].value[a] for i in range(total)]).reshape(shape)
@@ -328,19 +329,15 @@ class Sweep:
         self.stable = np.array(stable).reshape(shape)
 
     def stable_ranges(self):
-        """1-D sweeps: the stable windows as [(first, last), ...] of the swept values."""
+        """1-D sweeps: the stable windows as [(first, last), ...] of the swept values (the
+        Floquet test's verdict where the point has one)."""
         if len(self.names) != 1:
             raise ValueError("stable_ranges: a 1-D sweep")
-        out, start, x = [], None, self.values[0]
-        for i, ok in enumerate(self.stable):
-            if ok and start is None:
-                start = i
-            if not ok and start is not None:
-                out.append((x[start], x[i - 1]))
-                start = None
-        if start is not None:
-            out.append((x[start], x[-1]))
-        return out
+        n = len(self._pts)
+        count = lib.br_sweep_stable_ranges(self._pts, n, 1, ffi.NULL, 0)
+        out = ffi.new("double[][2]", max(count, 1))
+        lib.br_sweep_stable_ranges(self._pts, n, 1, out, count)
+        return [(out[k][0], out[k][1]) for k in range(count)]
 
     def __repr__(self):
         return f"Sweep({self.names}, {self.shape}, {int(self.stable.sum())} stable points)"

@@ -298,6 +298,8 @@ long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
 
 void br_params_use_fast_numerics(struct br_params *p);
 int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max);
 """
 
 # the header's macros used here

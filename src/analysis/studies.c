@@ -102,3 +102,27 @@ int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2
     axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
     return 2;
 }
+
+/* ---- a sweep's stable ranges --------------------------------------------------------------- */
+
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max)
+{
+    int count = 0;
+    for (int i = 0; i < n; i++) {
+        int j = i;
+        /* without spin the two tests agree: points with no Floquet result use the eigenvalues */
+        while (j < n && pts[j].status == BR_OK &&
+               (floquet && pts[j].has_floquet ? pts[j].floquet.verdict : pts[j].eig.verdict) !=
+                   BR_UNSTABLE)
+            j++;
+        if (j == i) continue;
+        if (ranges && count < max) {
+            ranges[count][0] = pts[i].value[0];
+            ranges[count][1] = pts[j - 1].value[0];
+        }
+        count++;
+        i = j - 1;
+    }
+    return count;
+}

@@ -129,8 +129,39 @@ static void map_defaults(void)
     br_model_free(m);
 }
 
+/* a sweep's stable ranges: the maximal runs of points with a result that is not unstable */
+static void stable_ranges(void)
+{
+    /* s: stable, u: unstable, f: no result; F: the eigenvalues stable but Floquet unstable */
+    const char pattern[] = "ssusfssFsu";
+    enum { N = sizeof pattern - 1 };
+    struct br_sweep_point pts[N];
+    memset(pts, 0, sizeof pts);
+    for (int i = 0; i < N; i++) {
+        pts[i].value[0] = 0.2 + 0.01 * i;
+        pts[i].status = pattern[i] == 'f' ? BR_ERR_CANNOT_LEVITATE : BR_OK;
+        pts[i].eig.verdict = pattern[i] == 'u' ? BR_UNSTABLE : BR_NEUTRALLY_STABLE;
+        pts[i].has_floquet = pattern[i] == 'F';
+        pts[i].floquet.verdict = BR_UNSTABLE;
+    }
+    double r[8][2];
+    int n = br_sweep_stable_ranges(pts, N, 0, r, 8);
+    CHECK(n == 3 && br_sweep_stable_ranges(pts, N, 0, NULL, 0) == 3,
+          "eigenvalue ranges: 0-1, 3, 5-8 (a point without a result or unstable ends a range)");
+    CHECK(r[0][0] == pts[0].value[0] && r[0][1] == pts[1].value[0] && r[1][0] == pts[3].value[0] &&
+              r[1][1] == pts[3].value[0] && r[2][0] == pts[5].value[0] && r[2][1] == pts[8].value[0],
+          "eigenvalue ranges: first and last values of each run");
+    n = br_sweep_stable_ranges(pts, N, 1, r, 8);
+    CHECK(n == 4 && r[2][1] == pts[6].value[0] && r[3][0] == pts[8].value[0] &&
+              r[3][1] == pts[8].value[0],
+          "Floquet ranges: the point whose multipliers grow splits 5-8 into 5-6 and 8");
+    n = br_sweep_stable_ranges(pts, N, 1, r, 2);
+    CHECK(n == 4, "the count is the whole count when fewer are taken");
+}
+
 int main(void)
 {
+    stable_ranges();
     map_defaults();
     mirror();
     shares();
