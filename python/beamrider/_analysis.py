@@ -246,16 +246,28 @@ def linearize(params, form="tangent"):
     return Stability(st, A)
 
 
-def floquet(params, period=None):
+_INTEGRATORS = {"rk4": "BR_INTEGRATOR_RK4", "rk8pd": "BR_INTEGRATOR_RK8PD"}
+
+
+def floquet(params, period=None, integrator="rk4"):
     """Floquet multipliers of the monodromy over `period` s (default: two spin periods, or 2 s
-    without spin, as the command line) along the motion from "Inputs for linearization"."""
+    without spin, as the command line) along the motion from "Inputs for linearization".
+    `integrator`: the flows' integrator, "rk4" (the command line's), "rk8pd" (adaptive, to the
+    case's tolerance) or "case" (the case's `integrator`)."""
     model = _model(params)
     at = model._state("linearization")
     if period is None:
         period = lib.br_floquet_period(at.x[10 + 2], 2.0)
+    if integrator == "case":
+        kind = model._resolved.integrator
+    elif integrator in _INTEGRATORS:
+        kind = getattr(lib, _INTEGRATORS[integrator])
+    else:
+        raise ValueError(f"floquet: integrator {integrator!r}: rk4, rk8pd or case")
     st = ffi.new("struct br_stability *")
     err = ffi.new("struct br_error *")
-    status = lib.br_stability_floquet(model._m, at, float(period), st, err)
+    status = lib.br_stability_floquet_with(model._m, at, float(period),
+                                           lib.br_integrator_of(kind), st, err)
     if status:
         raise model._error(status, err)
     return Stability(st)

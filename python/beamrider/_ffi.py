@@ -300,6 +300,11 @@ void br_params_use_fast_numerics(struct br_params *p);
 int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
 int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
                            double (*ranges)[2], int max);
+struct br_integrator_type;
+const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
+enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
+                                         double period, const struct br_integrator_type *type,
+                                         struct br_stability *out, struct br_error *err);
 """
 
 # the header's macros used here

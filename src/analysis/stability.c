@@ -331,6 +331,7 @@ double br_floquet_period(double spin, double fallback)
     return spin != 0.0 ? 2.0 * 2.0 * M_PI / fabs(spin) : fallback;
 }
 
+/* the flow over `steps` fixed steps of h */
 static enum br_status flow(const struct br_model *m, struct br_integrator *it, double *x,
                            double t0, double h, long steps)
 {
@@ -346,9 +347,48 @@ static enum br_status flow(const struct br_model *m, struct br_integrator *it, d
     return BR_OK;
 }
 
+/* the flow to t0 + span with an adaptive integrator: its own steps, of at most max_step */
+static enum br_status flow_adaptive(const struct br_model *m, struct br_integrator *it, double *x,
+                                    double t0, double span)
+{
+    struct br_state s;
+    s.t = t0;
+    s.n = m->nstate;
+    memcpy(s.x, x, sizeof s.x);
+    const double tf = t0 + span, min_step = BR_MIN_STEP_FRACTION * span;
+    while (s.t < tf) {
+        const double t_before = s.t, h_max = fmin(m->p.max_step, tf - s.t);
+        enum br_status st = br_integrator_step(it, m, &s, h_max);
+        if (st) return st;
+        if (tf - s.t < 1e-12 * fmax(1.0, fabs(tf))) s.t = tf;
+        if (s.t < tf && s.t - t_before < min_step && s.t - t_before < h_max) return BR_STALLED;
+    }
+    memcpy(x, s.x, sizeof s.x);
+    return BR_OK;
+}
+
+/* The tolerance of an adaptive integrator's Floquet flows. The case's tolerance is an absolute
+ * error per step for states of order one, but the monodromy is the difference of flows whose
+ * starts differ by FD_STEP of that: the error of each, and the error of two nearby flows taking
+ * their steps differently, are divided by the perturbation. At the case's 1e-10 the multipliers
+ * came out 3e-5 off (the verdict's tolerance is 1e-6). The flows therefore keep the case's
+ * accuracy relative to the perturbation, tolerance x FD_STEP, though not below 1e-14, above the
+ * round-off of a unit quaternion's steps. */
+static double floquet_tolerance(const struct br_model *m)
+{
+    return fmax(m->p.tolerance * FD_STEP, 1e-14);
+}
+
 enum br_status br_stability_floquet(const struct br_model *m, const struct br_state *at,
                                     double period, struct br_stability *out,
                                     struct br_error *err)
+{
+    return br_stability_floquet_with(m, at, period, &br_rk4, out, err);
+}
+
+enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
+                                         double period, const struct br_integrator_type *type,
+                                         struct br_stability *out, struct br_error *err)
 {
     const int n = m->nstate, nz = n - 1;
     memset(out, 0, sizeof *out);
@@ -358,16 +398,20 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
     out->period = period;
     if (!(period > 0) || !isfinite(period))
         return br_fail(err, BR_ERR_INPUT, "period", "the Floquet period must be positive");
-    /* the step resolves a spin turn with >= 200 steps and never exceeds the case's step */
+    /* the step resolves a spin turn with >= 200 steps and never exceeds the case's step (an
+     * adaptive integrator: the span, its steps its own) */
     long steps = (long)ceil(period / fmin(m->p.step, period / 400.0));
     double h = period / (double)steps;
-    struct br_integrator *it = br_integrator_create(&br_rk4, n);
+    struct br_integrator *it = br_integrator_create(type ? type : &br_rk4, n);
     if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");
+    const int adaptive = br_integrator_type_of(it)->adaptive;
+    br_integrator_set_tolerance(it, floquet_tolerance(m));
     double ref[BR_STATE_MAX], x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];
     double zp[BR_STATE_MAX], zm[BR_STATE_MAX], M[BR_STATE_MAX * BR_STATE_MAX];
     quat q0 = q_normalize(q_load(at->x + BR_X_QUAT));
     memcpy(ref, at->x, sizeof ref);
-    enum br_status s = flow(m, it, ref, at->t, h, steps);
+    enum br_status s = adaptive ? flow_adaptive(m, it, ref, at->t, period)
+                                : flow(m, it, ref, at->t, h, steps);
     quat qT = q_normalize(q_load(ref + BR_X_QUAT));
     raw_to_tangent(q0, at->x, n, z0);
     for (int j = 0; j < nz && !s; j++) {
@@ -376,12 +420,14 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
             memcpy(z, z0, sizeof z);
             z[j] += sgn == 0 ? e : -e;
             tangent_to_raw(q0, z, n, x);
-            s = flow(m, it, x, at->t, h, steps);
+            s = adaptive ? flow_adaptive(m, it, x, at->t, period) : flow(m, it, x, at->t, h, steps);
             raw_to_tangent(qT, x, n, sgn == 0 ? zp : zm);
         }
         for (int i = 0; i < nz; i++) M[i * nz + j] = (zp[i] - zm[i]) / (2.0 * e);
     }
     br_integrator_free(it);
+    if (s == BR_STALLED)
+        return br_fail(err, s, NULL, "the adaptive integrator stalled during the Floquet test");
     if (s) return br_fail(err, s, NULL, "the flow diverged during the Floquet test");
     return decompose(m, M, nz, q0, 0, 1, out, err);
 }

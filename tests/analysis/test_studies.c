@@ -159,8 +159,59 @@ static void stable_ranges(void)
     CHECK(n == 4, "the count is the whole count when fewer are taken");
 }
 
+/* Floquet multipliers from the adaptive integrator agree with RK4's to RK4's own error.
+ * RK4 is fourth order, so halving its step changes the multipliers by 15/16 of its error at the
+ * step: twice that difference bounds the disagreement, plus 1e-8 for the adaptive flows (their
+ * multipliers move by 2.5e-9 between the tolerances 1e-10 and 1e-8). Measured with 1000 deg/s
+ * of spin: RK4 and rk8pd 1.45e-7 apart at most, RK4 and RK4 at half the step 1.36e-7 */
+static void floquet_integrators(double spin_deg)
+{
+    struct br_params p;
+    br_params_case("p-star", &p, NULL);
+    p.initial.rate_deg_s[2] = p.linearization.rate_deg_s[2] = spin_deg;
+    struct br_stability a, half, b;
+    struct br_error err;
+    const double period = br_floquet_period(spin_deg * M_PI / 180, 2.0);
+    /* RK4 at its step (period / 400 with spin, the case's 5 ms without) and at half that */
+    struct br_params q = p;
+    q.step = spin_deg != 0 ? 0.5 * period / 400 : 0.5 * p.step;
+    struct br_model *m = test_model(&p), *mh = test_model(&q);
+    struct br_state at, at_h;
+    br_state_from_initial(m, &p.linearization, &at);
+    br_state_from_initial(mh, &q.linearization, &at_h);
+    int failed = br_stability_floquet(m, &at, period, &a, &err) != BR_OK ||
+                 br_stability_floquet(mh, &at_h, period, &half, &err) != BR_OK ||
+                 br_stability_floquet_with(m, &at, period, br_integrator_of(BR_INTEGRATOR_RK8PD),
+                                           &b, &err) != BR_OK;
+    CHECK(!failed, "Floquet multipliers with RK4, RK4 at half the step and rk8pd");
+    if (failed) return;
+    struct br_stability with_rk4;
+    br_stability_floquet_with(m, &at, period, NULL, &with_rk4, &err);
+    CHECK(!memcmp(&with_rk4, &a, sizeof a), "no integrator given: RK4, the same numbers");
+    CHECK(a.n == b.n && a.verdict == b.verdict, "RK4 and rk8pd: the same multipliers' verdict");
+    /* each mode's disagreement over its bound: at most 1 */
+    double ratio = 0, largest = 0;
+    for (int k = 0; k < a.n && k < b.n; k++) {
+        CHECK(a.mode[k].kind == b.mode[k].kind, "RK4 and rk8pd: the same mode kinds in order");
+        double off = hypot(a.mode[k].re - b.mode[k].re, a.mode[k].im - b.mode[k].im);
+        double rk4 = hypot(a.mode[k].re - half.mode[k].re, a.mode[k].im - half.mode[k].im);
+        ratio = fmax(ratio, off / (2 * 16.0 / 15.0 * rk4 + 1e-8));
+        largest = fmax(largest, off);
+    }
+    printf("Floquet at %g deg/s: RK4 and rk8pd at most %.3g apart (%.2f of the bound)\n",
+           spin_deg, largest, ratio);
+    CHECK_NEAR(ratio, 0, 1, spin_deg != 0 ? "Floquet multipliers with 1000 deg/s of spin: rk8pd "
+                                            "as RK4, within twice RK4's own error"
+                                          : "Floquet multipliers without spin: rk8pd as RK4, "
+                                            "within twice RK4's own error");
+    br_model_free(m);
+    br_model_free(mh);
+}
+
 int main(void)
 {
+    floquet_integrators(1000);
+    floquet_integrators(0);
     stable_ranges();
     map_defaults();
     mirror();

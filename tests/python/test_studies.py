@@ -44,6 +44,17 @@ def test_floquet_as_the_cli(cli):
     assert np.allclose(np.abs(fl.values), 1, atol=1e-6)
 
 
+def test_floquet_integrators():
+    # the adaptive flows agree with RK4's to RK4's own error (1.5e-7 here; the C test bounds it
+    # by RK4 at half the step), well inside the verdict's 1e-6
+    p = br.Params.case("p-star", spin=1000)
+    rk4, rk8 = br.floquet(p), br.floquet(p, integrator="rk8pd")
+    assert np.max(np.abs(rk4.values - rk8.values)) < 1e-6 and rk4.verdict == rk8.verdict
+    assert np.array_equal(br.floquet(p, integrator="case").values, rk8.values)  # p's: rk8pd
+    with pytest.raises(ValueError):
+        br.floquet(p, integrator="euler")
+
+
 def test_sweep_as_the_cli(cli):
     cli("sweep", "--case", "p-star", "--param", "span", "--from", "0.20", "--to", "0.36",
         "--step", "0.02", "--quiet", "--no-plot", "--out", "sw")
