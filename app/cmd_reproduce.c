@@ -789,16 +789,8 @@ static void convergence(struct study *s)
             cli_case_free(&cc);
             continue;
         }
-        double w[3] = {0, 0, 0}; /* low pendulum, high pendulum, hop */
-        for (int i = 0; i < st.n; i++) {
-            double f = st.mode[i].im;
-            if (f <= 0) continue;
-            if (st.mode[i].kind == BR_MODE_HOPPING) w[2] = f;
-            else if (st.mode[i].kind == BR_MODE_PENDULUM) {
-                if (w[0] == 0 || f < w[0]) w[0] = f;
-                if (f > w[1]) w[1] = f;
-            }
-        }
+        double w[3]; /* low pendulum, high pendulum, hop */
+        br_stability_frequencies(&st, &w[0], &w[1], &w[2]);
         md(s, "| %s (%d) | %.2f | %.4f | %.4f | %.4f |\n", rows[r].label,
            br_model_element_count(m), br_model_power(m) * 1e-6, w[0], w[1], w[2]);
         br_model_free(m);

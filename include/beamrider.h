@@ -1002,6 +1002,12 @@ enum br_status br_stability_floquet_with(const struct br_model *m, const struct 
                                          double period, const struct br_integrator_type *type,
                                          struct br_stability *out, struct br_error *err);
 
+/* The distinct oscillation frequencies of a linearisation's eigenvalues (rad/s, the positive
+ * imaginary parts; 0 where the kind has none): the lowest and the highest pendulum-yo-yo mode's
+ * and the hopping mode's, the columns of the memo's convergence table. */
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping);
+
 #ifdef __cplusplus
 }
 #endif

@@ -202,7 +202,8 @@ class Mode:
 class Stability:
     """Eigenvalues (or multipliers) with labelled modes and the verdict ("unstable",
     "neutrally stable", "damped"); `jacobian` for linearize; `max_growth`, the largest growth
-    rate of a non-structural mode (1/s); `period` for Floquet."""
+    rate of a non-structural mode (1/s); `period` for Floquet; `frequencies` for eigenvalues,
+    the distinct ones (rad/s, 0 where none): {"pendulum_low", "pendulum_high", "hopping"}."""
 
     def __init__(self, st, jacobian=None):
         self.n = st.n
@@ -216,6 +217,12 @@ class Stability:
         self.max_growth = st.max_growth
         self.period = st.period
         self.jacobian = jacobian
+        self.frequencies = None
+        if st.period == 0:
+            ptr = st if ffi.typeof(st).kind == "pointer" else ffi.addressof(st)
+            w = ffi.new("double[3]")
+            lib.br_stability_frequencies(ptr, w, w + 1, w + 2)
+            self.frequencies = {"pendulum_low": w[0], "pendulum_high": w[1], "hopping": w[2]}
 
     @property
     def eigenvalues(self):

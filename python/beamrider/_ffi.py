@@ -305,6 +305,8 @@ const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
 enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
                                          double period, const struct br_integrator_type *type,
                                          struct br_stability *out, struct br_error *err);
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping);
 """
 
 # the header's macros used here

@@ -126,3 +126,23 @@ int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
     }
     return count;
 }
+
+/* ---- a linearisation's distinct frequencies ------------------------------------------------ */
+
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping)
+{
+    double low = 0, high = 0, hop = 0;
+    for (int i = 0; i < st->n; i++) {
+        double f = st->mode[i].im;
+        if (f <= 0) continue;
+        if (st->mode[i].kind == BR_MODE_HOPPING) hop = f;
+        else if (st->mode[i].kind == BR_MODE_PENDULUM) {
+            if (low == 0 || f < low) low = f;
+            if (f > high) high = f;
+        }
+    }
+    *pendulum_low = low;
+    *pendulum_high = high;
+    *hopping = hop;
+}

@@ -208,8 +208,44 @@ static void floquet_integrators(double spin_deg)
     br_model_free(mh);
 }
 
+/* the convergence table's frequencies: the 34 cm case on the memo grid N = 25 against the memo's
+ * 1.1646, 3.1848 and 6.4547 rad/s, printed to 5 digits: half a unit in the last is at most
+ * 4.3e-5 of them, and 1e-4 relative allows as much again for the finite differences */
+static void frequencies(void)
+{
+    struct br_params p;
+    br_params_case("damped34", &p, NULL);
+    br_params_use_memo_numerics(&p);
+    struct br_model *m = test_model(&p);
+    struct br_state at;
+    br_state_from_initial(m, &p.linearization, &at);
+    struct br_stability st;
+    struct br_error err;
+    CHECK(br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err) == BR_OK,
+          "damped34 linearises");
+    double low, high, hop;
+    br_stability_frequencies(&st, &low, &high, &hop);
+    printf("damped34, memo grid: pendulum %.5f, %.5f, hop %.5f rad/s\n", low, high, hop);
+    CHECK_REL(low, 1.1646, 1e-4, "lower pendulum-yo-yo frequency, as the memo's");
+    CHECK_REL(high, 3.1848, 1e-4, "higher pendulum-yo-yo frequency, as the memo's");
+    CHECK_REL(hop, 6.4547, 1e-4, "hopping frequency, as the memo's");
+    /* each is the imaginary part of a mode of its kind, and none of the kind lies outside */
+    int found[3] = {0, 0, 0}, inside = 1;
+    for (int i = 0; i < st.n; i++) {
+        const struct br_mode *md = &st.mode[i];
+        found[0] |= md->kind == BR_MODE_PENDULUM && md->im == low;
+        found[1] |= md->kind == BR_MODE_PENDULUM && md->im == high;
+        found[2] |= md->kind == BR_MODE_HOPPING && md->im == hop;
+        if (md->kind == BR_MODE_PENDULUM && md->im > 0) inside &= md->im >= low && md->im <= high;
+    }
+    CHECK(found[0] && found[1] && found[2] && inside,
+          "the frequencies are modes' own, the pendulum ones the extremes of their kind");
+    br_model_free(m);
+}
+
 int main(void)
 {
+    frequencies();
     floquet_integrators(1000);
     floquet_integrators(0);
     stable_ranges();

@@ -30,6 +30,11 @@ def test_linearize_as_the_cli(cli):
     lin = br.linearize(p)
     assert lin.verdict == "neutrally stable" and lin.stable
     assert lin.jacobian.shape == (12, 12) and "hopping" in lin.kinds
+    # the distinct frequencies are those of the modes of their kinds
+    f = lin.frequencies
+    pend = [m.freq for m in lin.modes if m.kind == "pendulum-yo-yo" and m.value.imag > 0]
+    assert f["pendulum_low"] == min(pend) and f["pendulum_high"] == max(pend)
+    assert f["hopping"] in [m.value.imag for m in lin.modes if m.kind == "hopping"]
 
 
 def test_floquet_as_the_cli(cli):
