@@ -55,27 +55,26 @@ int cmd_init(int argc, char **argv)
     if (!rc) rc = cli_model(&c, &m); /* write only what beamrider can run */
     br_model_free(m);
     if (rc) return rc;
-    /* what the memo's files cannot hold is said, not dropped silently */
-    struct br_params d = br_params_default();
-    int numerics_set = 0;
-    for (int i = 0; i < c.nsets; i++)
-        numerics_set |= !strncmp(c.sets[i], "quadrature=", 11) ||
-                        !strncmp(c.sets[i], "integrator=", 11) ||
-                        !strncmp(c.sets[i], "tolerance=", 10) || !strncmp(c.sets[i], "max_step=", 9);
-    const struct { int differs; const char *what; } lost[] = {
-        {numerics_set, "quadrature, integrator, tolerance or max_step (the memo's files select "
-                       "its grid and RK4)"},
-        {c.p.gauss_radial != d.gauss_radial || c.p.gauss_angular != d.gauss_angular,
-         "gauss_radial, gauss_angular"},
-        {c.p.bounce_check_dt != d.bounce_check_dt, "bounce_check_dt"},
-        {c.p.bound_radius != d.bound_radius || c.p.bound_height != d.bound_height ||
-             c.p.bound_tilt_deg != d.bound_tilt_deg,
-         "bound_radius, bound_height or bound_tilt"},
-        {c.p.stop_on_multiple_reflection != d.stop_on_multiple_reflection, "stop_on_bounce"}};
-    for (size_t i = 0; i < sizeof lost / sizeof lost[0]; i++)
-        if (lost[i].differs)
-            fprintf(stderr, "beamrider: note: the case files cannot hold %s; give it with --set "
-                            "when running the case\n", lost[i].what);
+    /* what the memo's files cannot hold is said, not dropped silently: the parameters the
+     * library says they do not hold, where the case differs from the defaults or --set gave
+     * them (a case read back has the defaults there, and the memo's grid and RK4) */
+    char lost[2048] = "";
+    size_t used = 0;
+    int nlost = 0;
+    for (int i = 0; i < br_param_count(); i++) {
+        const char *name = br_param_at(i)->name;
+        if (br_case_holds(name)) continue;
+        int given = 0;
+        for (int k = 0; k < c.nsets; k++)
+            given |= !strncmp(c.sets[k], name, strlen(name)) && c.sets[k][strlen(name)] == '=';
+        if (!given && br_params_is_default(&c.p, name)) continue;
+        used += (size_t)snprintf(lost + used, used < sizeof lost ? sizeof lost - used : 0, "%s%s",
+                                 nlost++ ? ", " : "", name);
+        if (used >= sizeof lost) used = sizeof lost - 1;
+    }
+    if (nlost)
+        fprintf(stderr, "beamrider: note: the case files cannot hold %s; give %s with --set when "
+                        "running the case\n", lost, nlost == 1 ? "it" : "them");
     static const char *const files[] = {"param_inputs", "param_sim", "param_ic"};
     for (int i = 0; i < 3 && !force; i++) {
         char path[1100];

@@ -1008,6 +1008,12 @@ enum br_status br_stability_floquet_with(const struct br_model *m, const struct 
 void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
                               double *pendulum_high, double *hopping);
 
+/* 1 when the case files hold the parameter `name`: a number under one of the memo's labels of
+ * param_inputs, param_sim or param_ic, or a line of a group beyond the memo (the case_group of
+ * its table entry). 0 for the others - beamrider's numerics and bounds, which a case directory
+ * takes from the defaults and the command line's --set - and for an unknown name. */
+int br_case_holds(const char *name);
+
 #ifdef __cplusplus
 }
 #endif

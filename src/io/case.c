@@ -630,3 +630,27 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
     }
     return BR_OK;
 }
+
+/* ---- what the files hold ------------------------------------------------------------------- */
+
+/* a parameter is held when changing it changes a value under one of the labels; the table's
+ * words without a group (quadrature, integrator) have no label, the labels holding numbers */
+int br_case_holds(const char *name)
+{
+    const struct br_param_info *info = br_param_find(name);
+    if (!info) return 0;
+    if (info->case_group) return 1;
+    if (info->text) return 0;
+    struct br_params p = br_params_default(), q = p;
+    char text[64];
+    br_params_format(&p, name, text, sizeof text);
+    double v = strtod(text, NULL);
+    if (br_params_set_value(&q, name, v + 1, NULL) && br_params_set_value(&q, name, 1 - v, NULL))
+        return 0;
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        const struct field *f = &fields[i];
+        size_t size = (size_t)f->count * (f->type == REAL ? sizeof(double) : sizeof(int));
+        if (memcmp((const char *)&p + f->offset, (const char *)&q + f->offset, size)) return 1;
+    }
+    return 0;
+}
