@@ -13,12 +13,14 @@ from ._errors import (BeamriderError, InputError, UnknownParameter, CannotLevita
                       Unsupported, FileError, Interrupted)
 from ._params import Params, ParamInfo, param_table, case_names, case_description
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, COLUMNS,
-                        simulate, linearize, floquet, sweep, boundary, domain)
+                        simulate, linearize, floquet, sweep, boundary, domain,
+                        boundary_quadrants)
 
 __version__ = ffi.string(lib.br_version()).decode()
 
 __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
-           "linearize", "floquet", "sweep", "boundary", "domain", "BeamriderError",
+           "linearize", "floquet", "sweep", "boundary", "domain", "boundary_quadrants",
+           "BeamriderError",
            "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
            "Interrupted", "LIBRARY_PATH"]

@@ -422,6 +422,26 @@ def boundary(params, progress=None, threads=None, max_points=4096):
     return bx[:n[0]].copy(), by[:n[0]].copy()
 
 
+def boundary_quadrants(params, x, y):
+    """The boundary as boundary.csv has it: the first quadrant's points (x, y) of `boundary`
+    reflected into all four quadrants, in order round the origin, when the case is symmetric in
+    x and y (else the first quadrant alone). Returns arrays x, y and quadrant (1 to 4)."""
+    model = _model(params)
+    x = np.ascontiguousarray(x, dtype=float)
+    y = np.ascontiguousarray(y, dtype=float)
+    if len(x) != len(y):
+        raise ValueError("boundary_quadrants: x and y of the same length")
+    if not lib.br_boundary_symmetric(model._resolved):
+        return x.copy(), y.copy(), np.ones(len(x), dtype=int)
+    n = len(x)
+    x4, y4 = np.zeros(4 * n), np.zeros(4 * n)
+    q = np.zeros(4 * n, dtype=np.intc)
+    lib.br_boundary_mirror(ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", y), n,
+                           ffi.from_buffer("double[]", x4), ffi.from_buffer("double[]", y4),
+                           ffi.from_buffer("int[]", q))
+    return x4, y4, q.astype(int)
+
+
 class DomainMap:
     """A basin map: `axes` (names), `values` (one array per axis over the grid), `status`
     (words), `status_code`, `t_end` (s) and `bounded` (bool), each of the grid's shape

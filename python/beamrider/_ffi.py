@@ -307,6 +307,9 @@ enum br_status br_stability_floquet_with(const struct br_model *m, const struct 
                                          struct br_stability *out, struct br_error *err);
 void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
                               double *pendulum_high, double *hopping);
+int br_boundary_symmetric(const struct br_params *p);
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant);
 """
 
 # the header's macros used here

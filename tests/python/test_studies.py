@@ -100,6 +100,12 @@ def test_boundary_as_the_cli(cli):
     assert len(first) == len(x) > 1
     assert [r[0] for r in first] == ["%g" % v for v in x]
     assert [r[1] for r in first] == ["%g" % v for v in y]
+    # P* is symmetric: all four quadrants, as the file has them
+    x4, y4, q = br.boundary_quadrants(p, x, y)
+    assert len(rows) == len(x4) == 4 * len(x)
+    assert [r[0] for r in rows] == ["%g" % v for v in x4]
+    assert [r[1] for r in rows] == ["%g" % v for v in y4]
+    assert [r[2] for r in rows] == [str(v) for v in q]
 
 
 def test_domain_as_the_cli(cli):
