@@ -516,9 +516,8 @@ int cmd_domain(int argc, char **argv)
     if (rc) goto setup_done;
     p = br_model_params(m);
     if (!naxes) naxes = br_domain_default_axes(m, axes);
-    dr = axes[0].step;
-    rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
-    tol = ray_tol > 0 ? ray_tol : dr / 64;
+    br_domain_rays_default(axes, &rmax, &dr, &tol);
+    if (ray_tol > 0) tol = ray_tol;
     if (br_domain_check_axes(axes, naxes, &err) ||
         br_grid_count(axes, naxes, sizeof *pts, &total, &err) ||
         (nrays > 0 && br_domain_rays_check(nrays, rmax, dr, tol, &err))) {

@@ -1014,6 +1014,12 @@ void br_stability_frequencies(const struct br_stability *st, double *pendulum_lo
  * takes from the defaults and the command line's --set - and for an unknown name. */
 int br_case_holds(const char *name);
 
+/* The rays of a map over the grid `axes` (the first its x0): out to the farther end of the
+ * first axis, bracketed at its step, bisected to a 64th of the step (br_domain_rays' rmax, dr
+ * and tol). */
+void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
+                            double *tol);
+
 #ifdef __cplusplus
 }
 #endif

@@ -103,6 +103,14 @@ int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2
     return 2;
 }
 
+void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
+                            double *tol)
+{
+    *dr = axes[0].step;
+    *rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
+    *tol = *dr / 64;
+}
+
 /* ---- a sweep's stable ranges --------------------------------------------------------------- */
 
 int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,

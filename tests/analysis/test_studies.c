@@ -126,6 +126,11 @@ static void map_defaults(void)
         CHECK_NEAR(axes[a].to, R, 1e-15, "default axis to +bound_radius");
         CHECK(br_sweep_axis_count(&axes[a]) == 21, "default axis in tenths of bound_radius: 21");
     }
+    double rmax, dr, tol;
+    const struct br_sweep_axis lopsided[1] = {{"x0", -0.03, 0.08, 0.01}};
+    br_domain_rays_default(lopsided, &rmax, &dr, &tol);
+    CHECK(rmax == 0.08 && dr == 0.01 && tol == 0.01 / 64,
+          "rays: out to the first axis's farther end, at its step, bisected to step / 64");
     br_model_free(m);
 }
 
