@@ -92,11 +92,13 @@ static void shares(void)
     int same = 1, bounded = 0;
     for (int i = 0; i < COUNT; i++) {
         same &= part[0][i].status == whole[i].status && part[0][i].t_end == whole[i].t_end &&
-                part[0][i].value[0] == whole[i].value[0] && part[0][i].value[1] == whole[i].value[1];
+                part[0][i].value[0] == whole[i].value[0] &&
+                part[0][i].value[1] == whole[i].value[1];
         bounded += whole[i].status == BR_OK;
     }
     for (int k = 0; k < RAYS; k++)
-        same &= rays_part[0][k] == rays_whole[k] || (isnan(rays_part[0][k]) && isnan(rays_whole[k]));
+        same &=
+            rays_part[0][k] == rays_whole[k] || (isnan(rays_part[0][k]) && isnan(rays_whole[k]));
     CHECK(same, "two shares merged: every point's status and t_end and every ray's radius as the "
                 "whole run's");
     CHECK(bounded > 0 && bounded < COUNT, "the map holds bounded and unbounded points (so the "
@@ -154,7 +156,8 @@ static void stable_ranges(void)
     CHECK(n == 3 && br_sweep_stable_ranges(pts, N, 0, NULL, 0) == 3,
           "eigenvalue ranges: 0-1, 3, 5-8 (a point without a result or unstable ends a range)");
     CHECK(r[0][0] == pts[0].value[0] && r[0][1] == pts[1].value[0] && r[1][0] == pts[3].value[0] &&
-              r[1][1] == pts[3].value[0] && r[2][0] == pts[5].value[0] && r[2][1] == pts[8].value[0],
+              r[1][1] == pts[3].value[0] && r[2][0] == pts[5].value[0] &&
+              r[2][1] == pts[8].value[0],
           "eigenvalue ranges: first and last values of each run");
     n = br_sweep_stable_ranges(pts, N, 1, r, 8);
     CHECK(n == 4 && r[2][1] == pts[6].value[0] && r[3][0] == pts[8].value[0] &&
@@ -203,12 +206,13 @@ static void floquet_integrators(double spin_deg)
         ratio = fmax(ratio, off / (2 * 16.0 / 15.0 * rk4 + 1e-8));
         largest = fmax(largest, off);
     }
-    printf("Floquet at %g deg/s: RK4 and rk8pd at most %.3g apart (%.2f of the bound)\n",
-           spin_deg, largest, ratio);
-    CHECK_NEAR(ratio, 0, 1, spin_deg != 0 ? "Floquet multipliers with 1000 deg/s of spin: rk8pd "
-                                            "as RK4, within twice RK4's own error"
-                                          : "Floquet multipliers without spin: rk8pd as RK4, "
-                                            "within twice RK4's own error");
+    printf("Floquet at %g deg/s: RK4 and rk8pd at most %.3g apart (%.2f of the bound)\n", spin_deg,
+           largest, ratio);
+    CHECK_NEAR(ratio, 0, 1,
+               spin_deg != 0 ? "Floquet multipliers with 1000 deg/s of spin: rk8pd "
+                               "as RK4, within twice RK4's own error"
+                             : "Floquet multipliers without spin: rk8pd as RK4, "
+                               "within twice RK4's own error");
     br_model_free(m);
     br_model_free(mh);
 }
