@@ -996,8 +996,10 @@ int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
 
 /* br_stability_floquet with the flow integrated by `type` (NULL: br_rk4, which
  * br_stability_floquet uses): a fixed-step type at steps of at most the case's step (and 1/400
- * of the period), an adaptive one to the case's tolerance with steps of at most max_step.
- * br_integrator_of(params->integrator) gives the case's integrator. */
+ * of the period), an adaptive one with steps of at most max_step to the case's tolerance
+ * relative to the perturbations (tolerance x 5e-6, not below 1e-14: the multipliers are
+ * differences of flows started that far apart). br_integrator_of(params->integrator) gives the
+ * case's integrator. */
 enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
                                          double period, const struct br_integrator_type *type,
                                          struct br_stability *out, struct br_error *err);
