@@ -2,7 +2,6 @@
  * and complete maps). Under mpirun (Open MPI) the map's points and rays are shared by ranks. */
 #include <errno.h>
 #include <getopt.h>
-#include <limits.h>
 #include <math.h>
 #include <signal.h>
 #include <stdlib.h>
@@ -214,48 +213,13 @@ static int prepare(struct run *r, int argc, char **argv, const char *cmd, struct
     cli_run_init(&r->rec, cmd, argc, argv, &r->c, r->out);
     int rc = cli_load(&r->c);
     if (rc) return rc;
-    if (r->fast) {
-        r->c.p.quadrature = BR_QUAD_POLAR_GAUSS;
-        r->c.p.integrator = BR_INTEGRATOR_RK8PD;
-        r->c.p.gauss_radial = 6;
-        r->c.p.gauss_angular = 24;
-        r->c.p.tolerance = 1e-8;
-    }
+    if (r->fast) br_params_use_fast_numerics(&r->c.p);
     if ((rc = cli_model(&r->c, m))) return rc;
     /* the bounds as the model resolved them (they depend on the beam) */
     r->c.p.bound_radius = br_model_params(*m)->bound_radius;
     r->c.p.bound_height = br_model_params(*m)->bound_height;
     br_set_threads(r->threads);
     return EXIT_OK;
-}
-
-/* whether the search's quadrant (x >= 0, y >= 0) mirrors into the other three: the case must
- * be unchanged by the reflections x -> -x and y -> -y each. The reflector (its half-spans a, b
- * and beam exponents n_x, n_y may differ: each is even in its own coordinate), the beam and the
- * source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis, hinge axes along
- * x or y (a reflection maps them onto themselves, up to sign) at zero angle and rate, no slider
- * offset along a tilted mast, and a start at rest apart from the (x, y) offset: no velocity,
- * attitude or rate (a spin turns the other way in a mirror). The beam's axis neither moved nor
- * tilted, no jitter (a path across the beam has no mirror image), and a ring beam's lobes
- * even in number (x -> -x maps a lobe at angle a to pi - a, another lobe only when K is even). */
-static int symmetric(const struct br_params *p)
-{
-    const struct br_initial *ic = &p->initial;
-    int sym = 1;
-    for (int i = 0; i < 2; i++) sym &= p->beam_offset[i] == 0 && p->beam_tilt_deg[i] == 0;
-    sym &= p->jitter == BR_JITTER_NONE || p->jitter_rms == 0;
-    sym &= strcmp(p->beam, "ring") || p->ring_lobes % 2 == 0 || p->ring_radius == 0;
-    for (int i = 0; i < 3; i++)
-        sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
-    sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;
-    sym &= p->r1[0] == 0 && p->r1[1] == 0 && p->r2[0] == 0 && p->r2[1] == 0;
-    for (int j = 0; j < 2; j++) {
-        const double *e = p->joint_axis[j];
-        int along_x = e[1] == 0 && e[2] == 0, along_y = e[0] == 0 && e[2] == 0;
-        sym &= (p->hinge_locked[j] || along_x || along_y) && p->hinge_angle_deg[j] == 0 &&
-               p->hinge_rate_deg_s[j] == 0;
-    }
-    return sym;
 }
 
 static int finish_checkpoint(struct br_checkpoint *ck, enum br_status st, int rc)
@@ -415,7 +379,8 @@ int cmd_boundary(int argc, char **argv)
         cli_report(&err);
         rc = cli_exit_code(st);
     } else {
-        if (br_write_boundary(r.rec.out, bx, by, n, symmetric(&r.c.p), r.plot, &err)) {
+        if (br_write_boundary(r.rec.out, bx, by, n, br_boundary_symmetric(&r.c.p), r.plot,
+                              &err)) {
             cli_report(&err);
             if (!strstr(err.message, "gnuplot")) rc = EXIT_FAILURE_IO;
         }
@@ -461,38 +426,17 @@ static int agree(int mpi, int value)
 }
 
 #ifdef BR_WITH_MPI
-/* rank 0 gathers every rank's share; points not run by a rank carry INT_MAX / -inf */
-static void gather(struct br_domain_point *pts, int count, double *rays, int nrays, int rank,
+/* rank 0 gathers every rank's share: the library's buffers, merged by the largest value */
+static void gather(struct br_domain_point *pts, int64_t count, double *rays, int nrays, int rank,
                    int ranks)
 {
-    int *st = malloc(sizeof *st * (size_t)count), *st_all = malloc(sizeof *st * (size_t)count);
-    double *te = malloc(sizeof *te * (size_t)count), *te_all = malloc(sizeof *te * (size_t)count);
-    for (int i = 0; i < count; i++) {
-        int mine = i % ranks == rank;
-        st[i] = mine ? (int)pts[i].status : INT_MAX;
-        te[i] = mine ? pts[i].t_end : -INFINITY;
-    }
-    MPI_Reduce(st, st_all, count, MPI_INT, MPI_MIN, 0, MPI_COMM_WORLD);
-    MPI_Reduce(te, te_all, count, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
-    if (rank == 0)
-        for (int i = 0; i < count; i++) {
-            pts[i].status = (enum br_status)st_all[i];
-            pts[i].t_end = te_all[i];
-        }
-    if (nrays > 0) {
-        double *rr = malloc(sizeof *rr * (size_t)nrays), *rr_all = malloc(sizeof *rr * (size_t)nrays);
-        for (int k = 0; k < nrays; k++)
-            rr[k] = k % ranks == rank ? (isnan(rays[k]) ? -1.0 : rays[k]) : -INFINITY;
-        MPI_Reduce(rr, rr_all, nrays, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
-        if (rank == 0)
-            for (int k = 0; k < nrays; k++) rays[k] = rr_all[k] < 0 ? NAN : rr_all[k];
-        free(rr);
-        free(rr_all);
-    }
-    free(st);
-    free(st_all);
-    free(te);
-    free(te_all);
+    size_t size = br_domain_share_size(count, nrays);
+    double *mine = malloc(sizeof *mine * size), *all = malloc(sizeof *all * size);
+    br_domain_share_pack(pts, count, rays, nrays, rank, ranks, mine);
+    MPI_Reduce(mine, all, (int)size, MPI_DOUBLE, MPI_MAX, 0, MPI_COMM_WORLD);
+    if (rank == 0) br_domain_share_unpack(all, pts, count, rays, nrays);
+    free(mine);
+    free(all);
 }
 #endif
 
@@ -571,15 +515,9 @@ int cmd_domain(int argc, char **argv)
     int rc = prepare(&r, argc, argv, "domain", &m);
     if (rc) goto setup_done;
     p = br_model_params(m);
-    if (!naxes) {
-        double R = p->bound_radius;
-        axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
-        axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
-        naxes = 2;
-    }
-    dr = axes[0].step;
-    rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
-    tol = ray_tol > 0 ? ray_tol : dr / 64;
+    if (!naxes) naxes = br_domain_default_axes(m, axes);
+    br_domain_rays_default(axes, &rmax, &dr, &tol);
+    if (ray_tol > 0) tol = ray_tol;
     if (br_domain_check_axes(axes, naxes, &err) ||
         br_grid_count(axes, naxes, sizeof *pts, &total, &err) ||
         (nrays > 0 && br_domain_rays_check(nrays, rmax, dr, tol, &err))) {
@@ -638,7 +576,7 @@ setup_done:;
     /* one outcome for all ranks before the gather, which every rank must join or none */
     enum br_status all = (enum br_status)agree(mpi, (int)st);
 #ifdef BR_WITH_MPI
-    if (mpi && all == BR_OK) gather(pts, (int)total, rays, nrays, r.rank, r.ranks);
+    if (mpi && all == BR_OK) gather(pts, total, rays, nrays, r.rank, r.ranks);
 #endif
     if (st == BR_INTERRUPTED || (!st && all == BR_INTERRUPTED)) {
         if (r.rank == 0 || st)

@@ -1094,6 +1094,76 @@ struct br_optimize_report {
 enum br_status br_write_optimize(const char *dir, const struct br_optimize_report *r, int plot,
                                  struct br_error *err);
 
+/* ---- the studies' decisions, made once for every client ------------------------------------ */
+
+/* 1 when the boundary search's quadrant (x >= 0, y >= 0) mirrors into the other three: the
+ * case is unchanged by the reflections x -> -x and y -> -y each (the reflector, the beam and
+ * its source on the z axis, no lateral gravity, the mast and hinge axes on the axes, a start
+ * at rest apart from the (x, y) offset, a steady beam whose axis is neither moved nor tilted). */
+int br_boundary_symmetric(const struct br_params *p);
+
+/* The first quadrant's boundary (x[i], y[i]), i < n, reflected into all four quadrants in order
+ * round the origin: 4 n points into x4, y4 - quadrant 1 as given, 2 reversed with x negated,
+ * 3 with both negated, 4 reversed with y negated - and into quadrant[] (may be NULL) 1 to 4. */
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant);
+
+/* A map (and its rays) run in shares, hooks->rank of hooks->ranks (point or ray k is rank
+ * k % ranks's), merges into the whole through one buffer of br_domain_share_size doubles per
+ * share: br_domain_share_pack puts a share's results in and -inf for the others',
+ * br_domain_share_merge takes the element-wise largest of two buffers (what MPI_MAX does in a
+ * reduction over the ranks), and br_domain_share_unpack writes the merged results into the
+ * points' status and t_end and the rays' radii (entries no share held are left as they are). */
+size_t br_domain_share_size(int64_t count, int nrays);
+void br_domain_share_pack(const struct br_domain_point *pts, int64_t count, const double *rays,
+                          int nrays, int rank, int ranks, double *buf);
+void br_domain_share_merge(double *into, const double *buf, size_t size);
+void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int64_t count,
+                            double *rays, int nrays);
+
+/* The numerics for maps of many points (the domain command's --fast): polar Gauss 6 x 24 and
+ * the adaptive rk8pd at tolerance 1e-8. */
+void br_params_use_fast_numerics(struct br_params *p);
+
+/* A map's default grid: x0 and y0 each over -R to R in steps of R / 10, R the bound_radius the
+ * model resolved; fills axes[0], axes[1] and returns 2. */
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
+
+/* The stable ranges of a one-axis sweep: runs of consecutive points that have a result whose
+ * verdict is not unstable - the Floquet test's where `floquet` is set and the point has one,
+ * the eigenvalues' otherwise - as the first and last value of the swept parameter in each.
+ * Writes up to `max` of them into `ranges` (may be NULL) and returns how many there are. */
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max);
+
+/* br_stability_floquet with the flow integrated by `type` (NULL: br_rk4, which
+ * br_stability_floquet uses): a fixed-step type at steps of at most the case's step (and 1/400
+ * of the period), an adaptive one with steps of at most max_step to the case's tolerance
+ * relative to the perturbations (tolerance x 5e-6, not below 1e-14: the multipliers are
+ * differences of flows started that far apart). br_integrator_of(params->integrator) gives the
+ * case's integrator. */
+enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
+                                         double period, const struct br_integrator_type *type,
+                                         struct br_stability *out, struct br_error *err);
+
+/* The distinct oscillation frequencies of a linearisation's eigenvalues (rad/s, the positive
+ * imaginary parts; 0 where the kind has none): the lowest and the highest pendulum-yo-yo mode's
+ * and the hopping mode's, the columns of the memo's convergence table. */
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping);
+
+/* 1 when the case files hold the parameter `name`: a number under one of the memo's labels of
+ * param_inputs, param_sim or param_ic, or a line of a group beyond the memo (the case_group of
+ * its table entry). 0 for the others - beamrider's numerics and bounds, which a case directory
+ * takes from the defaults and the command line's --set - and for an unknown name. */
+int br_case_holds(const char *name);
+
+/* The rays of a map over the grid `axes` (the first its x0): out to the farther end of the
+ * first axis, bracketed at its step, bisected to a 64th of the step (br_domain_rays' rmax, dr
+ * and tol). */
+void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
+                            double *tol);
+
 #ifdef __cplusplus
 }
 #endif

@@ -202,7 +202,8 @@ class Mode:
 class Stability:
     """Eigenvalues (or multipliers) with labelled modes and the verdict ("unstable",
     "neutrally stable", "damped"); `jacobian` for linearize; `max_growth`, the largest growth
-    rate of a non-structural mode (1/s); `period` for Floquet."""
+    rate of a non-structural mode (1/s); `period` for Floquet; `frequencies` for eigenvalues,
+    the distinct ones (rad/s, 0 where none): {"pendulum_low", "pendulum_high", "hopping"}."""
 
     def __init__(self, st, jacobian=None):
         self.n = st.n
@@ -216,6 +217,12 @@ class Stability:
         self.max_growth = st.max_growth
         self.period = st.period
         self.jacobian = jacobian
+        self.frequencies = None
+        if st.period == 0:
+            ptr = st if ffi.typeof(st).kind == "pointer" else ffi.addressof(st)
+            w = ffi.new("double[3]")
+            lib.br_stability_frequencies(ptr, w, w + 1, w + 2)
+            self.frequencies = {"pendulum_low": w[0], "pendulum_high": w[1], "hopping": w[2]}
 
     @property
     def eigenvalues(self):
@@ -246,16 +253,28 @@ def linearize(params, form="tangent"):
     return Stability(st, A)
 
 
-def floquet(params, period=None):
+_INTEGRATORS = {"rk4": "BR_INTEGRATOR_RK4", "rk8pd": "BR_INTEGRATOR_RK8PD"}
+
+
+def floquet(params, period=None, integrator="rk4"):
     """Floquet multipliers of the monodromy over `period` s (default: two spin periods, or 2 s
-    without spin, as the command line) along the motion from "Inputs for linearization"."""
+    without spin, as the command line) along the motion from "Inputs for linearization".
+    `integrator`: the flows' integrator, "rk4" (the command line's), "rk8pd" (adaptive, to the
+    case's tolerance) or "case" (the case's `integrator`)."""
     model = _model(params)
     at = model._state("linearization")
     if period is None:
         period = lib.br_floquet_period(at.x[10 + 2], 2.0)
+    if integrator == "case":
+        kind = model._resolved.integrator
+    elif integrator in _INTEGRATORS:
+        kind = getattr(lib, _INTEGRATORS[integrator])
+    else:
+        raise ValueError(f"floquet: integrator {integrator!r}: rk4, rk8pd or case")
     st = ffi.new("struct br_stability *")
     err = ffi.new("struct br_error *")
-    status = lib.br_stability_floquet(model._m, at, float(period), st, err)
+    status = lib.br_stability_floquet_with(model._m, at, float(period),
+                                           lib.br_integrator_of(kind), st, err)
     if status:
         raise model._error(status, err)
     return Stability(st)
@@ -293,6 +312,7 @@ class Sweep:
 
     def __init__(self, names, counts, pts, total):
         self.names = names
+        self._pts = pts  # (the library's points, for stable_ranges)
         shape = tuple(reversed(counts))
         self.shape = shape
         self.values = [np.array([pts[i].value[a] for i in range(total)]).reshape(shape)
@@ -328,19 +348,15 @@ class Sweep:
         self.stable = np.array(stable).reshape(shape)
 
     def stable_ranges(self):
-        """1-D sweeps: the stable windows as [(first, last), ...] of the swept values."""
+        """1-D sweeps: the stable windows as [(first, last), ...] of the swept values (the
+        Floquet test's verdict where the point has one)."""
         if len(self.names) != 1:
             raise ValueError("stable_ranges: a 1-D sweep")
-        out, start, x = [], None, self.values[0]
-        for i, ok in enumerate(self.stable):
-            if ok and start is None:
-                start = i
-            if not ok and start is not None:
-                out.append((x[start], x[i - 1]))
-                start = None
-        if start is not None:
-            out.append((x[start], x[-1]))
-        return out
+        n = len(self._pts)
+        count = lib.br_sweep_stable_ranges(self._pts, n, 1, ffi.NULL, 0)
+        out = ffi.new("double[][2]", max(count, 1))
+        lib.br_sweep_stable_ranges(self._pts, n, 1, out, count)
+        return [(out[k][0], out[k][1]) for k in range(count)]
 
     def __repr__(self):
         return f"Sweep({self.names}, {self.shape}, {int(self.stable.sum())} stable points)"
@@ -406,6 +422,26 @@ def boundary(params, progress=None, threads=None, max_points=4096):
     return bx[:n[0]].copy(), by[:n[0]].copy()
 
 
+def boundary_quadrants(params, x, y):
+    """The boundary as boundary.csv has it: the first quadrant's points (x, y) of `boundary`
+    reflected into all four quadrants, in order round the origin, when the case is symmetric in
+    x and y (else the first quadrant alone). Returns arrays x, y and quadrant (1 to 4)."""
+    model = _model(params)
+    x = np.ascontiguousarray(x, dtype=float)
+    y = np.ascontiguousarray(y, dtype=float)
+    if len(x) != len(y):
+        raise ValueError("boundary_quadrants: x and y of the same length")
+    if not lib.br_boundary_symmetric(model._resolved):
+        return x.copy(), y.copy(), np.ones(len(x), dtype=int)
+    n = len(x)
+    x4, y4 = np.zeros(4 * n), np.zeros(4 * n)
+    q = np.zeros(4 * n, dtype=np.intc)
+    lib.br_boundary_mirror(ffi.from_buffer("double[]", x), ffi.from_buffer("double[]", y), n,
+                           ffi.from_buffer("double[]", x4), ffi.from_buffer("double[]", y4),
+                           ffi.from_buffer("int[]", q))
+    return x4, y4, q.astype(int)
+
+
 class DomainMap:
     """A basin map: `axes` (names), `values` (one array per axis over the grid), `status`
     (words), `status_code`, `t_end` (s) and `bounded` (bool), each of the grid's shape
@@ -435,15 +471,13 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     24, rk8pd at 1e-8). `progress(done, total)`; True stops it."""
     if fast:
         params = params.copy()
-        params._p.quadrature = lib.BR_QUAD_POLAR_GAUSS
-        params._p.integrator = lib.BR_INTEGRATOR_RK8PD
-        params._p.gauss_radial = 6
-        params._p.gauss_angular = 24
-        params._p.tolerance = 1e-8
+        lib.br_params_use_fast_numerics(params._p)
     model = _model(params)
     if axes is None:
-        R = model._resolved.bound_radius
-        axes = {"x0": (-R, R, R / 10), "y0": (-R, R, R / 10)}
+        d = ffi.new("struct br_sweep_axis[2]")
+        n = lib.br_domain_default_axes(model._m, d)
+        axes = {ffi.string(d[i].name).decode(): (getattr(d[i], "from"), d[i].to, d[i].step)
+                for i in range(n)}
     items = _items(axes, 3)
     c, keep = _fill_axes(items)
     err = ffi.new("struct br_error *")

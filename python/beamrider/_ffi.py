@@ -348,6 +348,21 @@ void br_sim_record_free(struct br_sim_record *r);
 int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
+
+void br_params_use_fast_numerics(struct br_params *p);
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max);
+struct br_integrator_type;
+const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
+enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
+                                         double period, const struct br_integrator_type *type,
+                                         struct br_stability *out, struct br_error *err);
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping);
+int br_boundary_symmetric(const struct br_params *p);
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant);
 """
 
 # the header's macros used here

@@ -30,6 +30,11 @@ def test_linearize_as_the_cli(cli):
     lin = br.linearize(p)
     assert lin.verdict == "neutrally stable" and lin.stable
     assert lin.jacobian.shape == (12, 12) and "hopping" in lin.kinds
+    # the distinct frequencies are those of the modes of their kinds
+    f = lin.frequencies
+    pend = [m.freq for m in lin.modes if m.kind == "pendulum-yo-yo" and m.value.imag > 0]
+    assert f["pendulum_low"] == min(pend) and f["pendulum_high"] == max(pend)
+    assert f["hopping"] in [m.value.imag for m in lin.modes if m.kind == "hopping"]
 
 
 def test_floquet_as_the_cli(cli):
@@ -42,6 +47,17 @@ def test_floquet_as_the_cli(cli):
     # no spin: the multipliers are exp(lambda T) of the eigenvalues, on the unit circle here
     assert fl.period == 2.0
     assert np.allclose(np.abs(fl.values), 1, atol=1e-6)
+
+
+def test_floquet_integrators():
+    # the adaptive flows agree with RK4's to RK4's own error (1.5e-7 here; the C test bounds it
+    # by RK4 at half the step), well inside the verdict's 1e-6
+    p = br.Params.case("p-star", spin=1000)
+    rk4, rk8 = br.floquet(p), br.floquet(p, integrator="rk8pd")
+    assert np.max(np.abs(rk4.values - rk8.values)) < 1e-6 and rk4.verdict == rk8.verdict
+    assert np.array_equal(br.floquet(p, integrator="case").values, rk8.values)  # p's: rk8pd
+    with pytest.raises(ValueError):
+        br.floquet(p, integrator="euler")
 
 
 def test_sweep_as_the_cli(cli):
@@ -84,6 +100,12 @@ def test_boundary_as_the_cli(cli):
     assert len(first) == len(x) > 1
     assert [r[0] for r in first] == ["%g" % v for v in x]
     assert [r[1] for r in first] == ["%g" % v for v in y]
+    # P* is symmetric: all four quadrants, as the file has them
+    x4, y4, q = br.boundary_quadrants(p, x, y)
+    assert len(rows) == len(x4) == 4 * len(x)
+    assert [r[0] for r in rows] == ["%g" % v for v in x4]
+    assert [r[1] for r in rows] == ["%g" % v for v in y4]
+    assert [r[2] for r in rows] == [str(v) for v in q]
 
 
 def test_domain_as_the_cli(cli):

@@ -1,0 +1,156 @@
+/* what the studies decide beyond running points: when a boundary mirrors into four quadrants,
+ * how the shares of a map run on several processes merge, the fast numerics and default axes of
+ * a map, a sweep's stable ranges and the distinct frequencies of a linearisation. Every client
+ * (the command line, the Python package) takes them from here, so that they agree. */
+#include <math.h>
+#include <string.h>
+
+#include "core/error.h"
+
+/* ---- the boundary's quadrants -------------------------------------------------------------- */
+
+/* the case must be unchanged by the reflections x -> -x and y -> -y each. The reflector (its
+ * half-spans a, b and beam exponents n_x, n_y may differ: each is even in its own coordinate),
+ * the beam and the source on the z axis, no lateral gravity, mast offsets r1, r2 on the z axis,
+ * hinge axes along x or y (a reflection maps them onto themselves, up to sign) at zero angle and
+ * rate, and a start at rest apart from the (x, y) offset: no velocity, attitude or rate (a spin
+ * turns the other way in a mirror). The beam's axis neither moved nor tilted, no jitter (a path
+ * across the beam has no mirror image), and a ring beam's lobes even in number (x -> -x maps a
+ * lobe at angle a to pi - a, another lobe only when K is even). */
+int br_boundary_symmetric(const struct br_params *p)
+{
+    const struct br_initial *ic = &p->initial;
+    int sym = 1;
+    for (int i = 0; i < 2; i++) sym &= p->beam_offset[i] == 0 && p->beam_tilt_deg[i] == 0;
+    sym &= p->jitter == BR_JITTER_NONE || p->jitter_rms == 0;
+    sym &= strcmp(p->beam, "ring") || p->ring_lobes % 2 == 0 || p->ring_radius == 0;
+    for (int i = 0; i < 3; i++)
+        sym &= ic->velocity[i] == 0 && ic->attitude_deg[i] == 0 && ic->rate_deg_s[i] == 0;
+    sym &= p->source[0] == 0 && p->source[1] == 0 && p->gravity[0] == 0 && p->gravity[1] == 0;
+    sym &= p->r1[0] == 0 && p->r1[1] == 0 && p->r2[0] == 0 && p->r2[1] == 0;
+    for (int j = 0; j < 2; j++) {
+        const double *e = p->joint_axis[j];
+        int along_x = e[1] == 0 && e[2] == 0, along_y = e[0] == 0 && e[2] == 0;
+        sym &= (p->hinge_locked[j] || along_x || along_y) && p->hinge_angle_deg[j] == 0 &&
+               p->hinge_rate_deg_s[j] == 0;
+    }
+    return sym;
+}
+
+void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
+                        int *quadrant)
+{
+    /* quadrants 2 and 4 run backwards, so that the curve goes on round the origin */
+    for (int q = 0, j = 0; q < 4; q++)
+        for (int k = 0; k < n; k++, j++) {
+            int i = q % 2 ? n - 1 - k : k;
+            x4[j] = (q == 1 || q == 2 ? -1 : 1) * x[i];
+            y4[j] = (q >= 2 ? -1 : 1) * y[i];
+            if (quadrant) quadrant[j] = q + 1;
+        }
+}
+
+/* ---- a map's shares ------------------------------------------------------------------------ */
+
+/* each point's status and t_end, then the rays; -inf where the share does not hold it, so that
+ * the largest over the shares is the one that does. A ray with no crossing (NaN) goes as -1,
+ * below every radius (a NaN would not survive a maximum) */
+size_t br_domain_share_size(int64_t count, int nrays)
+{
+    return 2 * (size_t)(count > 0 ? count : 0) + (size_t)(nrays > 0 ? nrays : 0);
+}
+
+void br_domain_share_pack(const struct br_domain_point *pts, int64_t count, const double *rays,
+                          int nrays, int rank, int ranks, double *buf)
+{
+    if (ranks < 1) ranks = 1;
+    for (int64_t i = 0; i < count; i++) {
+        int mine = i % ranks == rank;
+        buf[2 * i] = mine ? (double)pts[i].status : -INFINITY;
+        buf[2 * i + 1] = mine ? pts[i].t_end : -INFINITY;
+    }
+    double *r = buf + 2 * count;
+    for (int k = 0; k < nrays; k++)
+        r[k] = k % ranks == rank ? (isnan(rays[k]) ? -1.0 : rays[k]) : -INFINITY;
+}
+
+void br_domain_share_merge(double *into, const double *buf, size_t size)
+{
+    for (size_t i = 0; i < size; i++)
+        if (buf[i] > into[i]) into[i] = buf[i];
+}
+
+void br_domain_share_unpack(const double *buf, struct br_domain_point *pts, int64_t count,
+                            double *rays, int nrays)
+{
+    for (int64_t i = 0; i < count; i++) {
+        if (buf[2 * i] == -INFINITY) continue;
+        pts[i].status = (enum br_status)(int)buf[2 * i];
+        pts[i].t_end = buf[2 * i + 1];
+    }
+    const double *r = buf + 2 * count;
+    for (int k = 0; k < nrays; k++)
+        if (r[k] != -INFINITY) rays[k] = r[k] < 0 ? NAN : r[k];
+}
+
+/* ---- a map's default grid ------------------------------------------------------------------ */
+
+int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2])
+{
+    const double R = br_model_params(m)->bound_radius;
+    axes[0] = (struct br_sweep_axis){"x0", -R, R, R / 10};
+    axes[1] = (struct br_sweep_axis){"y0", -R, R, R / 10};
+    return 2;
+}
+
+void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
+                            double *tol)
+{
+    *dr = axes[0].step;
+    *rmax = fmax(fabs(axes[0].from), fabs(axes[0].to));
+    *tol = *dr / 64;
+}
+
+/* ---- a sweep's stable ranges --------------------------------------------------------------- */
+
+int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
+                           double (*ranges)[2], int max)
+{
+    int count = 0;
+    for (int i = 0; i < n; i++) {
+        int j = i;
+        /* without spin the two tests agree: points with no Floquet result use the eigenvalues */
+        while (j < n && pts[j].status == BR_OK &&
+               (floquet && pts[j].has_floquet ? pts[j].floquet.verdict : pts[j].eig.verdict) !=
+                   BR_UNSTABLE)
+            j++;
+        if (j == i) continue;
+        if (ranges && count < max) {
+            ranges[count][0] = pts[i].value[0];
+            ranges[count][1] = pts[j - 1].value[0];
+        }
+        count++;
+        i = j - 1;
+    }
+    return count;
+}
+
+/* ---- a linearisation's distinct frequencies ------------------------------------------------ */
+
+void br_stability_frequencies(const struct br_stability *st, double *pendulum_low,
+                              double *pendulum_high, double *hopping)
+{
+    double low = 0, high = 0, hop = 0;
+    for (int i = 0; i < st->n; i++) {
+        double f = st->mode[i].im;
+        if (f <= 0) continue;
+        if (st->mode[i].kind == BR_MODE_HOPPING) hop = f;
+        else if (st->mode[i].kind == BR_MODE_PENDULUM) {
+            if (low == 0 || f < low) low = f;
+            if (f > high) high = f;
+        }
+    }
+    *pendulum_low = low;
+    *pendulum_high = high;
+    *hopping = hop;
+}
