@@ -53,7 +53,8 @@ set(BR_SOURCES
   src/analysis/integrator.c src/analysis/simulate.c src/analysis/stability.c src/analysis/sweep.c src/analysis/domain.c
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
   src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
-  src/io/record.c)
+  src/io/record.c
+  src/physics/spinup.c src/analysis/spinup.c src/io/spinup_out.c)
 
 # the pages' templates (HTML and JavaScript kept as such) compiled in as strings
 set(BR_PAGES animation domain viewer)
@@ -102,7 +103,8 @@ set_target_properties(beamrider PROPERTIES PUBLIC_HEADER include/beamrider.h)
 
 add_executable(beamrider-cli app/main.c app/cli.c app/cmd_simulate.c app/cmd_info.c app/cmd_init.c
   app/cmd_stability.c app/cmd_memo.c app/cmd_domain.c
-  app/cmd_reproduce.c app/cmd_animate.c)
+  app/cmd_reproduce.c app/cmd_animate.c
+  app/cmd_spinup.c)
 set_target_properties(beamrider-cli PROPERTIES OUTPUT_NAME beamrider)
 target_include_directories(beamrider-cli PRIVATE ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(beamrider-cli PRIVATE beamrider)

@@ -14,5 +14,6 @@ int cmd_domain(int argc, char **argv);
 int cmd_overlay(int argc, char **argv);
 int cmd_reproduce(int argc, char **argv);
 int cmd_animate(int argc, char **argv);
+int cmd_spinup(int argc, char **argv);
 
 #endif

@@ -31,6 +31,8 @@ static const char usage[] =
     "  overlay --out DIR LABEL=DIR...  boundaries of several searches on one figure\n"
     "  animate RUN_DIR       an animated 3-D view of a simulate run: animation.html (one\n"
     "                        offline page) and animation.mp4\n"
+    "  spinup [CASE_DIR]     spin the vehicle up from rest at several rates: the pendulum-\n"
+    "                        yo-yo amplitudes it leaves, Floquet verdicts on the way\n"
     "  memo [CASE_DIR]       the memo program's prompt for an execution mode (1, 2 or 3)\n"
     "  reproduce [--quick]   the memo's studies as figures and one report\n"
     "  help [params]         this text, or the parameter table that --set takes\n"
@@ -49,7 +51,8 @@ static const char usage[] =
 
 static const char *const commands[] = {"simulate", "info",     "init",    "linearize",
                                        "floquet",  "sweep",    "memo",    "boundary",
-                                       "domain",   "overlay",  "reproduce", "animate", NULL};
+                                       "domain",   "overlay",  "reproduce", "animate",
+                                       "spinup",   NULL};
 
 /* run the command argv[0]; -1 when there is no such command */
 static int dispatch(int argc, char **argv)
@@ -67,6 +70,7 @@ static int dispatch(int argc, char **argv)
     if (!strcmp(cmd, "overlay")) return cmd_overlay(argc, argv);
     if (!strcmp(cmd, "reproduce")) return cmd_reproduce(argc, argv);
     if (!strcmp(cmd, "animate")) return cmd_animate(argc, argv);
+    if (!strcmp(cmd, "spinup")) return cmd_spinup(argc, argv);
     return -1;
 }
 

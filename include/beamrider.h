@@ -195,6 +195,14 @@ struct br_params {
     struct br_initial initial;       /* "Reflector Initial State" */
     double hinge_angle_deg[2], hinge_rate_deg_s[2];
     double boundary_start[2], boundary_increment[2]; /* "Inputs for stability analysis", m */
+
+    /* spin-up (docs/model.md, the spin-up torque): a prescribed torque about z_A applied to
+     * body A, the reflector. `spinup` holds an enum br_spinup (declared below): none (the
+     * memo's), constant, ramp or table */
+    int spinup;
+    double spinup_torque;             /* tau: constant's torque, ramp's mean torque, N m */
+    double spinup_start, spinup_time; /* t0 and the duration T, s */
+    char spinup_table[BR_PATH_MAX];   /* table: the file of tau(t) (s, N m) */
 };
 
 /* The memo's nominal configuration P*: 22 cm cone, 6 cm high, 33 cm mast, n = 2.5, source
@@ -951,6 +959,83 @@ int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sa
  * components (zero beyond the state's n) into *states (either may be NULL); returns count. */
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
+
+/* ---- spin-up ------------------------------------------------------------------------------ */
+
+/* The prescribed spin-up torque about z_A on body A (the params' spinup and spinup_* fields):
+ * none, the memo's; constant, tau from t0 to t0 + T (a linear ramp of the spin rate); ramp,
+ * tau (1 - cos(2 pi (t - t0) / T)) over the same interval (the same impulse tau T, a smooth
+ * S of the spin rate with no step in the torque); table, tau(t) linear between the rows of
+ * spinup_table, 0 outside them. */
+enum br_spinup { BR_SPINUP_NONE, BR_SPINUP_CONSTANT, BR_SPINUP_RAMP, BR_SPINUP_TABLE };
+
+/* The torque at time t, N m, and its integral from 0 to t, N m s (0 without a spin-up). */
+double br_model_spinup_torque(const struct br_model *m, double t);
+double br_model_spinup_impulse(const struct br_model *m, double t);
+
+/* A spin-up study: the vehicle of `base` spun up from rest to `target_spin_deg_s` by the
+ * profile `profile` (constant or ramp) over each of the spin-up times `durations`, then
+ * watched for `settle` s more at the final spin; each run beside a reference run from the
+ * same start without the torque. */
+struct br_spinup_options {
+    double target_spin_deg_s;
+    int profile;                 /* BR_SPINUP_CONSTANT or BR_SPINUP_RAMP */
+    const double *durations;     /* spin-up times T, s */
+    int ndurations;
+    double settle;               /* s after the spin-up */
+    double sample_dt;            /* s between the samples the peaks are taken from */
+    const double *floquet_spins; /* deg/s: the Floquet test of the frozen spin at each */
+    int nfloquet;
+    void (*progress)(void *ctx, int done, int total);
+    void *ctx;
+    const volatile sig_atomic_t *cancel;
+};
+
+/* The excitation is measured by the amplitudes of the pendulum-yo-yo motion: the distance of
+ * the vehicle CM from the beam axis and the tilt of z_A from the beam axis, whose peaks are
+ * taken over the spin-up, and over the settling time after it, from samples every sample_dt. */
+struct br_spinup_run {
+    double duration;          /* T, s */
+    double torque;            /* the profile's tau, N m: J_z * target / T */
+    enum br_status status;    /* BR_OK: bounded for the whole run, else the outcome */
+    const char *criterion;    /* what ended it early, NULL: none */
+    double t_end;             /* s */
+    double final_spin_deg_s;  /* body rate about z_A at the end */
+    double lateral_peak, tilt_peak_deg;   /* during the spin-up and after it, m and deg */
+    double lateral_after, tilt_after_deg; /* over the settling time alone */
+    double lateral_ref, tilt_ref_deg;     /* the reference run's peaks over the same time */
+};
+
+/* Floquet's verdict on the frozen spin (the base vehicle at that spin without a torque). */
+struct br_spinup_floquet {
+    double spin_deg_s;
+    enum br_status status;    /* BR_OK, or why there is no result */
+    enum br_verdict verdict;
+    double max_growth;        /* 1/s */
+};
+
+struct br_spinup_result {
+    double inertia_z;         /* the vehicle's moment of inertia about z_A, kg m^2 */
+    int nruns, nfloquet;
+    struct br_spinup_run *runs;          /* one per duration */
+    struct br_spinup_floquet *floquet;   /* one per spin */
+    /* samples of every run for the figure: nseries rows of (run, t, spin deg/s, lateral m,
+     * tilt deg); run -1 is the reference run of the longest duration */
+    long nseries;
+    double (*series)[5];
+};
+
+/* Run the study (runs in parallel with OpenMP; results do not depend on the thread count).
+ * br_spinup_result_free releases it. */
+enum br_status br_spinup_study(const struct br_params *base, const struct br_spinup_options *opt,
+                               struct br_spinup_result *out, struct br_error *err);
+void br_spinup_result_free(struct br_spinup_result *r);
+
+/* spinup.csv (a row per run), spinup_floquet.csv, spinup_series.csv and, with `plot`,
+ * spinup.gp and spinup.png: the lateral offset and tilt against time, and their peaks
+ * against the spin-up time; each file atomically */
+enum br_status br_write_spinup(const char *dir, const struct br_spinup_options *opt,
+                               const struct br_spinup_result *r, int plot, struct br_error *err);
 
 #ifdef __cplusplus
 }

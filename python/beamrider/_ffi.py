@@ -105,6 +105,10 @@ struct br_params {
     struct br_initial initial;
     double hinge_angle_deg[2], hinge_rate_deg_s[2];
     double boundary_start[2], boundary_increment[2];
+    int spinup;
+    double spinup_torque;
+    double spinup_start, spinup_time;
+    char spinup_table[1024];
 };
 
 struct br_params br_params_default(void);

@@ -211,9 +211,14 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
         if (cancelled(obs, r)) return BR_INTERRUPTED;
         if (over_budget(m, r)) return BR_STALLED;
         /* steps are limited by max_step and end exactly at the final time, and at a pulsed
-         * beam's edges: a step ends on the last instant before an edge (every stage sees the
-         * old power) and the next starts afresh on the edge (every stage sees the new one) */
-        const double t_before = s->t, edge = br_beam_next_edge(&m->beam, s->t);
+         * beam's edges and the spin-up torque's: a step ends on the last instant before an
+         * edge (every stage sees the old power) and the next starts afresh on the edge (every
+         * stage sees the new one) */
+        const double t_before = s->t;
+        const double edge = m->spinup.kind == BR_SPINUP_NONE
+                                ? br_beam_next_edge(&m->beam, s->t)
+                                : fmin(br_beam_next_edge(&m->beam, s->t),
+                                       br_spinup_next_edge(&m->spinup, s->t));
         const double before_edge = nextafter(edge, -INFINITY) - s->t;
         double h_max = fmin(p->max_step, tf - s->t);
         const int to_edge = before_edge > 0 && before_edge <= h_max;

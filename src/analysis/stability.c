@@ -123,6 +123,10 @@ static enum br_status moved_rate(const struct br_model *m, const struct br_state
 /* linearisation and Floquet theory need a beam that does not vary in time */
 static enum br_status check_steady(const struct br_model *m, struct br_error *err)
 {
+    if (br_model_params(m)->spinup != BR_SPINUP_NONE)
+        return br_fail(err, BR_ERR_UNSUPPORTED, "spinup",
+                       "a spin-up torque makes the motion depend on time: linear stability is "
+                       "that of a frozen spin; set spinup=none and spin=RATE, or simulate");
     if (!br_model_time_varying(m)) return BR_OK;
     return br_fail(err, BR_ERR_UNSUPPORTED, br_model_params(m)->power_mod > 0 ? "power_mod" : "jitter",
                    "the beam varies in time (power modulation or jitter): linear stability is "

@@ -269,7 +269,12 @@ struct entry {
       p->emissivity[0])                                                                         \
     X(REAL, emissivity_back, "", "back emissivity", p->emissivity[1])                         \
     X(INTEGER, bounces, "", "hits traced per specular ray (1: the memo's single bounce)",      \
-      p->bounces)
+      p->bounces)                                                                               \
+    X(REAL, spinup_torque, "N m", "spin-up torque about z_A on the reflector (ramp: its mean)",  \
+      p->spinup_torque)                                                                         \
+    X(REAL, spinup_start, "s", "spin-up: when the torque starts (constant, ramp)",             \
+      p->spinup_start)                                                                          \
+    X(REAL, spinup_time, "s", "spin-up: how long the torque acts (constant, ramp)", p->spinup_time)
 
 #define ACCESSORS(kind, name, unit, help, lv)                                                  \
     static double get_##name(const struct br_params *p) { return (double)(lv); }              \
@@ -322,6 +327,8 @@ static double get_waveform(const struct br_params *p) { return p->power_waveform
 static void set_waveform(struct br_params *p, double v) { p->power_waveform = (enum br_waveform)v; }
 static double get_jitter(const struct br_params *p) { return p->jitter; }
 static void set_jitter(struct br_params *p, double v) { p->jitter = (enum br_jitter)v; }
+static double get_spinup(const struct br_params *p) { return p->spinup; }
+static void set_spinup(struct br_params *p, double v) { p->spinup = (int)v; }
 static double get_frame(const struct br_params *p) { return p->frame; }
 static void set_frame(struct br_params *p, double v) { p->frame = (enum br_frame)v; }
 static double get_curvature_radius(const struct br_params *p) { return p->curvature_radius; }
@@ -345,6 +352,7 @@ static const char *const integrator_words[] = {"rk4", "rk8pd", NULL};
 static const char *const waveform_words[] = {"sine", "pulse", NULL};
 static const char *const jitter_words[] = {"none", "sine", "ou", NULL};
 static const char *const frame_words[] = {"levitation", "free", NULL};
+static const char *const spinup_words[] = {"none", "constant", "ramp", "table", NULL};
 
 #define G BR_BEYOND_GROUP
 #define ROW(kind, name, unit, help, lv) {{#name, unit, help, NULL, 0}, kind, get_##name, set_##name, NULL, 0, 0},
@@ -393,6 +401,11 @@ static const struct entry table[] = {
       G, 1},
      CHOICE, get_frame, set_frame, frame_words, 0, 0},
     BEYOND_PARAMS(BEYOND_ROW)
+    {{"spinup", "", "spin-up torque about z_A: none, constant (tau over T), ramp (a smooth "
+      "pulse of mean tau over T) or table (spinup_table)", G, 1},
+     CHOICE, get_spinup, set_spinup, spinup_words, 0, 0},
+    PATH_ROW(spinup_table, "spin-up: file of the torque tau(t) (s, N m), 0 outside it",
+             spinup_table)
     {{"shape", "", "reflector shape kind (beamrider help shapes; polynomial: the memo's)",
       BR_SHAPE_GROUP, 1},
      TEXT, NULL, NULL, NULL, offsetof(struct br_params, shape_kind),
@@ -786,6 +799,22 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
                        "the damping ratio must be zero or positive, got %g", p->slider_damping_ratio);
     if (!isfinite(p->slider_offset) || !isfinite(p->slider_rate))
         return br_fail(err, bad, "Slider Joint Properties: Initial Offset", "values must be finite");
+    if (p->spinup < BR_SPINUP_NONE || p->spinup > BR_SPINUP_TABLE)
+        return br_fail(err, bad, "spinup", "unknown spin-up profile %d", p->spinup);
+    if (!(fabs(p->spinup_torque) <= 1e6))
+        return br_fail(err, bad, "spinup_torque", "a finite torque up to 1e6 N m, got %g N m",
+                       p->spinup_torque);
+    if (!(p->spinup_start >= 0 && p->spinup_start <= 1e9))
+        return br_fail(err, bad, "spinup_start", "zero or positive (up to 1e9 s), got %g s",
+                       p->spinup_start);
+    if (!(p->spinup_time >= 0 && p->spinup_time <= 1e9) ||
+        ((p->spinup == BR_SPINUP_CONSTANT || p->spinup == BR_SPINUP_RAMP) &&
+         !(p->spinup_time > 0)))
+        return br_fail(err, bad, "spinup_time",
+                       "the time the torque acts must be positive (up to 1e9 s), got %g s",
+                       p->spinup_time);
+    if (p->spinup == BR_SPINUP_TABLE && !p->spinup_table[0])
+        return br_fail(err, bad, "spinup_table", "spinup=table needs the table file");
     enum br_status s = check_initial(&p->linearization, "Inputs for linearization", err);
     if (s) return s;
     s = check_initial(&p->initial, "Reflector Initial State", err);

@@ -526,6 +526,7 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
     resolve_path(dir, p, "optics_table");
     resolve_path(dir, p, "profile_table");
     resolve_path(dir, p, "mesh_file");
+    resolve_path(dir, p, "spinup_table");
     p->shape_terms = 5;
     for (int k = 5; k < BR_SHAPE_MAX; k++)
         for (int i = 0; i < FIELD_COUNT; i++)

@@ -132,7 +132,8 @@ void br_domain_key(const struct br_params *p, const char *what, char *key, size_
         br_params_format(p, info->name, value, sizeof value);
         h = fnv(h, info->name, strlen(info->name) + 1);
         h = fnv(h, value, strlen(value) + 1);
-        if (!strcmp(info->name, "beam_table") || !strcmp(info->name, "optics_table"))
+        if (!strcmp(info->name, "beam_table") || !strcmp(info->name, "optics_table") ||
+            !strcmp(info->name, "spinup_table"))
             h = fnv_file(h, value);
     }
     h = fnv(h, what, strlen(what));

@@ -99,6 +99,8 @@ enum br_status br_model_derivative(const struct br_model *m, double t, const dou
     struct br_beam_view b = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
     br_model_forces(m, &b, fa, ta, NULL);
+    /* the spin-up torque: a couple about z_A, the same about every point */
+    if (m->spinup.kind != BR_SPINUP_NONE) ta[2] += br_spinup_torque(&m->spinup, t);
     vec3 F = v3_load(fa), w = v3_load(x + BR_X_RATE), c = m->cm;
     vec3 Tc = v3_sub(v3_load(ta), v3_cross(c, F));
     vec3 wdot = m3_mul_v(m->inertia_inv, v3_sub(Tc, v3_cross(w, m3_mul_v(m->inertia, w))));

@@ -186,7 +186,9 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
     }
     s = br_beam_prepare(p, &m->beam, err);
     if (!s) s = br_optics_prepare(p, &m->optics, err);
+    if (!s) s = br_spinup_prepare(p, &m->spinup, err);
     if (s) {
+        br_optics_free(&m->optics);
         br_beam_free(&m->beam);
         free(m);
         return s;
@@ -265,6 +267,7 @@ void br_model_free(struct br_model *m)
     br_beam_free(&m->beam);
     br_optics_free(&m->optics);
     br_striking_free(m);
+    br_spinup_free(&m->spinup);
     free(m);
 }
 

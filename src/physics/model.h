@@ -84,6 +84,13 @@ struct br_model {
     double force_scale;          /* P norm / c (cos^n: P / (4 pi c)) */
     double acceleration;         /* free flight: a0, m/s^2; 0 in levitation */
     int nstate;
+    /* the prescribed spin-up torque about z_A on body A (spinup.c) */
+    struct br_spinup_profile {
+        int kind;              /* enum br_spinup */
+        double tau, t0, T;     /* constant, ramp: N m, s, s */
+        int n;                 /* table: rows of (t, tau), linear between them, 0 outside */
+        double *t, *tau_t;
+    } spinup;
 };
 
 /* element sets (shape.c) */
@@ -174,6 +181,15 @@ struct br_power_book {
  * strike again, up to `bounces` hits each); book may be NULL */
 void br_model_forces(const struct br_model *m, const struct br_beam_view *v, double f[3],
                      double t[3], struct br_power_book *book);
+
+/* the spin-up torque (spinup.c): read its table; its value at t, N m; free the table */
+enum br_status br_spinup_prepare(const struct br_params *p, struct br_spinup_profile *sp,
+                                 struct br_error *err);
+double br_spinup_torque(const struct br_spinup_profile *sp, double t);
+/* the first time after t where the torque or its rate jumps (INFINITY: none), for the
+ * adaptive integrator to end a step on */
+double br_spinup_next_edge(const struct br_spinup_profile *sp, double t);
+void br_spinup_free(struct br_spinup_profile *sp);
 
 /* the memo's beam density at s from the source (beams/cosn.c) */
 double br_beam_density(double power, const double n[2], vec3 s);

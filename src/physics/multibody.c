@@ -6,8 +6,8 @@
  * accelerations a0, al0 (the accelerations when du/dt = 0). Then
  *   M du/dt = sum_b V_b^T (F_b - m_b a0_b) + W_b^T (T_b - J_b al0_b - w_b x J_b w_b) + Q,
  *   M = sum_b m_b V_b^T V_b + W_b^T J_b W_b,
- * with Q the joint springs and dashpots and the radiation force and torque applied to frame 0
- * at the reflector CM. */
+ * with Q the joint springs and dashpots and the radiation force and torque (and the spin-up
+ * torque) applied to frame 0 at the reflector CM. */
 #include <lapacke.h>
 #include <math.h>
 #include <string.h>
@@ -174,6 +174,8 @@ enum br_status br_tree_derivative(const struct br_model *m, double t, const doub
     struct br_beam_view view = br_beam_view(m, t, x, m->power);
     double fa[3], ta[3];
     br_model_forces(m, &view, fa, ta, NULL);
+    /* the spin-up torque: a couple about z_A on body A */
+    if (m->spinup.kind != BR_SPINUP_NONE) ta[2] += br_spinup_torque(&m->spinup, t);
     vec3 F = m3_mul_v(f[0].R, v3_load(fa)), T = m3_mul_v(f[0].R, v3_load(ta));
     for (int r = 0; r < nu; r++)
         rhs[r] += f[0].V[0][r] * F.x + f[0].V[1][r] * F.y + f[0].V[2][r] * F.z +
