@@ -20,8 +20,9 @@ static const char help[] =
     "the sliding joint) and a convergence study of the two quadratures - as PNG figures and one\n"
     "report, DIR/report.md (default DIR: ./reproduce), with a table of every number the memo\n"
     "prints beside beamrider's; then, beyond the memo, the cone as a light sail on a collimated\n"
-    "Gaussian beam against the beam's width. Each study states its parameters and what it found;\n"
-    "each figure names the command that makes it alone, with the same numbers. The full run\n"
+    "Gaussian beam against the beam's width, a spherical sail, deep cones and the spin-up of\n"
+    "P*. Each study states its parameters and what it found; each figure names the command\n"
+    "that makes it alone, with the same numbers. The full run\n"
     "takes about 4 minutes of CPU time (longer on a busy machine); --quick makes a coarser\n"
     "version (coarser sweep and boundary steps, 30 s boundary runs, a 600 s released run) in\n"
     "about half a minute.\n"
@@ -161,6 +162,7 @@ static int run(struct study *s, const char *id, const char *const *args, int n, 
     else if (is_simulate) rc = cmd_simulate(k, argv);
     else if (!strcmp(args[0], "sweep")) rc = cmd_sweep(k, argv);
     else if (!strcmp(args[0], "boundary")) rc = cmd_boundary(k, argv);
+    else if (!strcmp(args[0], "spinup")) rc = cmd_spinup(k, argv);
     else rc = EXIT_BAD_INPUT;
     fflush(stdout);
     fflush(stderr);
@@ -1327,6 +1329,77 @@ static void deep_cones(struct study *s)
     br_model_free(m2);
 }
 
+/* ---- beyond the memo: spin-up ------------------------------------------------------------- */
+
+/* one spin-up study's runs and Floquet verdicts into the report */
+static void spinup_tables(struct study *s, const char *id)
+{
+    char path[1300];
+    struct csv f;
+    char *field[16];
+    snprintf(path, sizeof path, "%s/%s/spinup.csv", s->out, id);
+    if (csv_open(&f, path)) {
+        md(s, "FAILED: no %s\n\n", path);
+        s->failures++;
+        return;
+    }
+    md(s, "| T (s) | torque (N m) | outcome | lateral peak (m) | no torque (m) | ratio | tilt peak "
+          "(deg) | no torque (deg) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
+    while (csv_next(&f, field, 16) == 14)
+        md(s, "| %s | %.3e | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.3f |\n", field[0],
+           strtod(field[1], NULL), field[2], strtod(field[6], NULL), strtod(field[10], NULL),
+           strtod(field[12], NULL), strtod(field[7], NULL), strtod(field[11], NULL),
+           strtod(field[13], NULL));
+    fclose(f.fp);
+    snprintf(path, sizeof path, "%s/%s/spinup_floquet.csv", s->out, id);
+    if (csv_open(&f, path)) return;
+    md(s, "\nFloquet test of the frozen spin:");
+    const char *sep = " ";
+    while (csv_next(&f, field, 16) == 4) {
+        md(s, "%s%s deg/s %s", sep, field[0], field[1][0] == 'o' ? field[2] : field[1]);
+        sep = "; ";
+    }
+    md(s, ".\n\n");
+    fclose(f.fp);
+}
+
+static void spinup(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 10. Beyond the memo: spin-up\n\nThe memo asks whether the spin-up a spinning "
+          "configuration needs excites the pendulum-yo-yo modes. P* at n = 2.3 (the memo's "
+          "spinning boundary case), started 2 cm, 1 cm off the axis without spin, is spun up to "
+          "1000 deg/s by a torque about z_A on the reflector over a spin-up time T, then "
+          "watched %s s more; beside each run, one from the same start without the torque. "
+          "The excitation is read from the pendulum-yo-yo amplitudes: the largest distance of "
+          "the vehicle CM from the beam axis and the largest tilt of z_A.\n\n",
+       s->quick ? "5" : "20");
+    const char *times = s->quick ? "2,10" : "2,5,10,20,50";
+    const char *settle = s->quick ? "5" : "20";
+    const char *floquet = s->quick ? "500,1000" : "250,500,750,1000";
+    static const char *const profiles[2] = {"constant", "ramp"};
+    for (int k = 0; k < 2 && !stopping(s); k++) {
+        const char *args[] = {"spinup", "--case", "p-star", "--set", "power_index=2.3",
+                              "--times", times, "--settle", settle, "--floquet", floquet,
+                              "--profile", profiles[k]};
+        char id[32], reason[600];
+        snprintf(id, sizeof id, "spinup-%s", profiles[k]);
+        md(s, "### %s torque\n\n", k ? "A smooth (ramp)" : "A constant");
+        int rc = run(s, id, args, 13, reason, sizeof reason);
+        if (rc == EXIT_INTERRUPTED) {
+            md(s, "Not run: interrupted.\n\n");
+            return;
+        }
+        if (rc != EXIT_OK) {
+            md(s, "FAILED: %s\n\n", reason);
+        } else {
+            spinup_tables(s, id);
+            md(s, "![%s](%s/spinup.png)\n\n", id, id);
+        }
+        alone(s, args, 13, id);
+    }
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1406,15 +1479,16 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
            "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
-           "sections 7 to 9 go beyond the memo: a light sail on a laser beam, a spherical sail, and "
-           "deep cones with their reflections traced.\n\n",
+           "sections 7 to 10 go beyond the memo: a light sail on a laser beam, a spherical sail, "
+           "deep cones with their reflections traced, and spin-up.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
     static const char *const names[] = {"shapes",       "sweeps",     "boundaries",
                                         "simulations",  "convergence", "memo numbers",
-                                        "laser sail",   "spherical sail", "deep cones"};
+                                        "laser sail",   "spherical sail", "deep cones",
+                                        "spin-up"};
     void (*studies[])(struct study *) = {shapes,     sweeps, boundaries, simulations, convergence,
-                                         memo_table, laser,  popova,     deep_cones};
-    for (int k = 0; k < 9 && !stopping(&s); k++) {
+                                         memo_table, laser,  popova,     deep_cones, spinup};
+    for (int k = 0; k < 10 && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);

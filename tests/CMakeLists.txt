@@ -108,3 +108,8 @@ if(NOT BR_SANITIZE)
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 br_test(test_mesh physics/test_mesh.c)
+
+# the spin-up torque and study: impulse laws, profiles, none unchanged, the study, bad inputs
+br_test(test_spinup physics/test_spinup.c)
+add_test(NAME cli_spinup
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spinup.sh $<TARGET_FILE:beamrider-cli>)

@@ -54,7 +54,9 @@ enum br_status br_table_read(const char *path, const char *field, int columns,
             if (!*p) break;
             double x = strtod(p, &end);
             if (end == p || !isfinite(x)) {
-                snprintf(what, sizeof what, "'%.40s' is not a finite number", p);
+                /* the word alone, without the line's end */
+                int len = (int)strcspn(p, " \t\r\n,");
+                snprintf(what, sizeof what, "'%.*s' is not a finite number", len < 40 ? len : 40, p);
                 s = fail_at(err, path, lineno, field, what);
                 break;
             }
