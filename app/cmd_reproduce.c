@@ -1343,13 +1343,15 @@ static void spinup_tables(struct study *s, const char *id)
         s->failures++;
         return;
     }
-    md(s, "| T (s) | torque (N m) | outcome | lateral peak (m) | no torque (m) | ratio | tilt peak "
-          "(deg) | no torque (deg) | ratio |\n|---|---|---|---|---|---|---|---|---|\n");
-    while (csv_next(&f, field, 16) == 14)
-        md(s, "| %s | %.3e | %s | %.4f | %.4f | %.3f | %.3f | %.3f | %.3f |\n", field[0],
-           strtod(field[1], NULL), field[2], strtod(field[6], NULL), strtod(field[10], NULL),
-           strtod(field[12], NULL), strtod(field[7], NULL), strtod(field[11], NULL),
-           strtod(field[13], NULL));
+    md(s, "| T (s) | torque (N m) | outcome | lateral peak (m) | at rest | spinning | tilt peak "
+          "(deg) | at rest | spinning |\n|---|---|---|---|---|---|---|---|---|\n");
+    char *field_all[20];
+    while (csv_next(&f, field_all, 20) == 18) {
+        char **x = field_all;
+        md(s, "| %s | %.3e | %s | %.4f | %.4f | %.4f | %.3f | %.3f | %.3f |\n", x[0],
+           strtod(x[1], NULL), x[2], strtod(x[6], NULL), strtod(x[10], NULL),
+           strtod(x[12], NULL), strtod(x[7], NULL), strtod(x[11], NULL), strtod(x[13], NULL));
+    }
     fclose(f.fp);
     snprintf(path, sizeof path, "%s/%s/spinup_floquet.csv", s->out, id);
     if (csv_open(&f, path)) return;
@@ -1370,9 +1372,10 @@ static void spinup(struct study *s)
           "configuration needs excites the pendulum-yo-yo modes. P* at n = 2.3 (the memo's "
           "spinning boundary case), started 2 cm, 1 cm off the axis without spin, is spun up to "
           "1000 deg/s by a torque about z_A on the reflector over a spin-up time T, then "
-          "watched %s s more; beside each run, one from the same start without the torque. "
-          "The excitation is read from the pendulum-yo-yo amplitudes: the largest distance of "
-          "the vehicle CM from the beam axis and the largest tilt of z_A.\n\n",
+          "watched %s s more; beside each run, two from the same start without the torque, at "
+          "rest and spinning at 1000 deg/s from the start. The excitation is read from the "
+          "pendulum-yo-yo amplitudes: the largest distance of the vehicle CM from the beam axis "
+          "and the largest tilt of z_A.\n\n",
        s->quick ? "5" : "20");
     const char *times = s->quick ? "2,10" : "2,5,10,20,50";
     const char *settle = s->quick ? "5" : "20";

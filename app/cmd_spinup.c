@@ -18,11 +18,12 @@ static const char help[] =
     "to the reflector, once for each spin-up time T of --times: tau = J_z Omega / T, held for\n"
     "T (constant: the spin rate ramps linearly) or as the smooth pulse tau (1 - cos 2 pi t/T)\n"
     "(ramp: the same final spin, no step in the torque). Each run starts from the case's\n"
-    "\"Reflector Initial State\" without spin and goes on for --settle s at the final spin; a\n"
-    "reference run from the same start without the torque goes beside it. The excitation of\n"
-    "the pendulum-yo-yo modes is measured by their amplitudes: the largest distance of the\n"
-    "vehicle CM from the beam axis (m) and the largest tilt of z_A (deg), during the run and\n"
-    "after the spin-up, against the reference run's. Then the Floquet test of the frozen\n"
+    "\"Reflector Initial State\" without spin and goes on for --settle s at the final spin;\n"
+    "two reference runs from the same start without the torque go beside it, one at rest and\n"
+    "one spinning at the final spin from the start. The excitation of the pendulum-yo-yo\n"
+    "modes is measured by their amplitudes: the largest distance of the vehicle CM from the\n"
+    "beam axis (m) and the largest tilt of z_A (deg), during the run and after the spin-up,\n"
+    "against the reference runs'. Then the Floquet test of the frozen\n"
     "spin (two spin periods, no torque) at each rate of --floquet says where the spinning\n"
     "vehicle is linearly stable.\n"
     "\n"
@@ -106,27 +107,30 @@ static void print_table(FILE *fp, const struct br_spinup_result *r, int md)
 {
     if (md)
         fprintf(fp, "| T (s) | torque (N m) | outcome | final spin (deg/s) | lateral peak (m) | "
-                    "after (m) | no torque (m) | tilt peak (deg) | after (deg) | no torque "
-                    "(deg) |\n|---|---|---|---|---|---|---|---|---|---|\n");
+                    "after (m) | at rest (m) | spinning (m) | tilt peak (deg) | after (deg) | "
+                    "at rest (deg) | spinning (deg) |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     else
-        fprintf(fp, "  T (s)   torque (N m)  outcome     spin (deg/s)  lateral: peak   after  "
-                    "no torque (m)   tilt: peak  after  no torque (deg)\n");
+        fprintf(fp, "  T (s)   torque (N m)  outcome     spin (deg/s)  lateral (m): peak   after  "
+                    "at rest spinning   tilt (deg): peak  after  at rest spinning\n");
     for (int k = 0; k < r->nruns; k++) {
         const struct br_spinup_run *u = &r->runs[k];
         char out[80];
         snprintf(out, sizeof out, "%s%s%s%s", outcome(u), u->criterion ? " (" : "",
                  u->criterion ? u->criterion : "", u->criterion ? ")" : "");
         if (md)
-            fprintf(fp, "| %g | %.4e | %s%s | %.2f | %.5f | %.5f | %.5f | %.3f | %.3f | %.3f |\n",
-                    u->duration, u->torque, out, u->status ? "" : "", u->final_spin_deg_s,
-                    u->lateral_peak, u->lateral_after, u->lateral_ref, u->tilt_peak_deg,
-                    u->tilt_after_deg, u->tilt_ref_deg);
-        else
-            fprintf(fp, "  %6g  %.4e  %-10s  %9.2f     %.5f  %.5f  %.5f       %7.3f  %6.3f  "
-                        "%6.3f\n",
+            fprintf(fp,
+                    "| %g | %.4e | %s | %.2f | %.5f | %.5f | %.5f | %.5f | %.3f | %.3f | %.3f | "
+                    "%.3f |\n",
                     u->duration, u->torque, out, u->final_spin_deg_s, u->lateral_peak,
-                    u->lateral_after, u->lateral_ref, u->tilt_peak_deg, u->tilt_after_deg,
-                    u->tilt_ref_deg);
+                    u->lateral_after, u->lateral_ref, u->lateral_spun, u->tilt_peak_deg,
+                    u->tilt_after_deg, u->tilt_ref_deg, u->tilt_spun_deg);
+        else
+            fprintf(fp, "  %6g  %.4e  %-10s  %9.2f          %.5f  %.5f  %.5f  %.5f   %7.3f  "
+                        "%6.3f  %6.3f  %6.3f\n",
+                    u->duration, u->torque, out, u->final_spin_deg_s, u->lateral_peak,
+                    u->lateral_after, u->lateral_ref, u->lateral_spun, u->tilt_peak_deg,
+                    u->tilt_after_deg, u->tilt_ref_deg, u->tilt_spun_deg);
     }
 }
 
@@ -159,8 +163,9 @@ static int write_report(const char *dir, const char *name, const struct br_spinu
             "Omega with J_z = %.4e kg m^2; each run goes on %g s at the final spin. The "
             "excitation of the pendulum-yo-yo modes is measured by their amplitudes: the "
             "largest distance of the vehicle CM from the beam axis and the largest tilt of z_A, "
-            "over the whole run and after the spin-up alone, beside a run from the same start "
-            "without the torque (samples every %g s).\n\n",
+            "over the whole run and after the spin-up alone, beside two runs from the same start "
+            "without the torque, one at rest and one spinning at the final spin from the start "
+            "(samples every %g s).\n\n",
             o->profile == BR_SPINUP_RAMP ? "the smooth pulse tau (1 - cos 2 pi t / T)"
                                          : "held constant",
             r->inertia_z, o->settle, o->sample_dt);

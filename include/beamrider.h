@@ -975,8 +975,8 @@ double br_model_spinup_impulse(const struct br_model *m, double t);
 
 /* A spin-up study: the vehicle of `base` spun up from rest to `target_spin_deg_s` by the
  * profile `profile` (constant or ramp) over each of the spin-up times `durations`, then
- * watched for `settle` s more at the final spin; each run beside a reference run from the
- * same start without the torque. */
+ * watched for `settle` s more at the final spin; each run beside two reference runs from the
+ * same start without the torque: one at rest, one spinning at the final spin from the start. */
 struct br_spinup_options {
     double target_spin_deg_s;
     int profile;                 /* BR_SPINUP_CONSTANT or BR_SPINUP_RAMP */
@@ -1003,7 +1003,8 @@ struct br_spinup_run {
     double final_spin_deg_s;  /* body rate about z_A at the end */
     double lateral_peak, tilt_peak_deg;   /* during the spin-up and after it, m and deg */
     double lateral_after, tilt_after_deg; /* over the settling time alone */
-    double lateral_ref, tilt_ref_deg;     /* the reference run's peaks over the same time */
+    double lateral_ref, tilt_ref_deg;     /* the reference at rest: its peaks over the run */
+    double lateral_spun, tilt_spun_deg;   /* the reference spinning from the start: the same */
 };
 
 /* Floquet's verdict on the frozen spin (the base vehicle at that spin without a torque). */
@@ -1020,7 +1021,7 @@ struct br_spinup_result {
     struct br_spinup_run *runs;          /* one per duration */
     struct br_spinup_floquet *floquet;   /* one per spin */
     /* samples of every run for the figure: nseries rows of (run, t, spin deg/s, lateral m,
-     * tilt deg); run -1 is the reference run of the longest duration */
+     * tilt deg); runs -1 and -2 are the references at rest and spinning of the longest */
     long nseries;
     double (*series)[5];
 };

@@ -2,8 +2,9 @@
  * docs, the spin-up study)
  *
  * Each spin-up time T is one run with the torque tau = J_z Omega / T (constant or ramp, both
- * of impulse tau T) from the case's initial state at rest, and one reference run from the same
- * start without it; the Floquet test of the frozen spin at a few rates on the way says where
+ * of impulse tau T) from the case's initial state at rest, and two reference runs from the
+ * same start without it, at rest and already spinning at Omega: what the spin-up does beyond
+ * what the spin itself does to the modes lies between them. The Floquet test of the frozen spin at a few rates on the way says where
  * the spinning vehicle is linearly stable. Runs and tests are independent jobs, in parallel. */
 #include <math.h>
 #include <stdlib.h>
@@ -52,7 +53,8 @@ static void from_rest(struct br_params *p)
     p->spinup = BR_SPINUP_NONE;
 }
 
-/* one simulation job: run k of the durations, with the torque or (reference) without */
+/* one simulation job: run k of the durations with the torque (reference 0), or without it at
+ * rest (1) or spinning at the target from the start (2) */
 static enum br_status run_job(const struct br_params *base, const struct br_spinup_options *o,
                               double inertia_z, int k, int reference, struct br_spinup_run *out,
                               struct watch *w, struct br_error *err)
@@ -61,6 +63,7 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
     from_rest(&p);
     const double T = o->durations[k];
     double tau = inertia_z * o->target_spin_deg_s * M_PI / 180.0 / T;
+    if (reference == 2) p.initial.rate_deg_s[2] = o->target_spin_deg_s;
     if (!reference) {
         p.spinup = o->profile;
         p.spinup_torque = tau;
@@ -87,9 +90,14 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
     br_model_free(m);
     if (s) return s;
     if (rep.status == BR_INTERRUPTED) return br_fail(err, BR_INTERRUPTED, NULL, "interrupted");
-    if (reference) {
+    if (reference == 1) {
         out->lateral_ref = w->lateral;
         out->tilt_ref_deg = w->tilt * 180.0 / M_PI;
+        return BR_OK;
+    }
+    if (reference == 2) {
+        out->lateral_spun = w->lateral;
+        out->tilt_spun_deg = w->tilt * 180.0 / M_PI;
         return BR_OK;
     }
     out->duration = T;
@@ -175,10 +183,10 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
     br_model_free(m0);
     out->inertia_z = v.inertia[2][2];
 
-    const int nd = opt->ndurations, nf = opt->nfloquet, jobs = 2 * nd + nf;
+    const int nd = opt->ndurations, nf = opt->nfloquet, jobs = 3 * nd + nf;
     out->runs = calloc((size_t)nd, sizeof *out->runs);
     out->floquet = calloc((size_t)(nf ? nf : 1), sizeof *out->floquet);
-    struct watch *w = calloc((size_t)(2 * nd), sizeof *w);
+    struct watch *w = calloc((size_t)(3 * nd), sizeof *w);
     struct br_error *errs = calloc((size_t)jobs, sizeof *errs);
     enum br_status *status = calloc((size_t)jobs, sizeof *status);
     if (!out->runs || !out->floquet || !w || !errs || !status) {
@@ -204,12 +212,12 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
             status[j] = br_fail(&errs[j], BR_INTERRUPTED, NULL, "interrupted");
             continue;
         }
-        if (j < 2 * nd) {
-            int k = j / 2, ref = j % 2;
+        if (j < 3 * nd) {
+            int k = j / 3, ref = j % 3;
             status[j] = run_job(base, opt, out->inertia_z, k, ref, &out->runs[k], &w[j],
                                 &errs[j]);
         } else {
-            floquet_job(base, opt->floquet_spins[j - 2 * nd], &out->floquet[j - 2 * nd]);
+            floquet_job(base, opt->floquet_spins[j - 3 * nd], &out->floquet[j - 3 * nd]);
         }
 #pragma omp critical(br_spinup_progress)
         {
@@ -223,25 +231,25 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
             s = status[j];
             if (err) *err = errs[j];
         }
-    /* the series: every spin-up run, then the reference of the longest */
+    /* the series: the references of the longest, then every spin-up run */
     int longest = 0;
     for (int k = 1; k < nd; k++)
         if (opt->durations[k] > opt->durations[longest]) longest = k;
-    long rows = w[2 * longest + 1].n;
-    for (int k = 0; k < nd; k++) rows += w[2 * k].n;
+    long rows = w[3 * longest + 1].n + w[3 * longest + 2].n;
+    for (int k = 0; k < nd; k++) rows += w[3 * k].n;
     if (!s) {
         out->series = malloc((size_t)(rows ? rows : 1) * sizeof *out->series);
         if (!out->series) s = br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the series");
     }
-    for (int k = -1; k < nd && !s; k++) {
-        const struct watch *src = k < 0 ? &w[2 * longest + 1] : &w[2 * k];
+    for (int k = -2; k < nd && !s; k++) {
+        const struct watch *src = k < 0 ? &w[3 * longest - k] : &w[3 * k];
         for (long i = 0; i < src->n; i++) {
             double *r = out->series[out->nseries++];
             r[0] = k;
             memcpy(r + 1, src->rows[i], 4 * sizeof *r);
         }
     }
-    for (int j = 0; j < 2 * nd; j++) free(w[j].rows);
+    for (int j = 0; j < 3 * nd; j++) free(w[j].rows);
     free(w);
     free(errs);
     free(status);

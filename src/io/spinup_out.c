@@ -15,15 +15,19 @@ static enum br_status write_runs(const char *dir, const struct br_spinup_result 
     if (s) return s;
     fprintf(f.fp, "spinup_time_s,torque_N_m,outcome,criterion,t_end_s,final_spin_deg_s,"
                   "lateral_peak_m,tilt_peak_deg,lateral_after_m,tilt_after_deg,lateral_ref_m,"
-                  "tilt_ref_deg,lateral_ratio,tilt_ratio\n");
+                  "tilt_ref_deg,lateral_spun_m,tilt_spun_deg,lateral_ratio,tilt_ratio,"
+                  "lateral_ratio_spun,tilt_ratio_spun\n");
     for (int k = 0; k < r->nruns; k++) {
         const struct br_spinup_run *u = &r->runs[k];
-        fprintf(f.fp, "%.10g,%.10e,%s,%s,%.10g,%.10g,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.6g,%.6g\n",
+        fprintf(f.fp,
+                "%.10g,%.10e,%s,%s,%.10g,%.10g,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,%.10e,"
+                "%.6g,%.6g,%.6g,%.6g\n",
                 u->duration, u->torque, u->status == BR_OK ? "bounded" : br_status_string(u->status),
                 u->criterion ? u->criterion : "", u->t_end, u->final_spin_deg_s, u->lateral_peak,
                 u->tilt_peak_deg, u->lateral_after, u->tilt_after_deg, u->lateral_ref,
-                u->tilt_ref_deg, ratio(u->lateral_peak, u->lateral_ref),
-                ratio(u->tilt_peak_deg, u->tilt_ref_deg));
+                u->tilt_ref_deg, u->lateral_spun, u->tilt_spun_deg,
+                ratio(u->lateral_peak, u->lateral_ref), ratio(u->tilt_peak_deg, u->tilt_ref_deg),
+                ratio(u->lateral_peak, u->lateral_spun), ratio(u->tilt_peak_deg, u->tilt_spun_deg));
     }
     return br_atomic_commit(&f, err);
 }
@@ -56,7 +60,7 @@ static enum br_status write_series(const char *dir, const struct br_spinup_resul
     for (long i = 0; i < r->nseries; i++) {
         const double *row = r->series[i];
         int k = (int)row[0];
-        /* the reference run is that of the longest spin-up's time span, without the torque */
+        /* the references (-1 at rest, -2 spinning from the start) span the longest run */
         fprintf(f.fp, "%d,%.10g,%.10g,%.10g,%.10e,%.10e\n", k,
                 k < 0 ? 0.0 : r->runs[k].duration, row[1], row[2], row[3], row[4]);
     }
@@ -80,7 +84,7 @@ static enum br_status write_figure(const char *dir, const struct br_spinup_optio
             "set datafile separator ','\n"
             "set grid\n"
             "set multiplot layout 2,2 title 'beamrider: spin-up from rest to %g deg/s (%s "
-            "torque); grey: no torque'\n",
+            "torque); no torque: grey at rest, black spinning from the start'\n",
             opt->target_spin_deg_s, opt->profile == BR_SPINUP_RAMP ? "ramp" : "constant");
     const char *ylabels[3] = {"spin rate (deg/s)", "vehicle CM off the beam axis (m)",
                               "tilt of z_A (deg)"};
@@ -91,8 +95,10 @@ static enum br_status write_figure(const char *dir, const struct br_spinup_optio
         if (panel > 0) {
             fprintf(fp,
                     "'spinup_series.csv' using 3:(column(1) == -1 ? column(%d) : 1/0) with "
-                    "lines lw 1 lc rgb '#aaaaaa' title 'no torque'",
-                    4 + panel);
+                    "lines lw 1 lc rgb '#aaaaaa' title 'at rest', "
+                    "'spinup_series.csv' using 3:(column(1) == -2 ? column(%d) : 1/0) with "
+                    "lines lw 1 dt 2 lc rgb '#000000' title 'spinning'",
+                    4 + panel, 4 + panel);
             sep = ", \\\n  ";
         }
         for (int k = 0; k < r->nruns; k++) {
@@ -107,9 +113,11 @@ static enum br_status write_figure(const char *dir, const struct br_spinup_optio
     fprintf(fp,
             "set xlabel 'spin-up time T (s)'\nset ylabel 'peak / peak without torque'\n"
             "set logscale x\nset key top right font ',9'\n"
-            "plot 'spinup.csv' using 1:13 with linespoints pt 7 lc rgb '#1b9e77' title "
-            "'lateral offset', '' using 1:14 with linespoints pt 5 lc rgb '#d95f02' title "
-            "'tilt', 1 with lines lc rgb '#aaaaaa' dt 2 notitle\n"
+            "plot 'spinup.csv' using 1:15 with linespoints pt 7 lc rgb '#1b9e77' title "
+            "'lateral, vs at rest', '' using 1:16 with linespoints pt 5 lc rgb '#d95f02' title "
+            "'tilt, vs at rest', '' using 1:17 with linespoints pt 6 dt 2 lc rgb '#1b9e77' title "
+            "'lateral, vs spinning', '' using 1:18 with linespoints pt 4 dt 2 lc rgb '#d95f02' "
+            "title 'tilt, vs spinning', 1 with lines lc rgb '#aaaaaa' dt 2 notitle\n"
             "unset multiplot\n");
     s = br_atomic_commit(&f, err);
     if (s) return s;

@@ -25,6 +25,13 @@ check "grep -q '## 7. Beyond the memo: a light sail on a Gaussian beam' '$r'" "s
 check "grep -q '(laser-widths/sweep.png)' '$r'" "the light sail's sweep figure"
 check "[ \$(grep -c '^| [0-9.]* | [0-9.]* | [0-9.]* | neutrally stable | ' '$r') -eq 4 ]" "the cone is neutrally stable at w/a = 0.5, 1, 2, 4 (quick)"
 check "grep -q '^| 1.00 | 0.1100 | 1.2579 | neutrally stable | ' '$r'" "w = a: a0 = 1.2579 m/s^2, the closed form's"
+# beyond the memo: spin-up, both profiles, every quick run (T = 2, 10 s) bounded
+check "grep -q '## 10. Beyond the memo: spin-up' '$r'" "section: spin-up"
+check "grep -q '(spinup-constant/spinup.png)' '$r' && grep -q '(spinup-ramp/spinup.png)' '$r'" \
+  "the spin-up figures of both profiles"
+check "[ \$(grep -c '^| [0-9]* | [0-9.e+-]* | bounded | ' '$r') -eq 4 ]" \
+  "spin-up: the four quick runs (two times, two profiles) stay bounded"
+check "grep -q '1000 deg/s neutrally stable' '$r'" "spin-up: Floquet-stable at 1000 deg/s"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
 # grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit

@@ -258,13 +258,15 @@ int main(void)
                 CHECK_REL(r.runs[k].final_spin_deg_s, 1000.0, 1e-8,
                           "each run ends at the target spin (J_z w = tau T)");
                 CHECK(r.runs[k].status == BR_OK, "each run stays bounded");
-                CHECK(r.runs[k].lateral_ref > 0.02, "the reference starts 2.2 cm off the axis");
+                CHECK(r.runs[k].lateral_ref > 0.02 && r.runs[k].lateral_spun > 0.02,
+                      "both references start 2.2 cm off the axis");
             }
             CHECK(r.floquet[0].status == BR_OK &&
                       r.floquet[0].verdict == BR_NEUTRALLY_STABLE,
                   "P* at n = 2.3 spinning at 1000 deg/s is Floquet-stable (the memo's spinning "
                   "case)");
-            CHECK(r.nseries > 0 && r.series[0][0] == -1, "the series begins with the reference");
+            CHECK(r.nseries > 0 && r.series[0][0] == -2,
+                  "the series begins with the spinning reference");
             br_spinup_result_free(&r);
         }
         o.profile = BR_SPINUP_TABLE;
