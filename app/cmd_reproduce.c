@@ -1363,6 +1363,31 @@ static void spinup_tables(struct study *s, const char *id)
     }
     md(s, ".\n\n");
     fclose(f.fp);
+    /* mode by mode: each whirl's amplitude after the spin-up against the spinning start's */
+    snprintf(path, sizeof path, "%s/%s/spinup_modes.csv", s->out, id);
+    if (csv_open(&f, path)) return;
+    md(s, "Mode by mode (the four pendulum-yo-yo whirls at 1000 deg/s, rad/s, inertial, + in "
+          "the spin's sense): amplitude after the spin-up / spinning from the start, m.\n\n");
+    char head[400] = "| T (s) |", rule[200] = "|---|", last[32] = "";
+    int nmodes = 0;
+    while (csv_next(&f, field, 16) == 8 && (!last[0] || !strcmp(last, field[0]))) {
+        snprintf(last, sizeof last, "%.31s", field[0]);
+        snprintf(head + strlen(head), sizeof head - strlen(head), " %+.3f |",
+                 strtod(field[2], NULL));
+        snprintf(rule + strlen(rule), sizeof rule - strlen(rule), "---|");
+        nmodes++;
+    }
+    md(s, "%s\n%s\n", head, rule);
+    rewind(f.fp);
+    csv_next(&f, field, 16); /* the header */
+    int k = 0;
+    while (csv_next(&f, field, 16) == 8) {
+        if (k % (nmodes ? nmodes : 1) == 0) md(s, "| %s |", field[0]);
+        md(s, " %.5f / %.5f |", strtod(field[4], NULL), strtod(field[5], NULL));
+        if (++k % (nmodes ? nmodes : 1) == 0) md(s, "\n");
+    }
+    md(s, "\n");
+    fclose(f.fp);
 }
 
 static void spinup(struct study *s)

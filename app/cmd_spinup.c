@@ -23,12 +23,15 @@ static const char help[] =
     "one spinning at the final spin from the start. The excitation of the pendulum-yo-yo\n"
     "modes is measured by their amplitudes: the largest distance of the vehicle CM from the\n"
     "beam axis (m) and the largest tilt of z_A (deg), during the run and after the spin-up,\n"
-    "against the reference runs'. Then the Floquet test of the frozen\n"
-    "spin (two spin periods, no torque) at each rate of --floquet says where the spinning\n"
-    "vehicle is linearly stable.\n"
+    "against the reference runs'; and mode by mode: after the spin-up, the state's projection\n"
+    "on each pendulum-yo-yo mode of the vehicle spinning at the final spin (a whirl of the\n"
+    "vehicle CM, forward or backward), as the radius of the whirl it alone makes, beside the\n"
+    "spinning reference's. Then the Floquet test of the frozen spin (two spin periods, no\n"
+    "torque) at each rate of --floquet says where the spinning vehicle is linearly stable.\n"
     "\n"
     "Writes spinup.csv (one row per spin-up time: torque N m, outcome, final spin deg/s,\n"
-    "peaks and their ratios to the reference), spinup_floquet.csv (spin deg/s, verdict,\n"
+    "peaks and their ratios to the references), spinup_modes.csv (each run's amplitude of\n"
+    "each mode, m, with the mode's whirl rate rad/s), spinup_floquet.csv (spin deg/s, verdict,\n"
     "largest growth 1/s), spinup_series.csv (every run's samples: time s, spin deg/s, lateral\n"
     "offset m, tilt deg), spinup.png (spinup.gp redraws it) and spinup.md, a short report.\n"
     "Runs are independent and go in parallel (OpenMP, --threads or OMP_NUM_THREADS).\n"
@@ -134,6 +137,30 @@ static void print_table(FILE *fp, const struct br_spinup_result *r, int md)
     }
 }
 
+static void print_modes(FILE *fp, const struct br_spinup_result *r, int md)
+{
+    if (md) {
+        fprintf(fp, "| T (s) |");
+        for (int j = 0; j < r->nmodes; j++) fprintf(fp, " whirl %+.3f rad/s |", r->mode_whirl[j]);
+        fprintf(fp, "\n|---|");
+        for (int j = 0; j < r->nmodes; j++) fprintf(fp, "---|");
+        fprintf(fp, "\n");
+    } else {
+        fprintf(fp, "  pendulum-yo-yo modes at the final spin, amplitude after the spin-up / "
+                    "spinning from the start (m):\n  T (s) ");
+        for (int j = 0; j < r->nmodes; j++) fprintf(fp, "  whirl %+7.3f rad/s", r->mode_whirl[j]);
+        fprintf(fp, "\n");
+    }
+    for (int k = 0; k < r->nruns; k++) {
+        const struct br_spinup_run *u = &r->runs[k];
+        fprintf(fp, md ? "| %g |" : "  %5g ", u->duration);
+        for (int j = 0; j < r->nmodes; j++)
+            fprintf(fp, md ? " %.5f / %.5f |" : "  %.5f / %.5f", u->mode_after[j],
+                    u->mode_spun[j]);
+        fprintf(fp, "\n");
+    }
+}
+
 static void print_floquet(FILE *fp, const struct br_spinup_result *r, int md)
 {
     if (md) fprintf(fp, "| spin (deg/s) | Floquet verdict | largest growth (1/s) |\n|---|---|---|\n");
@@ -170,6 +197,12 @@ static int write_report(const char *dir, const char *name, const struct br_spinu
                                          : "held constant",
             r->inertia_z, o->settle, o->sample_dt);
     print_table(fp, r, 1);
+    fprintf(fp, "\nMode by mode: the pendulum-yo-yo modes of the vehicle spinning at %g deg/s "
+                "(whirl rates of the vehicle CM about the beam axis, inertial, positive in the "
+                "spin's sense), each one's amplitude (the radius of the whirl it alone makes, m) "
+                "after the spin-up / in the run spinning from the start:\n\n",
+            o->target_spin_deg_s);
+    print_modes(fp, r, 1);
     fprintf(fp, "\nThe Floquet test of the frozen spin (two spin periods, no torque):\n\n");
     print_floquet(fp, r, 1);
     if (plot) fprintf(fp, "\n![spin-up](spinup.png)\n");
@@ -298,6 +331,7 @@ int cmd_spinup(int argc, char **argv)
                cli_case_name(&c), o.target_spin_deg_s,
                o.profile == BR_SPINUP_RAMP ? "ramp" : "constant", r.inertia_z, wall);
         print_table(stdout, &r, 0);
+        print_modes(stdout, &r, 0);
         print_floquet(stdout, &r, 0);
         if (!quiet)
             printf("wrote %s/spinup.csv, spinup_floquet.csv, spinup_series.csv%s and spinup.md\n",

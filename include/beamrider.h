@@ -991,9 +991,15 @@ struct br_spinup_options {
     const volatile sig_atomic_t *cancel;
 };
 
+/* The most pendulum-yo-yo modes a study tells apart (two whirls of each of two pendulums). */
+#define BR_SPINUP_MODES 8
+
 /* The excitation is measured by the amplitudes of the pendulum-yo-yo motion: the distance of
  * the vehicle CM from the beam axis and the tilt of z_A from the beam axis, whose peaks are
- * taken over the spin-up, and over the settling time after it, from samples every sample_dt. */
+ * taken over the spin-up, and over the settling time after it, from samples every sample_dt;
+ * and mode by mode: the state's projection on each pendulum-yo-yo mode of the vehicle spinning
+ * at the final spin, as the radius of the vehicle CM's whirl that mode alone makes, after the
+ * spin-up (constant while the motion is linear) beside the spinning reference's. */
 struct br_spinup_run {
     double duration;          /* T, s */
     double torque;            /* the profile's tau, N m: J_z * target / T */
@@ -1005,6 +1011,9 @@ struct br_spinup_run {
     double lateral_after, tilt_after_deg; /* over the settling time alone */
     double lateral_ref, tilt_ref_deg;     /* the reference at rest: its peaks over the run */
     double lateral_spun, tilt_spun_deg;   /* the reference spinning from the start: the same */
+    double mode_after[BR_SPINUP_MODES];   /* each mode's largest amplitude after the spin-up, m */
+    double mode_spun[BR_SPINUP_MODES];    /* the same for the spinning reference, all along, m */
+    double mode_spun_min[BR_SPINUP_MODES]; /* and its smallest: near mode_spun while linear */
 };
 
 /* Floquet's verdict on the frozen spin (the base vehicle at that spin without a torque). */
@@ -1017,6 +1026,10 @@ struct br_spinup_floquet {
 
 struct br_spinup_result {
     double inertia_z;         /* the vehicle's moment of inertia about z_A, kg m^2 */
+    /* the pendulum-yo-yo modes at the final spin: each one's whirl rate (inertial, rad/s,
+     * positive in the spin's sense) and its frequency in axes turning with the spin (rad/s) */
+    int nmodes;
+    double mode_whirl[BR_SPINUP_MODES], mode_freq[BR_SPINUP_MODES];
     int nruns, nfloquet;
     struct br_spinup_run *runs;          /* one per duration */
     struct br_spinup_floquet *floquet;   /* one per spin */
@@ -1032,7 +1045,8 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
                                struct br_spinup_result *out, struct br_error *err);
 void br_spinup_result_free(struct br_spinup_result *r);
 
-/* spinup.csv (a row per run), spinup_floquet.csv, spinup_series.csv and, with `plot`,
+/* spinup.csv (a row per run), spinup_modes.csv (a row per run and mode), spinup_floquet.csv,
+ * spinup_series.csv and, with `plot`,
  * spinup.gp and spinup.png: the lateral offset and tilt against time, and their peaks
  * against the spin-up time; each file atomically */
 enum br_status br_write_spinup(const char *dir, const struct br_spinup_options *opt,

@@ -6,6 +6,7 @@
  * same start without it, at rest and already spinning at Omega: what the spin-up does beyond
  * what the spin itself does to the modes lies between them. The Floquet test of the frozen spin at a few rates on the way says where
  * the spinning vehicle is linearly stable. Runs and tests are independent jobs, in parallel. */
+#include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,12 +17,185 @@
 #include "core/error.h"
 #include "physics/model.h"
 
+/* ---- the pendulum-yo-yo modes at the final spin ----------------------------------------------
+ * With the lateral position and velocity taken in axes turning with the spin, y = (rho, theta,
+ * u, dw, joints) - rho = R_z(psi)^T r, u = R_z(psi)^T v, q = R_z(psi) exp(theta / 2), dw = w -
+ * Omega z_A, joint coordinates and rates as they are - an axisymmetric vehicle spinning at a
+ * steady Omega obeys linear equations with constant coefficients, dy/dt = A y: its modes are
+ * those of A, each a whirl of the vehicle CM about the beam axis at a fixed rate. A state's
+ * modal coordinates c = V^-1 y (V the real basis of A's eigenvectors) give each mode's
+ * amplitude; once the spin-up is over they are constant while the motion stays linear. */
+
+struct modes {
+    int ny, count;                  /* coordinates; pendulum-yo-yo modes */
+    double omega;                   /* the spin, rad/s */
+    double cz;                      /* the vehicle CM's z in frame A */
+    double *inverse;                /* V^-1, ny x ny row-major */
+    int column[BR_SPINUP_MODES];    /* each mode's real part's column; its imaginary part next */
+    double semi[BR_SPINUP_MODES];   /* its eigenvector's vehicle-CM whirl radius */
+    double whirl[BR_SPINUP_MODES];  /* rad/s, inertial, positive in the spin's sense */
+    double freq[BR_SPINUP_MODES];   /* |Im lambda| in the turning axes, rad/s */
+};
+
+/* y from a state: the turning axes at the body's own twist about Z, so that theta_z = 0 */
+static void turning_coordinates(const struct modes *md, const double *x, double *y)
+{
+    quat q = q_normalize(q_load(x + BR_X_QUAT));
+    double tw = hypot(q.z, q.w);
+    quat twist = tw > 0 ? (quat){0, 0, q.z / tw, q.w / tw} : (quat){0, 0, 0, 1};
+    quat swing = q_mul((quat){0, 0, -twist.z, twist.w}, q);
+    if (swing.w < 0) swing = (quat){-swing.x, -swing.y, -swing.z, -swing.w};
+    double c = twist.w * twist.w - twist.z * twist.z, s = 2 * twist.z * twist.w; /* cos, sin psi */
+    const double *r = x + BR_X_POS, *v = x + BR_X_VEL;
+    y[0] = c * r[0] + s * r[1];
+    y[1] = -s * r[0] + c * r[1];
+    y[2] = r[2];
+    double sn = sqrt(swing.x * swing.x + swing.y * swing.y + swing.z * swing.z);
+    double k = sn > 0 ? 2.0 * atan2(sn, swing.w) / sn : 2.0;
+    y[3] = k * swing.x;
+    y[4] = k * swing.y;
+    y[5] = k * swing.z;
+    y[6] = c * v[0] + s * v[1];
+    y[7] = -s * v[0] + c * v[1];
+    y[8] = v[2];
+    y[9] = x[BR_X_RATE];
+    y[10] = x[BR_X_RATE + 1];
+    y[11] = x[BR_X_RATE + 2] - md->omega;
+    for (int i = 12; i < md->ny; i++) y[i] = x[i + 1];
+}
+
+/* the state at psi = 0 that y describes, and dy/dt there */
+static enum br_status turning_rate(const struct br_model *m, double omega, const double *y,
+                                   int ny, double *ydot)
+{
+    double x[BR_STATE_MAX] = {0}, xdot[BR_STATE_MAX];
+    for (int i = 0; i < 3; i++) {
+        x[BR_X_POS + i] = y[i];
+        x[BR_X_VEL + i] = y[6 + i];
+        x[BR_X_RATE + i] = y[9 + i];
+    }
+    x[BR_X_RATE + 2] += omega;
+    double a = sqrt(y[3] * y[3] + y[4] * y[4] + y[5] * y[5]);
+    quat q = a > 0 ? q_axis_angle(v3(y[3] / a, y[4] / a, y[5] / a), a) : (quat){0, 0, 0, 1};
+    q_store(q, x + BR_X_QUAT);
+    for (int i = 12; i < ny; i++) x[i + 1] = y[i];
+    enum br_status s = br_model_derivative(m, 0.0, x, xdot);
+    if (s) return s;
+    /* rho' = r' - Omega z x rho, u' = v' - Omega z x u; theta' = w - Omega z + theta x w / 2
+     * - ... to first order: dw - Omega z x theta */
+    ydot[0] = xdot[0] + omega * y[1];
+    ydot[1] = xdot[1] - omega * y[0];
+    ydot[2] = xdot[2];
+    ydot[3] = y[9] + omega * y[4];
+    ydot[4] = y[10] - omega * y[3];
+    ydot[5] = y[11];
+    ydot[6] = xdot[BR_X_VEL] + omega * y[7];
+    ydot[7] = xdot[BR_X_VEL + 1] - omega * y[6];
+    ydot[8] = xdot[BR_X_VEL + 2];
+    for (int i = 0; i < 3; i++) ydot[9 + i] = xdot[BR_X_RATE + i];
+    for (int i = 12; i < ny; i++) ydot[i] = xdot[i + 1];
+    return BR_OK;
+}
+
+static void modes_free(struct modes *md)
+{
+    free(md->inverse);
+    md->inverse = NULL;
+}
+
+/* the largest |Re(w e^{i phi})| over phi: the semi-major axis of a whirl w = (w_x, w_y) */
+static double semi_major(double xr, double xi, double yr, double yi)
+{
+    double sum = 0.5 * (xr * xr + xi * xi + yr * yr + yi * yi);
+    double re = xr * xr - xi * xi + yr * yr - yi * yi, im = 2 * (xr * xi + yr * yi);
+    return sqrt(sum + 0.5 * hypot(re, im));
+}
+
+static enum br_status modes_build(const struct br_model *m, double omega, struct modes *md,
+                                  struct br_error *err)
+{
+    memset(md, 0, sizeof *md);
+    const int ny = m->nstate - 1;
+    md->ny = ny;
+    md->omega = omega;
+    md->cz = m->cm.z;
+    double A[BR_STATE_MAX * BR_STATE_MAX], y[BR_STATE_MAX], plus[BR_STATE_MAX],
+        minus[BR_STATE_MAX];
+    const double L = fmax(m->p.half_span[0], m->p.half_span[1]);
+    for (int j = 0; j < ny; j++) {
+        double h = 5e-6 * (j < 3 ? L : 1.0);
+        memset(y, 0, sizeof y);
+        y[j] = h;
+        enum br_status s = turning_rate(m, omega, y, ny, plus);
+        y[j] = -h;
+        if (!s) s = turning_rate(m, omega, y, ny, minus);
+        if (s) return br_fail(err, s, NULL, "non-finite derivative at the spinning state");
+        for (int i = 0; i < ny; i++) A[i * ny + j] = (plus[i] - minus[i]) / (2 * h);
+    }
+    double wr[BR_STATE_MAX], wi[BR_STATE_MAX], V[BR_STATE_MAX * BR_STATE_MAX];
+    lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, 'N', 'V', ny, A, ny, wr, wi, NULL, ny, V, ny);
+    if (info) return br_fail(err, BR_DIVERGED, NULL, "the eigenvalue solver failed");
+    /* the pendulum-yo-yo modes: oscillating, their displacement mostly lateral and tilt */
+    for (int k = 0; k < ny && md->count < BR_SPINUP_MODES; k++) {
+        if (!(wi[k] > 1e-6)) continue;
+        double a2[BR_STATE_MAX];
+        for (int i = 0; i < ny; i++)
+            a2[i] = V[i * ny + k] * V[i * ny + k] + V[i * ny + k + 1] * V[i * ny + k + 1];
+        double lat = (a2[0] + a2[1]) / (L * L) + a2[3] + a2[4], vert = a2[2] / (L * L);
+        double spin = a2[5], joints = 0.0;
+        for (int i = 12; i < 12 + (ny - 12) / 2; i++) joints += a2[i];
+        if (!(lat > vert && lat > spin && lat > joints)) continue;
+        /* the vehicle CM's lateral part of the eigenvector: rho + theta x (0, 0, cz) */
+        double xr = V[0 * ny + k] + md->cz * V[4 * ny + k];
+        double xi = V[0 * ny + k + 1] + md->cz * V[4 * ny + k + 1];
+        double yr = V[1 * ny + k] - md->cz * V[3 * ny + k];
+        double yi = V[1 * ny + k + 1] - md->cz * V[3 * ny + k + 1];
+        int n = md->count++;
+        md->column[n] = k;
+        md->semi[n] = semi_major(xr, xi, yr, yi);
+        md->freq[n] = wi[k];
+        /* Re(w e^{i f t}) turns clockwise in the turning axes where Im(conj(w_x) w_y) > 0 */
+        double sense = xr * yi - xi * yr;
+        md->whirl[n] = omega + (sense > 0 ? -wi[k] : wi[k]);
+    }
+    /* V^-1 */
+    md->inverse = malloc(sizeof(double) * (size_t)(ny * ny));
+    lapack_int ipiv[BR_STATE_MAX];
+    if (!md->inverse) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the modes");
+    memcpy(md->inverse, V, sizeof(double) * (size_t)(ny * ny));
+    info = LAPACKE_dgetrf(LAPACK_ROW_MAJOR, ny, ny, md->inverse, ny, ipiv);
+    if (!info) info = LAPACKE_dgetri(LAPACK_ROW_MAJOR, ny, md->inverse, ny, ipiv);
+    if (info) {
+        modes_free(md);
+        return br_fail(err, BR_DIVERGED, NULL, "the modes of the spinning vehicle are not a basis");
+    }
+    return BR_OK;
+}
+
+/* each pendulum-yo-yo mode's whirl radius in the state x */
+static void modal_amplitudes(const struct modes *md, const double *x, double *amp)
+{
+    double y[BR_STATE_MAX], c[BR_STATE_MAX];
+    turning_coordinates(md, x, y);
+    for (int i = 0; i < md->ny; i++) {
+        c[i] = 0.0;
+        for (int j = 0; j < md->ny; j++) c[i] += md->inverse[i * md->ny + j] * y[j];
+    }
+    for (int n = 0; n < md->count; n++) {
+        int k = md->column[n];
+        amp[n] = hypot(c[k], c[k + 1]) * md->semi[n];
+    }
+}
+
 /* what one run keeps from its samples */
 struct watch {
     double duration;       /* the spin-up ends here */
     double source[2];      /* where the beam axis is, X and Y */
     double lateral, tilt;  /* peaks over the whole run, m and rad */
     double lateral_after, tilt_after;
+    const struct modes *modes;  /* the final spin's modes, watched from `modes_from` on */
+    double modes_from;
+    double amp[BR_SPINUP_MODES], amp_min[BR_SPINUP_MODES];
     long n, cap;
     double (*rows)[4];     /* t, spin deg/s, lateral m, tilt deg */
 };
@@ -36,6 +210,14 @@ static int watch_sample(void *ctx, const struct br_model *m, const struct br_sam
     if (s->t > w->duration) {
         w->lateral_after = fmax(w->lateral_after, lat);
         w->tilt_after = fmax(w->tilt_after, s->tilt);
+    }
+    if (w->modes && s->t >= w->modes_from) {
+        double amp[BR_SPINUP_MODES];
+        modal_amplitudes(w->modes, s->state->x, amp);
+        for (int k = 0; k < w->modes->count; k++) {
+            w->amp[k] = fmax(w->amp[k], amp[k]);
+            w->amp_min[k] = fmin(w->amp_min[k], amp[k]);
+        }
     }
     if (w->n < w->cap) {
         double *r = w->rows[w->n++];
@@ -56,8 +238,8 @@ static void from_rest(struct br_params *p)
 /* one simulation job: run k of the durations with the torque (reference 0), or without it at
  * rest (1) or spinning at the target from the start (2) */
 static enum br_status run_job(const struct br_params *base, const struct br_spinup_options *o,
-                              double inertia_z, int k, int reference, struct br_spinup_run *out,
-                              struct watch *w, struct br_error *err)
+                              double inertia_z, const struct modes *md, int k, int reference,
+                              struct br_spinup_run *out, struct watch *w, struct br_error *err)
 {
     struct br_params p = *base;
     from_rest(&p);
@@ -74,6 +256,10 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
     p.output_dt = o->sample_dt;
     memset(w, 0, sizeof *w);
     w->duration = T;
+    /* the spin-up's modal amplitudes once it is over; the spinning reference's all along */
+    if (reference != 1) w->modes = md;
+    w->modes_from = reference == 2 ? 0.0 : T;
+    for (int j = 0; j < BR_SPINUP_MODES; j++) w->amp_min[j] = INFINITY;
     w->source[0] = p.source[0] + p.beam_offset[0];
     w->source[1] = p.source[1] + p.beam_offset[1];
     w->cap = (long)ceil(p.final_time / p.output_dt) + 2;
@@ -98,8 +284,11 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
     if (reference == 2) {
         out->lateral_spun = w->lateral;
         out->tilt_spun_deg = w->tilt * 180.0 / M_PI;
+        memcpy(out->mode_spun, w->amp, sizeof w->amp);
+        for (int j = 0; j < md->count; j++) out->mode_spun_min[j] = w->amp_min[j];
         return BR_OK;
     }
+    memcpy(out->mode_after, w->amp, sizeof w->amp);
     out->duration = T;
     out->torque = tau;
     out->status = rep.status;
@@ -180,8 +369,17 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
     if (s) return s;
     struct br_mass_props v;
     br_model_mass_props(m0, BR_BODY_VEHICLE, &v);
-    br_model_free(m0);
     out->inertia_z = v.inertia[2][2];
+    /* the modes of the vehicle spinning at the final spin */
+    struct modes md;
+    s = modes_build(m0, opt->target_spin_deg_s * M_PI / 180.0, &md, err);
+    br_model_free(m0);
+    if (s) return s;
+    out->nmodes = md.count;
+    for (int k = 0; k < md.count; k++) {
+        out->mode_whirl[k] = md.whirl[k];
+        out->mode_freq[k] = md.freq[k];
+    }
 
     const int nd = opt->ndurations, nf = opt->nfloquet, jobs = 3 * nd + nf;
     out->runs = calloc((size_t)nd, sizeof *out->runs);
@@ -194,6 +392,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
         free(errs);
         free(status);
         br_spinup_result_free(out);
+        modes_free(&md);
         return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the spin-up study");
     }
     out->nruns = nd;
@@ -214,7 +413,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
         }
         if (j < 3 * nd) {
             int k = j / 3, ref = j % 3;
-            status[j] = run_job(base, opt, out->inertia_z, k, ref, &out->runs[k], &w[j],
+            status[j] = run_job(base, opt, out->inertia_z, &md, k, ref, &out->runs[k], &w[j],
                                 &errs[j]);
         } else {
             floquet_job(base, opt->floquet_spins[j - 3 * nd], &out->floquet[j - 3 * nd]);
@@ -253,6 +452,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
     free(w);
     free(errs);
     free(status);
+    modes_free(&md);
     if (s) br_spinup_result_free(out);
     return s;
 }

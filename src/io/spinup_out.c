@@ -50,6 +50,24 @@ static enum br_status write_floquet(const char *dir, const struct br_spinup_resu
     return br_atomic_commit(&f, err);
 }
 
+static enum br_status write_modes(const char *dir, const struct br_spinup_result *r,
+                                  struct br_error *err)
+{
+    struct br_atomic_file f;
+    enum br_status s = br_atomic_open(&f, dir, "spinup_modes.csv", err);
+    if (s) return s;
+    fprintf(f.fp, "spinup_time_s,mode,whirl_rad_s,turning_freq_rad_s,amplitude_after_m,"
+                  "amplitude_spun_m,amplitude_spun_min_m,ratio\n");
+    for (int k = 0; k < r->nruns; k++)
+        for (int j = 0; j < r->nmodes; j++) {
+            const struct br_spinup_run *u = &r->runs[k];
+            fprintf(f.fp, "%.10g,%d,%.10g,%.10g,%.10e,%.10e,%.10e,%.6g\n", u->duration, j + 1,
+                    r->mode_whirl[j], r->mode_freq[j], u->mode_after[j], u->mode_spun[j],
+                    u->mode_spun_min[j], ratio(u->mode_after[j], u->mode_spun[j]));
+        }
+    return br_atomic_commit(&f, err);
+}
+
 static enum br_status write_series(const char *dir, const struct br_spinup_result *r,
                                    struct br_error *err)
 {
@@ -129,6 +147,7 @@ enum br_status br_write_spinup(const char *dir, const struct br_spinup_options *
 {
     enum br_status s = write_runs(dir, r, err);
     if (!s) s = write_floquet(dir, r, err);
+    if (!s) s = write_modes(dir, r, err);
     if (!s) s = write_series(dir, r, err);
     if (!s && plot) s = write_figure(dir, opt, r, err);
     return s;

@@ -32,6 +32,8 @@ check "grep -q '(spinup-constant/spinup.png)' '$r' && grep -q '(spinup-ramp/spin
 check "[ \$(grep -c '^| [0-9]* | [0-9.e+-]* | bounded | ' '$r') -eq 4 ]" \
   "spin-up: the four quick runs (two times, two profiles) stay bounded"
 check "grep -q '1000 deg/s neutrally stable' '$r'" "spin-up: Floquet-stable at 1000 deg/s"
+check "grep -q '^| T (s) | -4.412 | -1.332 | +1.317 | +4.895 |' '$r'" \
+  "spin-up: the four pendulum-yo-yo whirls of P* at 1000 deg/s, rad/s"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
 # grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit

@@ -60,7 +60,7 @@ check "[ $rc -eq 2 ] && grep -q 'spinup: a spin-up torque' stderr.txt && nothing
   --profile ramp --out s1 --quiet > stdout.txt 2> stderr.txt
 rc=$?
 check "[ $rc -eq 0 ]" "a short study exits 0 (got $rc: $(head -c 300 stderr.txt))"
-for f in spinup.csv spinup_floquet.csv spinup_series.csv spinup.md run.json; do
+for f in spinup.csv spinup_modes.csv spinup_floquet.csv spinup_series.csv spinup.md run.json; do
   check "[ -s s1/$f ]" "the study writes $f"
 done
 check "[ \$(grep -c '' s1/spinup.csv) -eq 3 ]" "spinup.csv: a header and a row per spin-up time"
@@ -70,6 +70,8 @@ check "awk -F, 'NR > 1 && (\$3 != \"bounded\" || \$6 < 999.99 || \$6 > 1000.01) 
 check "grep -q '^1000,ok,neutrally stable,' s1/spinup_floquet.csv" \
   "the frozen spin of 1000 deg/s is Floquet neutrally stable"
 check "grep -q '^| 3 |' s1/spinup.md" "the report has a row for T = 3 s"
+check "[ \$(grep -c '' s1/spinup_modes.csv) -eq 9 ]" \
+  "spinup_modes.csv: a header and four pendulum-yo-yo whirls for each of the two runs"
 check "! ls s1 | grep -q tmp" "no temporary files left"
 
 # a case with a spin-up written by init reads back as the parameters that wrote it

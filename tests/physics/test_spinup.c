@@ -269,6 +269,39 @@ int main(void)
                   "the series begins with the spinning reference");
             br_spinup_result_free(&r);
         }
+        /* the modes at the final spin: four whirls, two of each pendulum. Started 2 mm off the
+         * axis the motion is linear and each mode's amplitude in the spinning reference holds
+         * to its round-off and the interpolated rows (0.5 %: the tolerance says 1e-10, the
+         * rest is the residual nonlinearity at 2 mm) */
+        p.initial.position[0] = 0.002;
+        p.initial.position[1] = 0.001;
+        o.ndurations = 1;
+        st = br_spinup_study(&p, &o, &r, &err);
+        CHECK(st == BR_OK && r.nmodes == 4, "four pendulum-yo-yo whirls at 1000 deg/s");
+        if (st == BR_OK) {
+            for (int j = 0; j < r.nmodes; j++)
+                if (r.runs[0].mode_spun[j] > 1e-4)
+                    CHECK_REL(r.runs[0].mode_spun_min[j], r.runs[0].mode_spun[j], 5e-3,
+                              "a dominant mode's amplitude is constant in the linear spinning run");
+            CHECK(r.mode_whirl[0] < 0 && r.mode_whirl[3] > 0,
+                  "backward and forward whirls: the gyroscopic splitting");
+            br_spinup_result_free(&r);
+        }
+        /* at a slow final spin the whirls are the pendulum modes at rest, forward and
+         * backward: +-1.32392 and +-4.64787 rad/s from the Jacobian of P* at n = 2.3; the spin's
+         * gyroscopic splitting at 1 deg/s is below 1e-3 rad/s */
+        o.target_spin_deg_s = 1.0;
+        st = br_spinup_study(&p, &o, &r, &err);
+        CHECK(st == BR_OK && r.nmodes == 4, "four whirls at 1 deg/s");
+        if (st == BR_OK) {
+            double w[4];
+            for (int j = 0; j < 4; j++) w[j] = fabs(r.mode_whirl[j]);
+            for (int j = 0; j < 4; j++)
+                CHECK_NEAR(w[j], w[j] < 3 ? 1.32391730 : 4.64787499, 1e-3,
+                           "a whirl at 1 deg/s is a pendulum frequency at rest (rad/s)");
+            br_spinup_result_free(&r);
+        }
+        o.target_spin_deg_s = 1000.0;
         o.profile = BR_SPINUP_TABLE;
         CHECK(br_spinup_study(&p, &o, &r, &err) == BR_ERR_INPUT && !strcmp(err.field, "profile"),
               "the study refuses a table profile, naming it");
