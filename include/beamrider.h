@@ -1011,7 +1011,8 @@ struct br_spinup_run {
     double lateral_after, tilt_after_deg; /* over the settling time alone */
     double lateral_ref, tilt_ref_deg;     /* the reference at rest: its peaks over the run */
     double lateral_spun, tilt_spun_deg;   /* the reference spinning from the start: the same */
-    double mode_after[BR_SPINUP_MODES];   /* each mode's largest amplitude after the spin-up, m */
+    double mode_after[BR_SPINUP_MODES];   /* each mode's largest amplitude after the spin-up, m
+                                           * (NaN: the run ended before the spin-up did) */
     double mode_spun[BR_SPINUP_MODES];    /* the same for the spinning reference, all along, m */
     double mode_spun_min[BR_SPINUP_MODES]; /* and its smallest: near mode_spun while linear */
 };

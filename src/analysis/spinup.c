@@ -4,8 +4,9 @@
  * Each spin-up time T is one run with the torque tau = J_z Omega / T (constant or ramp, both
  * of impulse tau T) from the case's initial state at rest, and two reference runs from the
  * same start without it, at rest and already spinning at Omega: what the spin-up does beyond
- * what the spin itself does to the modes lies between them. The Floquet test of the frozen spin at a few rates on the way says where
- * the spinning vehicle is linearly stable. Runs and tests are independent jobs, in parallel. */
+ * what the spin itself does to the modes lies between them. The Floquet test of the frozen
+ * spin at a few rates on the way says where the spinning vehicle is linearly stable. Runs and
+ * tests are independent jobs, in parallel. */
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
@@ -281,14 +282,18 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
         out->tilt_ref_deg = w->tilt * 180.0 / M_PI;
         return BR_OK;
     }
+    /* a run that ended before its modes were watched has no amplitudes: NaN */
+    const int watched = md->count > 0 && isfinite(w->amp_min[0]);
     if (reference == 2) {
         out->lateral_spun = w->lateral;
         out->tilt_spun_deg = w->tilt * 180.0 / M_PI;
-        memcpy(out->mode_spun, w->amp, sizeof w->amp);
-        for (int j = 0; j < md->count; j++) out->mode_spun_min[j] = w->amp_min[j];
+        for (int j = 0; j < md->count; j++) {
+            out->mode_spun[j] = watched ? w->amp[j] : NAN;
+            out->mode_spun_min[j] = watched ? w->amp_min[j] : NAN;
+        }
         return BR_OK;
     }
-    memcpy(out->mode_after, w->amp, sizeof w->amp);
+    for (int j = 0; j < md->count; j++) out->mode_after[j] = watched ? w->amp[j] : NAN;
     out->duration = T;
     out->torque = tau;
     out->status = rep.status;

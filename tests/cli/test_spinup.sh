@@ -84,4 +84,12 @@ check "grep -qx '  spinup = table' c1/param_inputs && grep -q '  spinup_table = 
   > /dev/null 2>&1
 check "[ -s run_case/pos_data ] && cmp -s run_case/pos_data run_set/pos_data" \
   "the case with a spin-up table runs as the built-in case with the same --set"
+# a bad value in the case file's group is refused with the file, line and field
+cp -r c1 c2
+sed -i 's/^  spinup = table$/  spinup = sideways/' c2/param_inputs
+line=$(grep -n '^  spinup = sideways' c2/param_inputs | cut -d: -f1)
+"$br" simulate c2 --quiet --no-plot --out out > stdout.txt 2> stderr.txt
+rc=$?
+check "[ $rc -eq 2 ] && [ -n '$line' ] && grep -q 'param_inputs:$line: spinup:' stderr.txt && [ ! -e out ]" \
+  "a case with spinup = sideways: status 2 (got $rc), names param_inputs:$line and spinup"
 check_summary
