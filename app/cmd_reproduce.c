@@ -20,8 +20,9 @@ static const char help[] =
     "the sliding joint) and a convergence study of the two quadratures - as PNG figures and one\n"
     "report, DIR/report.md (default DIR: ./reproduce), with a table of every number the memo\n"
     "prints beside beamrider's; then, beyond the memo, the cone as a light sail on a collimated\n"
-    "Gaussian beam against the beam's width. Each study states its parameters and what it found;\n"
-    "each figure names the command that makes it alone, with the same numbers. The full run\n"
+    "Gaussian beam against the beam's width, a spherical sail, deep cones and the spin-up of\n"
+    "P*. Each study states its parameters and what it found; each figure names the command\n"
+    "that makes it alone, with the same numbers. The full run\n"
     "takes about 4 minutes of CPU time (longer on a busy machine); --quick makes a coarser\n"
     "version (coarser sweep and boundary steps, 30 s boundary runs, a 600 s released run) in\n"
     "about half a minute.\n"
@@ -162,6 +163,7 @@ static int run(struct study *s, const char *id, const char *const *args, int n, 
     else if (!strcmp(args[0], "sweep")) rc = cmd_sweep(k, argv);
     else if (!strcmp(args[0], "boundary")) rc = cmd_boundary(k, argv);
     else if (!strcmp(args[0], "optimize")) rc = cmd_optimize(k, argv);
+    else if (!strcmp(args[0], "spinup")) rc = cmd_spinup(k, argv);
     else rc = EXIT_BAD_INPUT;
     fflush(stdout);
     fflush(stderr);
@@ -1369,6 +1371,105 @@ static void optimized_hinge(struct study *s)
     alone(s, args, n, "optimize-hinge");
 }
 
+/* ---- beyond the memo: spin-up ------------------------------------------------------------- */
+
+/* one spin-up study's runs and Floquet verdicts into the report */
+static void spinup_tables(struct study *s, const char *id)
+{
+    char path[1300];
+    struct csv f;
+    char *field[16];
+    snprintf(path, sizeof path, "%s/%s/spinup.csv", s->out, id);
+    if (csv_open(&f, path)) {
+        md(s, "FAILED: no %s\n\n", path);
+        s->failures++;
+        return;
+    }
+    md(s, "| T (s) | torque (N m) | outcome | lateral peak (m) | at rest | spinning | tilt peak "
+          "(deg) | at rest | spinning |\n|---|---|---|---|---|---|---|---|---|\n");
+    char *field_all[20];
+    while (csv_next(&f, field_all, 20) == 18) {
+        char **x = field_all;
+        md(s, "| %s | %.3e | %s | %.4f | %.4f | %.4f | %.3f | %.3f | %.3f |\n", x[0],
+           strtod(x[1], NULL), x[2], strtod(x[6], NULL), strtod(x[10], NULL),
+           strtod(x[12], NULL), strtod(x[7], NULL), strtod(x[11], NULL), strtod(x[13], NULL));
+    }
+    fclose(f.fp);
+    snprintf(path, sizeof path, "%s/%s/spinup_floquet.csv", s->out, id);
+    if (csv_open(&f, path)) return;
+    md(s, "\nFloquet test of the frozen spin:");
+    const char *sep = " ";
+    while (csv_next(&f, field, 16) == 4) {
+        md(s, "%s%s deg/s %s", sep, field[0], field[1][0] == 'o' ? field[2] : field[1]);
+        sep = "; ";
+    }
+    md(s, ".\n\n");
+    fclose(f.fp);
+    /* mode by mode: each whirl's amplitude after the spin-up against the spinning start's */
+    snprintf(path, sizeof path, "%s/%s/spinup_modes.csv", s->out, id);
+    if (csv_open(&f, path)) return;
+    md(s, "Mode by mode (the four pendulum-yo-yo whirls at 1000 deg/s, rad/s, inertial, + in "
+          "the spin's sense): amplitude after the spin-up / spinning from the start, m.\n\n");
+    char head[400] = "| T (s) |", rule[200] = "|---|", last[32] = "";
+    int nmodes = 0;
+    while (csv_next(&f, field, 16) == 8 && (!last[0] || !strcmp(last, field[0]))) {
+        snprintf(last, sizeof last, "%.31s", field[0]);
+        snprintf(head + strlen(head), sizeof head - strlen(head), " %+.3f |",
+                 strtod(field[2], NULL));
+        snprintf(rule + strlen(rule), sizeof rule - strlen(rule), "---|");
+        nmodes++;
+    }
+    md(s, "%s\n%s\n", head, rule);
+    rewind(f.fp);
+    csv_next(&f, field, 16); /* the header */
+    int k = 0;
+    while (csv_next(&f, field, 16) == 8) {
+        if (k % (nmodes ? nmodes : 1) == 0) md(s, "| %s |", field[0]);
+        md(s, " %.5f / %.5f |", strtod(field[4], NULL), strtod(field[5], NULL));
+        if (++k % (nmodes ? nmodes : 1) == 0) md(s, "\n");
+    }
+    md(s, "\n");
+    fclose(f.fp);
+}
+
+static void spinup(struct study *s)
+{
+    if (stopping(s)) return;
+    md(s, "## 11. Beyond the memo: spin-up\n\nThe memo asks whether the spin-up a spinning "
+          "configuration needs excites the pendulum-yo-yo modes. P* at n = 2.3 (the memo's "
+          "spinning boundary case), started 2 cm, 1 cm off the axis without spin, is spun up to "
+          "1000 deg/s by a torque about z_A on the reflector over a spin-up time T, then "
+          "watched %s s more; beside each run, two from the same start without the torque, at "
+          "rest and spinning at 1000 deg/s from the start. The excitation is read from the "
+          "pendulum-yo-yo amplitudes: the largest distance of the vehicle CM from the beam axis "
+          "and the largest tilt of z_A.\n\n",
+       s->quick ? "5" : "20");
+    const char *times = s->quick ? "2,10" : "2,5,10,20,50";
+    const char *settle = s->quick ? "5" : "20";
+    const char *floquet = s->quick ? "500,1000" : "250,500,750,1000";
+    static const char *const profiles[2] = {"constant", "ramp"};
+    for (int k = 0; k < 2 && !stopping(s); k++) {
+        const char *args[] = {"spinup", "--case", "p-star", "--set", "power_index=2.3",
+                              "--times", times, "--settle", settle, "--floquet", floquet,
+                              "--profile", profiles[k]};
+        char id[32], reason[600];
+        snprintf(id, sizeof id, "spinup-%s", profiles[k]);
+        md(s, "### %s torque\n\n", k ? "A smooth (ramp)" : "A constant");
+        int rc = run(s, id, args, 13, reason, sizeof reason);
+        if (rc == EXIT_INTERRUPTED) {
+            md(s, "Not run: interrupted.\n\n");
+            return;
+        }
+        if (rc != EXIT_OK) {
+            md(s, "FAILED: %s\n\n", reason);
+        } else {
+            spinup_tables(s, id);
+            md(s, "![%s](%s/spinup.png)\n\n", id, id);
+        }
+        alone(s, args, 13, id);
+    }
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1448,15 +1549,17 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
            "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
-           "sections 7 to 10 go beyond the memo: a light sail on a laser beam, a spherical sail, "
-           "deep cones with their reflections traced, and the hinge that damps fastest.\n\n",
+           "sections 7 to 11 go beyond the memo: a light sail on a laser beam, a spherical sail, "
+           "deep cones with their reflections traced, the hinge that damps fastest, and "
+           "spin-up.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
     static const char *const names[] = {"shapes",       "sweeps",     "boundaries",
                                         "simulations",  "convergence", "memo numbers",
                                         "laser sail",   "spherical sail", "deep cones",
-                                        "hinge optimised"};
+                                        "hinge optimised", "spin-up"};
     void (*studies[])(struct study *) = {shapes,     sweeps, boundaries, simulations, convergence,
-                                         memo_table, laser,  popova,     deep_cones, optimized_hinge};
+                                         memo_table, laser,  popova,     deep_cones, optimized_hinge,
+                                         spinup};
     for (int k = 0; k < (int)(sizeof studies / sizeof studies[0]) && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);

@@ -15,5 +15,6 @@ int cmd_overlay(int argc, char **argv);
 int cmd_reproduce(int argc, char **argv);
 int cmd_animate(int argc, char **argv);
 int cmd_optimize(int argc, char **argv);
+int cmd_spinup(int argc, char **argv);
 
 #endif

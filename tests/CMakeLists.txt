@@ -114,3 +114,8 @@ br_test(test_mesh physics/test_mesh.c)
 br_test(test_groove physics/test_groove.c)
 br_test(test_studies analysis/test_studies.c)
 br_test(test_case_holds io/test_case_holds.c)
+
+# the spin-up torque and study: impulse laws, profiles, none unchanged, the study, bad inputs
+br_test(test_spinup physics/test_spinup.c)
+add_test(NAME cli_spinup
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_spinup.sh $<TARGET_FILE:beamrider-cli>)

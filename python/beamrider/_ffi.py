@@ -105,6 +105,10 @@ struct br_params {
     struct br_initial initial;
     double hinge_angle_deg[2], hinge_rate_deg_s[2];
     double boundary_start[2], boundary_increment[2];
+    int spinup;
+    double spinup_torque;
+    double spinup_start, spinup_time;
+    char spinup_table[1024];
 };
 
 struct br_params br_params_default(void);
@@ -412,7 +416,7 @@ def _open():
 lib, LIBRARY_PATH = _open()
 
 # the struct layout these declarations mirror (beamrider.h's BR_ABI_VERSION)
-ABI_VERSION = 1
+ABI_VERSION = 2
 if lib.br_abi_version() != ABI_VERSION:
     raise ImportError(f"beamrider: {LIBRARY_PATH} has struct layout {lib.br_abi_version()}, this "
                       f"package mirrors layout {ABI_VERSION}: use the package built with it")
