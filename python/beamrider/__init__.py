@@ -14,13 +14,13 @@ from ._errors import (BeamriderError, InputError, UnknownParameter, CannotLevita
 from ._params import Params, ParamInfo, param_table, case_names, case_description
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, Design, Optimum,
                         COLUMNS, simulate, linearize, floquet, sweep, boundary, domain,
-                        boundary_quadrants, optimize)
+                        boundary_quadrants, optimize, SpinUp, spinup)
 
 __version__ = ffi.string(lib.br_version()).decode()
 
 __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
            "linearize", "floquet", "sweep", "boundary", "domain", "boundary_quadrants",
-           "Design", "Optimum", "optimize", "BeamriderError",
+           "Design", "Optimum", "optimize", "SpinUp", "spinup", "BeamriderError",
            "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
            "Interrupted", "LIBRARY_PATH"]

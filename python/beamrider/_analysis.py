@@ -615,3 +615,71 @@ def optimize(params, vary, objective="decay", stable=False, power_budget=None, b
     if st:
         raise error_from(st, err, params._provenance)
     return Optimum(names, res, history)
+
+
+_PROFILES = {"constant": lib.BR_SPINUP_CONSTANT, "ramp": lib.BR_SPINUP_RAMP}
+
+
+class SpinUp:
+    """A spin-up study: `inertia_z` (kg m^2), `mode_whirl` and `mode_freq` (rad/s: the
+    pendulum-yo-yo modes at the final spin, inertial whirl rate and in spinning axes), `runs`
+    (one dict per spin-up time: duration, torque, status, final_spin, the lateral (m) and tilt
+    (deg) peaks of the run, after the spin-up, of the reference at rest and spinning from the
+    start, and mode_after / mode_spun, each mode's amplitude, m) and `floquet` (spin:
+    (verdict, max_growth))."""
+
+    def __init__(self, res):
+        self.inertia_z = res.inertia_z
+        n = res.nmodes
+        self.mode_whirl = np.array(ffi.unpack(res.mode_whirl, n))
+        self.mode_freq = np.array(ffi.unpack(res.mode_freq, n))
+        self.runs = []
+        for k in range(res.nruns):
+            r = res.runs[k]
+            self.runs.append({
+                "duration": r.duration, "torque": r.torque, "status": status_name(r.status),
+                "criterion": _string(r.criterion), "t_end": r.t_end,
+                "final_spin": r.final_spin_deg_s,
+                "lateral_peak": r.lateral_peak, "tilt_peak": r.tilt_peak_deg,
+                "lateral_after": r.lateral_after, "tilt_after": r.tilt_after_deg,
+                "lateral_rest": r.lateral_ref, "tilt_rest": r.tilt_ref_deg,
+                "lateral_spun": r.lateral_spun, "tilt_spun": r.tilt_spun_deg,
+                "mode_after": np.array(ffi.unpack(r.mode_after, n)),
+                "mode_spun": np.array(ffi.unpack(r.mode_spun, n))})
+        self.floquet = {}
+        for k in range(res.nfloquet):
+            f = res.floquet[k]
+            verdict = _string(lib.br_verdict_name(f.verdict)) if not f.status else status_name(f.status)
+            self.floquet[f.spin_deg_s] = (verdict, f.max_growth)
+
+
+def spinup(params, target=1000.0, durations=(2, 5, 10, 20, 50), profile="constant", settle=20.0,
+           sample_dt=0.01, floquet=(250, 500, 750, 1000), progress=None):
+    """Spin the vehicle up from rest to `target` deg/s over each of `durations` (s) by a
+    `profile` ("constant" or "ramp") torque about z_A, then `settle` s more, as `beamrider
+    spinup`: a SpinUp. `progress(done, total)` as runs finish; True stops it."""
+    if not isinstance(params, Params):
+        raise TypeError("spinup(params, ...): a beamrider.Params")
+    if profile not in _PROFILES:
+        raise ValueError(f"profile: one of {', '.join(_PROFILES)}")
+    dur = ffi.new("double[]", [float(d) for d in durations])
+    spins = ffi.new("double[]", [float(w) for w in floquet])
+    control = Control(progress)
+    cb = control.callback("void(*)(void *, int, int)")
+    opt = ffi.new("struct br_spinup_options *", {
+        "target_spin_deg_s": float(target), "profile": _PROFILES[profile], "durations": dur,
+        "ndurations": len(durations), "settle": float(settle), "sample_dt": float(sample_dt),
+        "floquet_spins": spins, "nfloquet": len(floquet), "progress": cb, "ctx": ffi.NULL,
+        "cancel": control.cancel})
+    res = ffi.new("struct br_spinup_result *")
+    err = ffi.new("struct br_error *")
+    st = control.run(lambda: lib.br_spinup_study(params._p, opt, res, err))
+    control.raise_pending()
+    try:
+        if control.keyboard:
+            raise Interrupted(None)
+        if st:
+            raise error_from(st, err, params._provenance)
+        return SpinUp(res)
+    finally:
+        lib.br_spinup_result_free(res)

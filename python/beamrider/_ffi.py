@@ -345,6 +345,55 @@ enum br_status br_optimize(const struct br_params *base, const struct br_design_
                            const struct br_optimize_hooks *hooks,
                            struct br_optimize_result *out, struct br_error *err);
 
+enum br_spinup { BR_SPINUP_NONE, BR_SPINUP_CONSTANT, BR_SPINUP_RAMP, BR_SPINUP_TABLE };
+struct br_spinup_options {
+    double target_spin_deg_s;
+    int profile;
+    const double *durations;
+    int ndurations;
+    double settle;
+    double sample_dt;
+    const double *floquet_spins;
+    int nfloquet;
+    void (*progress)(void *ctx, int done, int total);
+    void *ctx;
+    const volatile sig_atomic_t *cancel;
+};
+struct br_spinup_run {
+    double duration;
+    double torque;
+    enum br_status status;
+    const char *criterion;
+    double t_end;
+    double final_spin_deg_s;
+    double lateral_peak, tilt_peak_deg;
+    double lateral_after, tilt_after_deg;
+    double lateral_ref, tilt_ref_deg;
+    double lateral_spun, tilt_spun_deg;
+    double mode_after[8];
+    double mode_spun[8];
+    double mode_spun_min[8];
+};
+struct br_spinup_floquet {
+    double spin_deg_s;
+    enum br_status status;
+    enum br_verdict verdict;
+    double max_growth;
+};
+struct br_spinup_result {
+    double inertia_z;
+    int nmodes;
+    double mode_whirl[8], mode_freq[8];
+    int nruns, nfloquet;
+    struct br_spinup_run *runs;
+    struct br_spinup_floquet *floquet;
+    long nseries;
+    double (*series)[5];
+};
+enum br_status br_spinup_study(const struct br_params *base, const struct br_spinup_options *opt,
+                               struct br_spinup_result *out, struct br_error *err);
+void br_spinup_result_free(struct br_spinup_result *r);
+
 const char *br_sample_column_name(int index);
 struct br_sim_record;
 struct br_sim_record *br_sim_record_create(long rows);
@@ -379,7 +428,8 @@ STRUCTS = ["br_error", "br_initial", "br_params", "br_param_info", "br_mass_prop
            "br_sample", "br_sim_observer", "br_sim_report", "br_mode", "br_stability",
            "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks",
            "br_design_var", "br_design_problem", "br_design_eval", "br_optimize_hooks",
-           "br_optimize_result"]
+           "br_optimize_result", "br_spinup_options", "br_spinup_run", "br_spinup_floquet",
+           "br_spinup_result"]
 
 ffi = cffi.FFI()
 ffi.cdef(CDEF)

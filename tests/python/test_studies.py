@@ -1,5 +1,7 @@
 """linearize, floquet, sweep, boundary and domain against the command line's files, at the
 precision each file writes."""
+import math
+
 import numpy as np
 import pytest
 
@@ -197,3 +199,20 @@ def test_optimize_refuses_and_stops():
     with pytest.raises(br.BeamriderError) as e:
         br.optimize(p, {"hinge_damping": (1e-3, 1, "log")}, progress=lambda s, i, d: True)
     assert e.value.status_name == "interrupted"
+
+
+def test_spinup_as_the_cli(cli):
+    cli("spinup", "--case", "p-star", "--set", "power_index=2.3", "--times", "1,3", "--settle",
+        "1", "--floquet", "1000", "--profile", "ramp", "--quiet", "--no-plot", "--out", "su")
+    p = br.Params.case("p-star", power_index=2.3)
+    su = br.spinup(p, durations=(1, 3), settle=1, floquet=(1000,), profile="ramp")
+    header, rows = read_csv(cli.dir / "su" / "spinup.csv")
+    assert len(rows) == len(su.runs) == 2
+    for r, run in zip(rows, su.runs):
+        assert float(r[0]) == run["duration"]
+        # the final spin as the CSV prints it, and tau T = J_z Omega
+        assert float(r[5]) == pytest.approx(run["final_spin"], abs=1e-6)
+        assert run["torque"] * run["duration"] == pytest.approx(
+            su.inertia_z * 1000 * math.pi / 180, rel=1e-12)
+    assert su.floquet[1000.0][0] == "neutrally stable"
+    assert len(su.mode_whirl) == 4
