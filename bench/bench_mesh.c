@@ -115,6 +115,11 @@ int main(int argc, char **argv)
     printf("\nray queries (single rays, one thread, %d triangles): %.3g rays/s (%ld rays, %ld "
            "hits, %.3g s)\n",
            n, rays / dt, rays, hits, dt);
+    /* the reference: Embree's authors report 60 to 100 million rays a second for production
+     * scenes (1e5 to 1e7 triangles) on a 60-core Xeon Phi; none for a scene this small */
+    printf("Embree's reported rate: 1 to 2 million rays a second a core (60 to 100 million on "
+           "60 cores, scenes of 1e5 to 1e7 triangles): %.1f to %.1f times that here\n",
+           rays / dt / 2e6, rays / dt / 1e6);
     br_model_free(m);
     remove(path);
     rmdir(dir);
