@@ -138,7 +138,7 @@ void br_strike_margins(const struct br_model *m, const struct br_ray_region *g,
         double qx = (p.x + t * r.x + g->off.x) * g->ia, qy = (p.y + t * r.y + g->off.y) * g->ib;
         double z = p.z + t * r.z - c0 + g->off.z - g->tol, kr = k * (qx * qx + qy * qy);
         double end = t > 0.0 ? (z >= 0.0 ? z * z + kr : kr - z * z) : -g->tol * g->tol;
-        margin[i] = lit & (un > 0.0) ? end : -1.0;
+        margin[i] = (lit & (un > 0.0)) ? end : -1.0;
     }
 }
 
