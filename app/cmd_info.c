@@ -43,6 +43,7 @@ static void report(const char *name, const struct br_model *m)
     for (int b = 0; b < BR_BODY_COUNT; b++) {
         struct br_mass_props mp;
         br_model_mass_props(m, (enum br_body)b, &mp);
+        if ((b == BR_BODY_RIM || b == BR_BODY_APEX) && mp.mass == 0) continue; /* none asked */
         printf("%-15s %10.5f %10.5f%10.5f%10.5f   %10.4e %10.4e %10.4e %10.3e %10.3e %10.3e\n",
                br_body_name((enum br_body)b), mp.mass * 1e3, mp.cm[0], mp.cm[1], mp.cm[2],
                mp.inertia[0][0], mp.inertia[1][1], mp.inertia[2][2], mp.inertia[0][1],

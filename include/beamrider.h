@@ -102,6 +102,9 @@ struct br_initial {
     double rate_deg_s[3];   /* reflector angular rate in frame A, deg/s */
 };
 
+/* The mast: the memo's tube and ballast ball, or none (the reflector with its ballast alone). */
+enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
+
 struct br_params {
     /* reflector (param_inputs "Reflector Data") */
     double areal_density_g_m2;
@@ -195,6 +198,13 @@ struct br_params {
     struct br_initial initial;       /* "Reflector Initial State" */
     double hinge_angle_deg[2], hinge_rate_deg_s[2];
     double boundary_start[2], boundary_increment[2]; /* "Inputs for stability analysis", m */
+
+    /* the vehicle without its mast, and ballast on the reflector ("Mast and Ballast", optional
+     * group): BR_MAST_NONE leaves out the tubes and the ball (the hinge and slider must stay
+     * locked); a thin ring of rim_mass kg along the rim (u = 1), uniform along its length, and
+     * a point of apex_mass kg at the apex (u = 0), both part of body A */
+    enum br_mast mast;
+    double rim_mass, apex_mass; /* kg */
 };
 
 /* The memo's nominal configuration P*: 22 cm cone, 6 cm high, 33 cm mast, n = 2.5, source
@@ -281,6 +291,8 @@ enum br_body {
     BR_BODY_TUBE_B,          /* tube from the hinge to the ball */
     BR_BODY_SUBSTRUCTURE_B,  /* ball + tube B */
     BR_BODY_VEHICLE,
+    BR_BODY_RIM,             /* the rim ballast ring (part of substructure A) */
+    BR_BODY_APEX,            /* the apex point mass (part of substructure A) */
     BR_BODY_COUNT
 };
 
@@ -951,6 +963,12 @@ int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sa
  * components (zero beyond the state's n) into *states (either may be NULL); returns count. */
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
                         const double **states);
+
+/* ---- vehicles without a mast ------------------------------------------------------------ */
+
+/* The case files' optional group of the mast choice and the reflector's ballast (params mast,
+ * rim_mass, apex_mass; enum br_mast and the bodies BR_BODY_RIM, BR_BODY_APEX). */
+#define BR_MAST_GROUP "Mast and Ballast"
 
 #ifdef __cplusplus
 }

@@ -28,6 +28,7 @@ const char *br_status_string(enum br_status s);
 
 enum br_quadrature { BR_QUAD_MEMO_GRID, BR_QUAD_POLAR_GAUSS };
 enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
+enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
 enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
 enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
 enum br_integrator_kind { BR_INTEGRATOR_RK4, BR_INTEGRATOR_RK8PD };
@@ -105,6 +106,8 @@ struct br_params {
     struct br_initial initial;
     double hinge_angle_deg[2], hinge_rate_deg_s[2];
     double boundary_start[2], boundary_increment[2];
+    enum br_mast mast;
+    double rim_mass, apex_mass;
 };
 
 struct br_params br_params_default(void);

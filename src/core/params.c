@@ -345,6 +345,13 @@ static const char *const integrator_words[] = {"rk4", "rk8pd", NULL};
 static const char *const waveform_words[] = {"sine", "pulse", NULL};
 static const char *const jitter_words[] = {"none", "sine", "ou", NULL};
 static const char *const frame_words[] = {"levitation", "free", NULL};
+static const char *const mast_words[] = {"tube", "none", NULL};
+static double get_mast(const struct br_params *p) { return p->mast; }
+static void set_mast(struct br_params *p, double v) { p->mast = (enum br_mast)v; }
+static double get_rim_mass(const struct br_params *p) { return p->rim_mass; }
+static void set_rim_mass(struct br_params *p, double v) { p->rim_mass = v; }
+static double get_apex_mass(const struct br_params *p) { return p->apex_mass; }
+static void set_apex_mass(struct br_params *p, double v) { p->apex_mass = v; }
 
 #define G BR_BEYOND_GROUP
 #define ROW(kind, name, unit, help, lv) {{#name, unit, help, NULL, 0}, kind, get_##name, set_##name, NULL, 0, 0},
@@ -415,6 +422,14 @@ static const struct entry table[] = {
     {{"mesh_scale", "", "mesh: factor from the file's units to metres (0.001: millimetres)",
       BR_SHAPE_GROUP, 0},
      REAL, get_mesh_scale, set_mesh_scale, NULL, 0, 0},
+    {{"mast", "", "tube (the memo's mast and ballast ball) or none (the reflector and its "
+      "ballast alone; hinge and slider locked)", BR_MAST_GROUP, 1},
+     CHOICE, get_mast, set_mast, mast_words, 0, 0},
+    {{"rim_mass", "kg", "ballast ring along the reflector's rim (u = 1), uniform in length",
+      BR_MAST_GROUP, 0},
+     REAL, get_rim_mass, set_rim_mass, NULL, 0, 0},
+    {{"apex_mass", "kg", "ballast point at the reflector's apex (u = 0)", BR_MAST_GROUP, 0},
+     REAL, get_apex_mass, set_apex_mass, NULL, 0, 0},
 };
 #undef G
 #undef BEYOND_ROW
@@ -652,6 +667,34 @@ static enum br_status check_magnitudes(const struct br_params *p, struct br_erro
     return BR_OK;
 }
 
+/* the mast-less vehicle and the ballast on the reflector */
+static enum br_status check_ballast(const struct br_params *p, struct br_error *err)
+{
+    enum br_status s = check_magnitudes(p, err);
+    if (s) return s;
+    if (p->mast != BR_MAST_TUBE && p->mast != BR_MAST_NONE)
+        return br_fail(err, BR_ERR_INPUT, "mast", "tube or none, got %d", (int)p->mast);
+    const struct { const char *field; double v; } masses[] = {{"rim_mass", p->rim_mass},
+                                                               {"apex_mass", p->apex_mass}};
+    for (int i = 0; i < 2; i++) {
+        if (!(masses[i].v >= 0) || !isfinite(masses[i].v))
+            return br_fail(err, BR_ERR_INPUT, masses[i].field,
+                           "a mass must be zero or positive, got %g kg", masses[i].v);
+        if (masses[i].v > 1e6)
+            return br_fail(err, BR_ERR_INPUT, masses[i].field,
+                           "%g kg is out of range (up to 1e6 kg)", masses[i].v);
+    }
+    if (p->mast == BR_MAST_NONE && (!p->hinge_locked[0] || !p->hinge_locked[1]))
+        return br_fail(err, BR_ERR_INPUT, "mast",
+                       "without a mast there is no hinge: both hinge axes must stay locked "
+                       "(hinge_locked_1 = hinge_locked_2 = 1)");
+    if (p->mast == BR_MAST_NONE && !p->slider_locked)
+        return br_fail(err, BR_ERR_INPUT, "mast",
+                       "without a mast there is no sliding joint: it must stay locked "
+                       "(slider_locked = 1)");
+    return BR_OK;
+}
+
 enum br_status br_params_check(const struct br_params *p, struct br_error *err)
 {
     const enum br_status bad = BR_ERR_INPUT;
@@ -802,5 +845,5 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         p->boundary_increment[1] < 0)
         return br_fail(err, bad, "Inputs for stability analysis: Increment",
                        "increments must be zero or positive");
-    return check_magnitudes(p, err);
+    return check_ballast(p, err);
 }

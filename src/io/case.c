@@ -611,6 +611,7 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
         if (file == INPUTS) {
             write_beyond(out[file].fp, p, BR_SHAPE_GROUP);
             write_beyond(out[file].fp, p, BR_BEYOND_GROUP);
+            write_beyond(out[file].fp, p, BR_MAST_GROUP);
         }
     }
     /* the three together: all written out before any is renamed into place */

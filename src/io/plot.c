@@ -114,8 +114,10 @@ static void profile_block(FILE *fp, const char *name, const struct br_model *m, 
         double z = axis == 0 ? br_model_surface_height(m, s, 0) : br_model_surface_height(m, 0, s);
         if (isfinite(z)) fprintf(fp, "%.6g %.6g\n", s, z);
     }
-    double h[2] = {p->r1[axis], p->r1[2]};
-    double b[2] = {h[0] - p->r2[axis], h[1] - p->r2[2]};
+    /* (without a mast: no segment, a point at the reflector CM) */
+    const int mast = p->mast != BR_MAST_NONE;
+    double h[2] = {mast ? p->r1[axis] : 0.0, mast ? p->r1[2] : 0.0};
+    double b[2] = {h[0] - (mast ? p->r2[axis] : 0.0), h[1] - (mast ? p->r2[2] : 0.0)};
     fprintf(fp, "\n\n0 0\n%.6g %.6g\n%.6g %.6g\n\n\n%.6g %.6g\nEOD\n", h[0], h[1], b[0], b[1],
             b[0], b[1]);
 }

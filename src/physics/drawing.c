@@ -113,17 +113,20 @@ enum br_status br_model_drawing(const struct br_model *m, int rings, int segment
     d->frames = m->njoint + 1;
     d->surface_frame = 0;
     put_part(d, BR_PART_SURFACE, "reflector", 0, zero, zero, 0.0, 1);
-    if (v3_norm(h) > 0) put_part(d, BR_PART_TUBE, "tube A", 0, zero, h, p->tube_radius, 1);
-    for (int j = 0; j < m->njoint; j++) {
+    const int mast = p->mast != BR_MAST_NONE; /* without one: the surface alone */
+    if (mast && v3_norm(h) > 0)
+        put_part(d, BR_PART_TUBE, "tube A", 0, zero, h, p->tube_radius, 1);
+    for (int j = 0; mast && j < m->njoint; j++) {
         const struct br_joint *jt = &m->joint[j];
         put_part(d, jt->type == BR_JOINT_REVOLUTE ? BR_PART_HINGE : BR_PART_SLIDER, jt->name,
                  jt->parent, jt->offset, jt->axis, p->tube_radius, jt->locked);
     }
     vec3 ball = v3_scale(r2, -1.0);
-    if (v3_norm(r2) > 0) put_part(d, BR_PART_TUBE, "tube B", last, zero, ball, p->tube_radius, 1);
-    put_part(d, BR_PART_BALL, "ball", last, ball, zero, p->ball_radius, 1);
+    if (mast && v3_norm(r2) > 0)
+        put_part(d, BR_PART_TUBE, "tube B", last, zero, ball, p->tube_radius, 1);
+    if (mast) put_part(d, BR_PART_BALL, "ball", last, ball, zero, p->ball_radius, 1);
 
-    reach = fmax(reach, v3_norm(h) + v3_norm(r2) + p->ball_radius);
+    if (mast) reach = fmax(reach, v3_norm(h) + v3_norm(r2) + p->ball_radius);
     d->span = 2.0 * reach;
     /* the beam: its axis, and where its rays start on the axis at t = 0 */
     const struct br_beam *bm = &m->beam;

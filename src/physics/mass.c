@@ -101,6 +101,40 @@ static struct br_mass_props shell_reflector(const struct br_shell *sh, double si
     return point_body(sigma * sh->area, v3(0, 0, 0), J);
 }
 
+/* a thin ring of mass `mass` along the rim u = 1, uniform in length: the elliptical rim
+ * (a cos t, b sin t) by the midpoint rule in t weighted by ds/dt (spectral for a periodic
+ * integrand; on a circular rim every weight is equal and the sums are exact to rounding) */
+static struct br_mass_props rim_ring(const struct br_model *m, double mass)
+{
+    const double a = m->shape.a, b = m->shape.b;
+    double f, df;
+    br_shape_eval(&m->shape, 1.0, &f, &df);
+    const vec3 c = v3(-m->surface_offset.x, -m->surface_offset.y, f - m->surface_offset.z);
+    enum { N = 1024 };
+    double len = 0.0, xx = 0.0, yy = 0.0;
+    for (int k = 0; k < N; k++) {
+        double t = 2.0 * M_PI * (k + 0.5) / N, ct = cos(t), st = sin(t);
+        double ds = sqrt(a * a * st * st + b * b * ct * ct);
+        len += ds;
+        xx += ds * a * a * ct * ct;
+        yy += ds * b * b * st * st;
+    }
+    mat3 J = m3_zero();
+    J.m[0][0] = mass * yy / len;
+    J.m[1][1] = mass * xx / len;
+    J.m[2][2] = mass * (xx + yy) / len;
+    return point_body(mass, c, J);
+}
+
+/* a point mass at the apex u = 0 */
+static struct br_mass_props apex_point(const struct br_model *m, double mass)
+{
+    double f, df;
+    br_shape_eval(&m->shape, 0.0, &f, &df);
+    const vec3 c = v3(-m->surface_offset.x, -m->surface_offset.y, f - m->surface_offset.z);
+    return point_body(mass, c, m3_zero());
+}
+
 void br_model_mass_build(struct br_model *m, const double *moments, const struct br_shell *shell)
 {
     const struct br_params *p = &m->p;
@@ -116,6 +150,25 @@ void br_model_mass_build(struct br_model *m, const double *moments, const struct
     m->body[BR_BODY_TUBE_B] = tube(p, h, ballc);
     m->body[BR_BODY_SUBSTRUCTURE_B] = combine(&m->body[BR_BODY_BALL], &m->body[BR_BODY_TUBE_B]);
 
+    /* without a mast: no tubes and no ball, bodies of no mass where they would be */
+    if (p->mast == BR_MAST_NONE) {
+        m->body[BR_BODY_TUBE_A] = point_body(0.0, v3_scale(h, 0.5), m3_zero());
+        m->body[BR_BODY_BALL] = point_body(0.0, ballc, m3_zero());
+        m->body[BR_BODY_TUBE_B] = point_body(0.0, v3_scale(v3_add(h, ballc), 0.5), m3_zero());
+        m->body[BR_BODY_SUBSTRUCTURE_A] = m->body[BR_BODY_REFLECTOR];
+        m->body[BR_BODY_SUBSTRUCTURE_B] = point_body(0.0, ballc, m3_zero());
+    }
+    /* ballast on the reflector, carried by body A (only when asked for: the memo's vehicle
+     * keeps its numbers bit for bit) */
+    const struct br_mass_props none = point_body(0.0, o, m3_zero());
+    m->body[BR_BODY_RIM] = p->rim_mass > 0 ? rim_ring(m, p->rim_mass) : none;
+    m->body[BR_BODY_APEX] = p->apex_mass > 0 ? apex_point(m, p->apex_mass) : none;
+    if (p->rim_mass > 0)
+        m->body[BR_BODY_SUBSTRUCTURE_A] =
+            combine(&m->body[BR_BODY_SUBSTRUCTURE_A], &m->body[BR_BODY_RIM]);
+    if (p->apex_mass > 0)
+        m->body[BR_BODY_SUBSTRUCTURE_A] =
+            combine(&m->body[BR_BODY_SUBSTRUCTURE_A], &m->body[BR_BODY_APEX]);
 }
 
 /* the vehicle as one rigid body with the joints at their initial values (what a locked joint

@@ -126,7 +126,8 @@ static enum br_status check_mass(const struct br_model *m, struct br_error *err)
     static const struct { enum br_body body; const char *field; } inputs[] = {
         {BR_BODY_REFLECTOR, "Mass / Area"}, {BR_BODY_TUBE_A, "tube density"},
         {BR_BODY_BALL, "ball density"},     {BR_BODY_TUBE_B, "tube density"},
-        {BR_BODY_VEHICLE, "ball density"}};
+        {BR_BODY_VEHICLE, "ball density"}, {BR_BODY_RIM, "rim_mass"},
+        {BR_BODY_APEX, "apex_mass"}};
     int ok_inverse = 1;
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) ok_inverse &= isfinite(m->inertia_inv.m[i][j]);
@@ -228,6 +229,13 @@ enum br_status br_model_create(const struct br_params *p, struct br_model **out,
         br_model_free(m);
         return s;
     }
+    if (!kind->eval && (p->rim_mass > 0 || p->apex_mass > 0)) {
+        br_model_free(m);
+        return br_fail(err, BR_ERR_INPUT, p->rim_mass > 0 ? "rim_mass" : "apex_mass",
+                       "a rim ring or an apex mass needs a shape with a rim and an apex "
+                       "(shape '%s' has neither)",
+                       p->shape_kind);
+    }
     m->area = 0.0;
     for (int i = 0; i < m->el.n; i++) m->area += m->el.w[i];
     if (kind->exact_mass) m->area = moments[0];
@@ -276,7 +284,8 @@ double br_model_power(const struct br_model *m) { return m->power; }
 const char *br_body_name(enum br_body b)
 {
     static const char *const names[BR_BODY_COUNT] = {
-        "reflector", "tube A", "substructure A", "ball", "tube B", "substructure B", "vehicle"};
+        "reflector", "tube A", "substructure A", "ball", "tube B", "substructure B", "vehicle",
+        "rim ring", "apex mass"};
     return (unsigned)b < BR_BODY_COUNT ? names[b] : "?";
 }
 
