@@ -256,13 +256,20 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
                  unit1[0] ? ")" : "");
         fprintf(f.fp,
                 "set datafile separator ','\n"
-                "set title 'beamrider: largest growth rate (1/s); 0 = neutrally stable'\n"
+                "set title %s\n"
+                "set autoscale fix\n"
                 "set xlabel %s; set ylabel %s\n"
                 "set cblabel 'largest growth rate (1/s)'\n"
                 "set view map\n"
-                "plot 'sweep.csv' using 1:2:(column(%d) > 0 ? column(%d) : 0) with image notitle\n",
-                qlabel, br_gnuplot_quote(label1, qlabel1, sizeof qlabel1), floquet ? 8 : 6,
-                floquet ? 8 : 6); /* with spin: the Floquet growth rate */
+                "growth(c) = (c > 0 ? c : 0)\n"
+                "plot 'sweep.csv' using 1:2:(growth(%s)) with image notitle\n",
+                floquet ? "'beamrider: largest growth rate (1/s), Floquet with spin (eigenvalues "
+                          "without); 0 = neutrally stable'"
+                        : "'beamrider: largest growth rate (1/s); 0 = neutrally stable'",
+                qlabel, br_gnuplot_quote(label1, qlabel1, sizeof qlabel1),
+                floquet ? "valid(8) ? column(8) : column(6)" : "column(6)");
+    /* with spin the Floquet growth rate; at the points without spin (none computed) the
+     * eigenvalues', the valid test there */
     }
     s = br_atomic_commit(&f, err);
     if (s) return s;
