@@ -108,3 +108,6 @@ if(NOT BR_SANITIZE)
   set_tests_properties(python PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 br_test(test_mesh physics/test_mesh.c)
+br_test(test_mastless physics/test_mastless.c)
+add_test(NAME cli_mastless
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mastless.sh $<TARGET_FILE:beamrider-cli>)
