@@ -20,7 +20,8 @@ static const char help[] =
     "the sliding joint) and a convergence study of the two quadratures - as PNG figures and one\n"
     "report, DIR/report.md (default DIR: ./reproduce), with a table of every number the memo\n"
     "prints beside beamrider's; then, beyond the memo, the cone as a light sail on a collimated\n"
-    "Gaussian beam against the beam's width. Each study states its parameters and what it found;\n"
+    "Gaussian beam against the beam's width, a spherical sail, deep cones, and the reflector\n"
+    "spun without its mast. Each study states its parameters and what it found;\n"
     "each figure names the command that makes it alone, with the same numbers. The full run\n"
     "takes about 4 minutes of CPU time (longer on a busy machine); --quick makes a coarser\n"
     "version (coarser sweep and boundary steps, 30 s boundary runs, a 600 s released run) in\n"
@@ -1327,6 +1328,189 @@ static void deep_cones(struct study *s)
     br_model_free(m2);
 }
 
+/* ---- beyond the memo: spin without a mast ------------------------------------------------ */
+
+/* the Floquet verdict (over two turns) and growth for params p at spin `spin_deg` deg/s; at no
+ * spin the eigenvalues' (-1 when it cannot be made) */
+static int floquet_of(struct br_params p, double spin_deg, double *growth)
+{
+    p.linearization.rate_deg_s[2] = p.initial.rate_deg_s[2] = spin_deg;
+    if (spin_deg == 0) return verdict_of(&p, growth);
+    struct br_model *m = NULL;
+    struct br_error err = {0};
+    if (br_model_create(&p, &m, &err)) return -1;
+    struct br_state at;
+    br_state_from_initial(m, &p.linearization, &at);
+    struct br_stability st;
+    int v = br_stability_floquet(m, &at, br_floquet_period(spin_deg * M_PI / 180, 1.0), &st, &err)
+                ? -1
+                : (int)st.verdict;
+    *growth = st.max_growth;
+    br_model_free(m);
+    return v;
+}
+
+/* P*'s reflector alone: no mast; on the memo's point source, or on a collimated Gaussian beam
+ * of waist a held up against gravity (the same lateral and attitude motion as free flight at
+ * a0 = g, and the same at any mass: the power is trimmed) */
+static struct br_params bare_sail(int gaussian, double height, double rim, double apex)
+{
+    struct br_params p = br_params_default();
+    p.mast = BR_MAST_NONE;
+    p.shape[1] = -height;
+    p.rim_mass = rim;
+    p.apex_mass = apex;
+    if (gaussian) {
+        br_params_set(&p, "beam", "gaussian", NULL);
+        p.beam_waist = p.half_span[0];
+    }
+    return p;
+}
+
+/* the lowest spin (deg/s) from which the Floquet test finds p stable, bisected between lo
+ * (unstable) and hi; -1 when hi is not stable either, -2 when a point fails */
+static double spin_threshold(struct br_params p, double lo, double hi, int halvings)
+{
+    double g;
+    int v = floquet_of(p, hi, &g);
+    if (v < 0) return -2;
+    if (v == BR_UNSTABLE) return -1;
+    for (int it = 0; it < halvings; it++) {
+        double mid = 0.5 * (lo + hi);
+        v = floquet_of(p, mid, &g);
+        if (v < 0) return -2;
+        if (v == BR_UNSTABLE) lo = mid;
+        else hi = mid;
+    }
+    return hi;
+}
+
+static void threshold_cell(struct study *s, double t, double top)
+{
+    if (t == -2) {
+        md(s, " FAILED |");
+        s->failures++;
+    } else if (t < 0) {
+        md(s, " none to %.0f |", top);
+    } else {
+        md(s, " %.0f |", t);
+    }
+}
+
+static void mastless(struct study *s)
+{
+    if (stopping(s)) return;
+    /* the bare cone: its mass, its divergence without spin, and the two tests at 3000 deg/s */
+    double shell = NAN, g0 = NAN, ge = NAN, gq = NAN;
+    struct br_params bare = bare_sail(0, 0.06, 0, 0);
+    struct br_model *m = NULL;
+    struct br_error err = {0};
+    if (!br_model_create(&bare, &m, &err)) {
+        struct br_mass_props v;
+        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+        shell = v.mass;
+        br_model_free(m);
+    }
+    int v0 = verdict_of(&bare, &g0);
+    struct br_params spun = bare;
+    spun.linearization.rate_deg_s[2] = 3000;
+    int ve = verdict_of(&spun, &ge), vq = floquet_of(bare, 3000, &gq);
+    if (!(shell > 0) || v0 < 0 || ve < 0 || vq < 0) s->failures++;
+    md(s, "## 10. Beyond the memo: can spin replace the mast?\n\nThe memo asks whether a "
+          "spinning reflector could ride the beam without its mast and ball. Here P*'s 22-cm "
+          "cone flies alone (`mast=none`, %.4f g), bare or with a ring of ballast on its rim "
+          "(`rim_mass`) or a point at its apex (`apex_mass`), spun about its axis. A flat sail "
+          "is never stable, spun or not (Popova et al., 2017).\n\n"
+          "Without spin the bare 6-cm cone on the point source is %s (largest growth %.3g "
+          "1/s: it tips over). With spin the null state turns, so only the Floquet test over "
+          "two turns judges it: at 3000 deg/s the instantaneous eigenvalues the memo used say "
+          "%s (largest Re %.2g 1/s), the Floquet test %s (growth %.3g 1/s).\n\n"
+          "On a collimated Gaussian beam of waist w = a (trimmed to hold the sail against "
+          "gravity, which is free flight at a0 = g) the Floquet growth rate against the cone's "
+          "height and the spin (at no spin the eigenvalues'):\n\n",
+       shell * 1e3, v0 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v0), g0,
+       ve < 0 ? "FAILED" : br_verdict_name((enum br_verdict)ve), ge,
+       vq < 0 ? "FAILED" : br_verdict_name((enum br_verdict)vq), gq);
+    const char *hstep = s->quick ? "0.01" : "0.005", *sstep = s->quick ? "2000" : "500";
+    const char *gauss[] = {"sweep", "--case", "p-star", "--set", "mast=none", "--set",
+                           "beam=gaussian", "--set", "beam_waist=0.11", "--param", "height",
+                           "--from", "0", "--to", "0.06", "--step", hstep, "--param", "spin",
+                           "--from", "0", "--to", "12000", "--step", sstep};
+    figure(s, "mastless-gaussian", gauss, 25);
+    md(s, "The same on the memo's point source, 40 cm below:\n\n");
+    const char *point[] = {"sweep", "--case", "p-star", "--set", "mast=none", "--param",
+                           "height", "--from", "0", "--to", "0.06", "--step", hstep, "--param",
+                           "spin", "--from", "0", "--to", "12000", "--step", sstep};
+    figure(s, "mastless-point", point, 21);
+
+    /* the threshold spin, bisected */
+    const int halvings = s->quick ? 6 : 10;
+    const double top = 16000;
+    md(s, "The lowest spin (deg/s) from which the Floquet test finds the mast-less cone stable "
+          "on the Gaussian beam, bisected between 0 and %.0f deg/s to %.0f deg/s (black in the "
+          "first map); the ring and the apex mass weigh 1 g and 0.5 g (%.1f and %.1f times "
+          "the 6-cm cone):\n\n"
+          "| h (m) | bare | rim ring 1 g | apex mass 0.5 g |\n|---|---|---|---|\n",
+       top, top / (1 << halvings), 1e-3 / shell, 5e-4 / shell);
+    const double heights[] = {0.03, 0.04, 0.05, 0.06};
+    for (int k = 0; k < 4 && !stopping(s); k++) {
+        md(s, "| %.2f |", heights[k]);
+        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 0, 0), 0, top, halvings), top);
+        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 1e-3, 0), 0, top, halvings), top);
+        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 0, 5e-4), 0, top, halvings), top);
+        md(s, "\n");
+    }
+    md(s, "\nOn the point source, the Floquet verdict and growth rate (1/s) of the 6-cm cone:"
+          "\n\n| spin (deg/s) | bare | rim ring 1 g | apex mass 0.5 g |\n|---|---|---|---|\n");
+    const double spins[] = {2000, 6000, 16000};
+    for (int k = 0; k < 3 && !stopping(s); k++) {
+        md(s, "| %.0f |", spins[k]);
+        const double rims[] = {0, 1e-3, 0}, apexes[] = {0, 0, 5e-4};
+        for (int c = 0; c < 3; c++) {
+            double g = NAN;
+            int v = floquet_of(bare_sail(0, 0.06, rims[c], apexes[c]), spins[k], &g);
+            if (v < 0) s->failures++;
+            md(s, " %s %.3g |", v < 0 ? "FAILED" : v == BR_UNSTABLE ? "unstable," : "stable,", g);
+        }
+        md(s, "\n");
+    }
+
+    /* spherical caps on the Gaussian beam */
+    md(s, "\nSpherical caps of radius of curvature R on the same rim, bare, on the Gaussian beam "
+          "(the lowest stabilising spin, deg/s; a cap's centre of mass lies within its depth, "
+          "never beyond its centre of curvature, so without spin Popova's criterion fails for "
+          "every one):\n\n| R (m) | cap depth (m) | spin from |\n|---|---|---|\n");
+    const double radii[] = {0.12, 0.16, 0.20, 0.30};
+    for (int k = 0; k < 4 && !stopping(s); k++) {
+        struct br_params p = bare_sail(1, 0.06, 0, 0);
+        br_params_set(&p, "shape", "sphere", NULL);
+        p.curvature_radius = radii[k];
+        md(s, "| %.2f | %.4f |", radii[k], radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11));
+        threshold_cell(s, spin_threshold(p, 0, top, halvings), top);
+        md(s, "\n");
+    }
+
+    /* a flat sail, and the deep cones' single-bounce island */
+    double gf = NAN, g1 = NAN, g2 = NAN;
+    int vf = floquet_of(bare_sail(1, 0.0, 0, 0), top, &gf);
+    struct br_params deep = bare_sail(0, 0.09, 0, 0);
+    int v1 = floquet_of(deep, 600, &g1);
+    deep.bounces = 2;
+    int v2 = floquet_of(deep, 600, &g2);
+    if (vf < 0 || v1 < 0 || v2 < 0) s->failures++;
+    md(s, "\nA flat sail (h = 0) on the Gaussian beam at %.0f deg/s: %s (growth %.3g 1/s).\n\n"
+          "On the point source, a 9-cm cone (deeper than the single-bounce limit 0.577 b = "
+          "0.0635 m) at 600 deg/s: with one bounce %s (growth %.2g 1/s), with two bounces "
+          "traced %s (growth %.3g 1/s). The single-bounce model's only stable points of this "
+          "vehicle on the point source lie in such cones, and the reflections it ignores "
+          "undo them.\n\n",
+       top, vf < 0 ? "FAILED" : br_verdict_name((enum br_verdict)vf), gf,
+       v1 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v1), g1,
+       v2 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v2), g2);
+    md(s, "One point alone: `beamrider floquet --case p-star --set mast=none --set beam=gaussian "
+          "--set beam_waist=0.11 --set spin=6000`.\n\n");
+}
+
 /* ---- the run ------------------------------------------------------------------------------- */
 
 /* remove the temporaries an interrupted study leaves: NAME.tmp and NAME.tmpXXXXXX */
@@ -1406,15 +1590,16 @@ int cmd_reproduce(int argc, char **argv)
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
            "the same numbers. Section 6 sets every number the memo prints beside beamrider's; "
-           "sections 7 to 9 go beyond the memo: a light sail on a laser beam, a spherical sail, and "
-           "deep cones with their reflections traced.\n\n",
+           "sections 7 to 10 go beyond the memo: a light sail on a laser beam, a spherical sail, "
+           "deep cones with their reflections traced, and spin in place of the mast.\n\n",
        s.quick ? " (quick version: coarser steps, shorter runs)" : "", BR_VERSION);
     static const char *const names[] = {"shapes",       "sweeps",     "boundaries",
                                         "simulations",  "convergence", "memo numbers",
-                                        "laser sail",   "spherical sail", "deep cones"};
+                                        "laser sail",   "spherical sail", "deep cones",
+                                        "spin without a mast"};
     void (*studies[])(struct study *) = {shapes,     sweeps, boundaries, simulations, convergence,
-                                         memo_table, laser,  popova,     deep_cones};
-    for (int k = 0; k < 9 && !stopping(&s); k++) {
+                                         memo_table, laser,  popova,     deep_cones, mastless};
+    for (int k = 0; k < (int)(sizeof studies / sizeof studies[0]) && !stopping(&s); k++) {
         double t = cli_now();
         fprintf(stderr, "reproduce: %s ...\n", names[k]);
         studies[k](&s);

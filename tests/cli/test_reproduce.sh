@@ -25,6 +25,13 @@ check "grep -q '## 7. Beyond the memo: a light sail on a Gaussian beam' '$r'" "s
 check "grep -q '(laser-widths/sweep.png)' '$r'" "the light sail's sweep figure"
 check "[ \$(grep -c '^| [0-9.]* | [0-9.]* | [0-9.]* | neutrally stable | ' '$r') -eq 4 ]" "the cone is neutrally stable at w/a = 0.5, 1, 2, 4 (quick)"
 check "grep -q '^| 1.00 | 0.1100 | 1.2579 | neutrally stable | ' '$r'" "w = a: a0 = 1.2579 m/s^2, the closed form's"
+# beyond the memo: spin in place of the mast; on the Gaussian beam the 6-cm cone has a threshold
+# spin, on the point source it has none (Floquet), and two bounces undo the deep cone's island
+check "grep -q '## 10. Beyond the memo: can spin replace the mast?' '$r'" "section: spin without a mast"
+check "grep -q '(mastless-gaussian/sweep.png)' '$r' && grep -q '(mastless-point/sweep.png)' '$r'" "its two maps"
+check "grep -q '^| 0.06 | [0-9]* | [0-9]* |' '$r'" "the 6-cm cone: a threshold spin bare and with a rim ring"
+check "grep -q '^| 16000 | unstable, [0-9.]* | unstable, [0-9.]* | unstable, [0-9.]* |' '$r'" "point source: unstable at 16000 deg/s, every variant"
+check "grep -q 'with one bounce neutrally stable .*, with two bounces traced unstable' '$r'" "the single-bounce island undone by two bounces"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
 # grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit
