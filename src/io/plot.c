@@ -114,10 +114,14 @@ static void profile_block(FILE *fp, const char *name, const struct br_model *m, 
         double z = axis == 0 ? br_model_surface_height(m, s, 0) : br_model_surface_height(m, 0, s);
         if (isfinite(z)) fprintf(fp, "%.6g %.6g\n", s, z);
     }
-    /* (without a mast: no segment, a point at the reflector CM) */
-    const int mast = p->mast != BR_MAST_NONE;
-    double h[2] = {mast ? p->r1[axis] : 0.0, mast ? p->r1[2] : 0.0};
-    double b[2] = {h[0] - (mast ? p->r2[axis] : 0.0), h[1] - (mast ? p->r2[2] : 0.0)};
+    if (p->mast == BR_MAST_NONE) { /* no mast: the vehicle's CM, which ballast moves */
+        struct br_mass_props v;
+        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+        fprintf(fp, "\n\n%.6g %.6g\nEOD\n", v.cm[axis], v.cm[2]);
+        return;
+    }
+    double h[2] = {p->r1[axis], p->r1[2]};
+    double b[2] = {h[0] - p->r2[axis], h[1] - p->r2[2]};
     fprintf(fp, "\n\n0 0\n%.6g %.6g\n%.6g %.6g\n\n\n%.6g %.6g\nEOD\n", h[0], h[1], b[0], b[1],
             b[0], b[1]);
 }
@@ -262,6 +266,11 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
             "'' using 1:($7-cz0) with lines lw 1.5 lc rgb '#009e73' title 'z - z_0'\n"
             "set title 'reflector CM speed'; set xlabel 't (s)'; set ylabel 'speed (m/s)'\n");
     axis_range(fp, "y", "SP_min", "SP_max", "2e-4");
+    /* the parts after the reflector: the mast and the ball, or without a mast the CM */
+    const char *parts = br_model_params(m)->mast == BR_MAST_NONE
+                            ? "index 1 with points pt 2 ps 2 lc rgb '#555555' title 'vehicle CM'"
+                            : "index 1 with lines lc rgb '#555555' title 'mast', '' index 2 "
+                              "with points pt 7 ps 2 lc rgb '#d55e00' title 'ball'";
     fprintf(fp,
             "plot 'simulation.csv' using 1:18 with lines lc rgb '#0072b2' notitle\n"
             "set autoscale y\n"
@@ -269,17 +278,14 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
             "set size ratio -1\n"
             "set key inside bottom right vertical\n"
             "set title 'vehicle seen along x'; set xlabel 'y_A (m)'; set ylabel 'z_A (m)'\n"
-            "plot $along_x index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' "
-            "index 1 with lines lc rgb '#555555' title 'mast', '' index 2 with points pt 7 ps 2 "
-            "lc rgb '#d55e00' title 'ball'\n"
+            "plot $along_x index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' %s\n"
             "set title 'vehicle seen along y'; set xlabel 'x_A (m)'; set ylabel 'z_A (m)'\n"
-            "plot $along_y index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' "
-            "index 1 with lines lc rgb '#555555' title 'mast', '' index 2 with points pt 7 ps 2 "
-            "lc rgb '#d55e00' title 'ball'\n"
+            "plot $along_y index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' %s\n"
             "set size noratio\n"
             "set datafile separator ','\n"
             "set title 'beam flux at the reflector CM'; set xlabel 't (s)'; "
-            "set ylabel 'flux (MW/m^2)'\n");
+            "set ylabel 'flux (MW/m^2)'\n",
+            parts, parts);
     axis_range(fp, "y", "FL_min", "FL_max", "0.02");
     fprintf(fp,
             "plot 'simulation.csv' using 1:($24*1e-6) with lines lc rgb '#0072b2' notitle\n"

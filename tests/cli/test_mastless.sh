@@ -59,4 +59,9 @@ check "grep -q '^0.06,2000,ok,.*,unstable,[^,]*,' map/sweep.csv && grep -q '^0.0
 check "grep -q '^0.06,0,ok,[^,]*,unstable,[^,]*,,' map/sweep.csv" \
   "no spin: the eigenvalues' verdict (unstable), no Floquet"
 check "grep -q 'valid(8)' map/sweep.gp" "the map falls back on the eigenvalues where no Floquet ran"
+# a run's sketch of the vehicle: the reflector and its CM, no mast or ball drawn
+"$br" simulate --case p-star --set mast=none --set beam=gaussian --set beam_waist=0.11 \
+  --set spin=6000 --set final_time=0.5 --out run --quiet > /dev/null 2>&1
+check "grep -q \"title 'vehicle CM'\" run/simulation.gp && ! grep -q \"title 'ball'\" run/simulation.gp" \
+  "without a mast the figure draws the vehicle's CM, not a mast and ball"
 check_summary
