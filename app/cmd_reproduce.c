@@ -1443,50 +1443,56 @@ static void mastless(struct study *s)
                            "spin", "--from", "0", "--to", "12000", "--step", sstep};
     figure(s, "mastless-point", point, 21);
 
-    /* the threshold spin, bisected */
-    const int halvings = s->quick ? 6 : 10;
-    const double top = 16000;
-    md(s, "The lowest spin (deg/s) from which the Floquet test finds the mast-less cone stable "
-          "on the Gaussian beam, bisected between 0 and %.0f deg/s to %.0f deg/s (black in the "
-          "first map); the ring and the apex mass weigh 1 g and 0.5 g (%.1f and %.1f times "
-          "the 6-cm cone):\n\n"
-          "| h (m) | bare | rim ring 1 g | apex mass 0.5 g |\n|---|---|---|---|\n",
-       top, top / (1 << halvings), 1e-3 / shell, 5e-4 / shell);
-    const double heights[] = {0.03, 0.04, 0.05, 0.06};
-    for (int k = 0; k < 4 && !stopping(s); k++) {
+    /* the threshold spins, bisected on both beams */
+    const int halvings = s->quick ? 8 : 12;
+    const double top = 200000;
+    md(s, "The lowest spin (deg/s) from which the Floquet test finds the mast-less sail stable, "
+          "bisected between 0 and %.0f deg/s to %.0f deg/s (\"none\": unstable at %.0f deg/s "
+          "too); the ring and the apex mass weigh 1 g and 0.5 g (%.1f and %.1f times the 6-cm "
+          "cone). On the Gaussian beam this is where the first map turns black; on the point "
+          "source it lies above the second map's top:\n\n"
+          "| h (m) | Gaussian: bare | rim ring 1 g | apex mass 0.5 g | point source: bare | "
+          "rim ring 1 g | apex mass 0.5 g |\n|---|---|---|---|---|---|---|\n",
+       top, top / (1 << halvings), top, 1e-3 / shell, 5e-4 / shell);
+    const double full_heights[] = {0.03, 0.04, 0.05, 0.06}, quick_heights[] = {0.04, 0.06};
+    const double *heights = s->quick ? quick_heights : full_heights;
+    const int nh = s->quick ? 2 : 4;
+    for (int k = 0; k < nh && !stopping(s); k++) {
         md(s, "| %.2f |", heights[k]);
-        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 0, 0), 0, top, halvings), top);
-        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 1e-3, 0), 0, top, halvings), top);
-        threshold_cell(s, spin_threshold(bare_sail(1, heights[k], 0, 5e-4), 0, top, halvings), top);
-        md(s, "\n");
-    }
-    md(s, "\nOn the point source, the Floquet verdict and growth rate (1/s) of the 6-cm cone:"
-          "\n\n| spin (deg/s) | bare | rim ring 1 g | apex mass 0.5 g |\n|---|---|---|---|\n");
-    const double spins[] = {2000, 6000, 16000};
-    for (int k = 0; k < 3 && !stopping(s); k++) {
-        md(s, "| %.0f |", spins[k]);
-        const double rims[] = {0, 1e-3, 0}, apexes[] = {0, 0, 5e-4};
-        for (int c = 0; c < 3; c++) {
-            double g = NAN;
-            int v = floquet_of(bare_sail(0, 0.06, rims[c], apexes[c]), spins[k], &g);
-            if (v < 0) s->failures++;
-            md(s, " %s %.3g |", v < 0 ? "FAILED" : v == BR_UNSTABLE ? "unstable," : "stable,", g);
+        for (int beam = 1; beam >= 0; beam--) {
+            threshold_cell(s, spin_threshold(bare_sail(beam, heights[k], 0, 0), 0, top, halvings), top);
+            threshold_cell(s, spin_threshold(bare_sail(beam, heights[k], 1e-3, 0), 0, top, halvings), top);
+            threshold_cell(s, spin_threshold(bare_sail(beam, heights[k], 0, 5e-4), 0, top, halvings), top);
         }
         md(s, "\n");
     }
+    /* the point source's pattern: a narrower one centres the sail harder */
+    md(s, "\nThe memo's point-source pattern cos^n with n = 2.5 is broad; a narrower one needs "
+          "less spin. The bare 6-cm cone on the point source:\n\n| n | spin from (deg/s) |\n"
+          "|---|---|\n");
+    const double indices[] = {2.5, 10, 40};
+    for (int k = 0; k < 3 && !stopping(s); k++) {
+        struct br_params p = bare_sail(0, 0.06, 0, 0);
+        p.power_index[0] = p.power_index[1] = indices[k];
+        md(s, "| %.1f |", indices[k]);
+        threshold_cell(s, spin_threshold(p, 0, top, halvings), top);
+        md(s, "\n");
+    }
 
-    /* spherical caps on the Gaussian beam */
-    md(s, "\nSpherical caps of radius of curvature R on the same rim, bare, on the Gaussian beam "
-          "(the lowest stabilising spin, deg/s; a cap's centre of mass lies within its depth, "
-          "never beyond its centre of curvature, so without spin Popova's criterion fails for "
-          "every one):\n\n| R (m) | cap depth (m) | spin from |\n|---|---|---|\n");
+    /* spherical caps */
+    md(s, "\nSpherical caps of radius of curvature R on the same rim, bare (a cap's centre of "
+          "mass lies within its depth, never beyond its centre of curvature, so without spin "
+          "Popova's criterion fails for every one):\n\n| R (m) | cap depth (m) | Gaussian: spin "
+          "from | point source: spin from |\n|---|---|---|---|\n");
     const double radii[] = {0.12, 0.16, 0.20, 0.30};
     for (int k = 0; k < 4 && !stopping(s); k++) {
-        struct br_params p = bare_sail(1, 0.06, 0, 0);
-        br_params_set(&p, "shape", "sphere", NULL);
-        p.curvature_radius = radii[k];
         md(s, "| %.2f | %.4f |", radii[k], radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11));
-        threshold_cell(s, spin_threshold(p, 0, top, halvings), top);
+        for (int beam = 1; beam >= 0; beam--) {
+            struct br_params p = bare_sail(beam, 0.06, 0, 0);
+            br_params_set(&p, "shape", "sphere", NULL);
+            p.curvature_radius = radii[k];
+            threshold_cell(s, spin_threshold(p, 0, top, halvings), top);
+        }
         md(s, "\n");
     }
 
@@ -1501,9 +1507,9 @@ static void mastless(struct study *s)
     md(s, "\nA flat sail (h = 0) on the Gaussian beam at %.0f deg/s: %s (growth %.3g 1/s).\n\n"
           "On the point source, a 9-cm cone (deeper than the single-bounce limit 0.577 b = "
           "0.0635 m) at 600 deg/s: with one bounce %s (growth %.2g 1/s), with two bounces "
-          "traced %s (growth %.3g 1/s). The single-bounce model's only stable points of this "
-          "vehicle on the point source lie in such cones, and the reflections it ignores "
-          "undo them.\n\n",
+          "traced %s (growth %.3g 1/s): below the thresholds above, the single-bounce model's "
+          "stable points of this vehicle on the point source lie in such cones, and the "
+          "reflections it ignores undo them.\n\n",
        top, vf < 0 ? "FAILED" : br_verdict_name((enum br_verdict)vf), gf,
        v1 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v1), g1,
        v2 < 0 ? "FAILED" : br_verdict_name((enum br_verdict)v2), g2);

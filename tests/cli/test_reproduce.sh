@@ -29,8 +29,10 @@ check "grep -q '^| 1.00 | 0.1100 | 1.2579 | neutrally stable | ' '$r'" "w = a: a
 # spin, on the point source it has none (Floquet), and two bounces undo the deep cone's island
 check "grep -q '## 10. Beyond the memo: can spin replace the mast?' '$r'" "section: spin without a mast"
 check "grep -q '(mastless-gaussian/sweep.png)' '$r' && grep -q '(mastless-point/sweep.png)' '$r'" "its two maps"
-check "grep -q '^| 0.06 | [0-9]* | [0-9]* |' '$r'" "the 6-cm cone: a threshold spin bare and with a rim ring"
-check "grep -q '^| 16000 | unstable, [0-9.]* | unstable, [0-9.]* | unstable, [0-9.]* |' '$r'" "point source: unstable at 16000 deg/s, every variant"
+check "grep -q '^| 0.06 | [0-9]* | [0-9]* | [0-9]* | [0-9]* | [0-9]* | [0-9]* |' '$r'" "the 6-cm cone: a threshold spin on both beams, bare, with a rim ring and an apex mass"
+check "grep -q '^| 2.5 | [0-9]* |' '$r' && grep -q '^| 40.0 | [0-9]* |' '$r'" "point source: a threshold for the memo's pattern and a narrow one"
+check "grep -q '^| 0.12 | 0.0720 | [0-9]* | none to 200000 |' '$r'" "the deep cap: stable on the Gaussian beam above a spin, never on the point source"
+check "grep -q 'A flat sail (h = 0) on the Gaussian beam at 200000 deg/s: unstable' '$r'" "a flat sail unstable even at 200000 deg/s"
 check "grep -q 'with one bounce neutrally stable .*, with two bounces traced unstable' '$r'" "the single-bounce island undone by two bounces"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
