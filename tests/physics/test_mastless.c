@@ -174,13 +174,16 @@ int main(void)
     CHECK(br_params_check(&bad, &err) == BR_ERR_INPUT && !strcmp(err.field, "apex_mass"),
           "an apex mass that is not a number is refused");
 
-    /* the study's verdicts (Floquet over two turns), P*'s cone without its mast:
-     * on the memo's point source spin does not save it (the growth falls with spin but stays
-     * far from zero); on a collimated Gaussian beam of waist a it does, above ~3500 deg/s */
+    /* the study's verdicts (Floquet over two turns), P*'s cone without its mast: on the
+     * memo's point source only a very fast spin saves it (from ~51 700 deg/s); on a
+     * collimated Gaussian beam of waist a a moderate one does (from ~3700 deg/s) */
     enum br_verdict v = BR_NEUTRALLY_STABLE;
     double g = floquet_growth(none, 6000, &v);
     CHECK(v == BR_UNSTABLE && g > 0.5,
-          "point source, mast-less cone at 6000 deg/s: Floquet-unstable (growth ~1.2 1/s)");
+          "point source, mast-less cone at 6000 deg/s: Floquet-unstable (growth ~1.3 1/s)");
+    g = floquet_growth(none, 120000, &v);
+    CHECK(v == BR_NEUTRALLY_STABLE && fabs(g) < 1e-6,
+          "point source, mast-less cone at 120 000 deg/s: every |mu| = 1");
     struct br_params laser = none;
     snprintf(laser.beam, sizeof laser.beam, "gaussian");
     laser.beam_waist = a;
