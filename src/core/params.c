@@ -670,8 +670,6 @@ static enum br_status check_magnitudes(const struct br_params *p, struct br_erro
 /* the mast-less vehicle and the ballast on the reflector */
 static enum br_status check_ballast(const struct br_params *p, struct br_error *err)
 {
-    enum br_status s = check_magnitudes(p, err);
-    if (s) return s;
     if (p->mast != BR_MAST_TUBE && p->mast != BR_MAST_NONE)
         return br_fail(err, BR_ERR_INPUT, "mast", "tube or none, got %d", (int)p->mast);
     const struct { const char *field; double v; } masses[] = {{"rim_mass", p->rim_mass},
@@ -845,5 +843,6 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         p->boundary_increment[1] < 0)
         return br_fail(err, bad, "Inputs for stability analysis: Increment",
                        "increments must be zero or positive");
-    return check_ballast(p, err);
+    s = check_magnitudes(p, err);
+    return s ? s : check_ballast(p, err);
 }

@@ -254,6 +254,8 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
         char label1[200], qlabel1[410];
         snprintf(label1, sizeof label1, "%s%s%s%s", axes[1].name, unit1[0] ? " (" : "", unit1,
                  unit1[0] ? ")" : "");
+        /* with spin the Floquet growth rate; at the points without spin (none computed) the
+         * eigenvalues', the valid test there */
         fprintf(f.fp,
                 "set datafile separator ','\n"
                 "set title %s\n"
@@ -268,8 +270,6 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
                         : "'beamrider: largest growth rate (1/s); 0 = neutrally stable'",
                 qlabel, br_gnuplot_quote(label1, qlabel1, sizeof qlabel1),
                 floquet ? "valid(8) ? column(8) : column(6)" : "column(6)");
-    /* with spin the Floquet growth rate; at the points without spin (none computed) the
-     * eigenvalues', the valid test there */
     }
     s = br_atomic_commit(&f, err);
     if (s) return s;

@@ -29,6 +29,12 @@ refused "mast: without a mast there is no hinge" --set mast=none --set hinge_loc
 refused "mast: without a mast there is no hinge" --set mast=none --set hinge_locked_2=0
 refused "mast: without a mast there is no sliding joint" --set mast=none --set slider_locked=0
 refused "mast: expected 'tube' or 'none', got 'pole'" --set mast=pole
+# a mesh has no rim or apex to carry ballast (one facet, lit from below, makes a valid mesh)
+printf 'solid t\nfacet normal 0 0 1\nouter loop\nvertex -0.1 -0.1 0\nvertex 0.1 -0.1 0\nvertex 0 0.1 0.01\nendloop\nendfacet\nendsolid t\n' > facet.stl
+refused "rim_mass: a rim ring or an apex mass needs a shape with a rim" --set shape=mesh \
+  --set mesh_file=facet.stl --set rim_mass=0.001
+refused "apex_mass: a rim ring or an apex mass needs a shape with a rim" --set shape=mesh \
+  --set mesh_file=facet.stl --set apex_mass=0.001
 
 # a case with the group: written by init, read back the same (info echoes the values)
 "$br" init --case p-star --set mast=none --set rim_mass=0.001 --set apex_mass=0.0002 mastless \
