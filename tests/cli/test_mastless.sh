@@ -70,4 +70,10 @@ check "grep -q 'valid(8)' map/sweep.gp" "the map falls back on the eigenvalues w
   --set spin=6000 --set final_time=0.5 --out run --quiet > /dev/null 2>&1
 check "grep -q \"title 'vehicle CM'\" run/simulation.gp && ! grep -q \"title 'ball'\" run/simulation.gp" \
   "without a mast the figure draws the vehicle's CM, not a mast and ball"
+# the example case: Floquet-stable at its 6000 deg/s, unstable at 3000 deg/s
+ex="$(cd "$(dirname "$0")/../../examples/mastless-spin" && pwd)"
+"$br" floquet "$ex" --out fq6000 > fq6000.txt 2>&1
+"$br" floquet "$ex" --set spin=3000 --out fq3000 > fq3000.txt 2>&1
+check "grep -q '^verdict: neutrally stable' fq6000.txt && grep -q '^verdict: unstable' fq3000.txt" \
+  "examples/mastless-spin: stable at 6000 deg/s, unstable at 3000 deg/s (Floquet, the memo's grid)"
 check_summary
