@@ -262,6 +262,7 @@ enum br_status br_write_sweep(const char *dir, const struct br_sweep_axis *axes,
                 "set autoscale fix\n"
                 "set xlabel %s; set ylabel %s\n"
                 "set cblabel 'largest growth rate (1/s)'\n"
+                "set cbrange [0:*]\n"
                 "set view map\n"
                 "growth(c) = (c > 0 ? c : 0)\n"
                 "plot 'sweep.csv' using 1:2:(growth(%s)) with image notitle\n",
