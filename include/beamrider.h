@@ -23,7 +23,7 @@ extern "C" {
 #define BR_VERSION "0.1.0"
 /* The layout of the public structs: raised whenever one of them changes, so that a binding or a
  * program built against another header can tell (br_abi_version). */
-#define BR_ABI_VERSION 2
+#define BR_ABI_VERSION 3
 
 /* Largest number of shape polynomial coefficients c0..c(N-1). */
 #define BR_SHAPE_MAX 9
@@ -101,6 +101,9 @@ struct br_initial {
     double attitude_deg[3]; /* 3-2-1 Euler angles (phi_x, theta_y, psi_z), deg */
     double rate_deg_s[3];   /* reflector angular rate in frame A, deg/s */
 };
+
+/* The mast: the memo's tube and ballast ball, or none (the reflector with its ballast alone). */
+enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
 
 struct br_params {
     /* reflector (param_inputs "Reflector Data") */
@@ -203,6 +206,12 @@ struct br_params {
     double spinup_torque;             /* tau: constant's torque, ramp's mean torque, N m */
     double spinup_start, spinup_time; /* t0 and the duration T, s */
     char spinup_table[BR_PATH_MAX];   /* table: the file of tau(t) (s, N m) */
+    /* the vehicle without its mast, and ballast on the reflector ("Mast and Ballast", optional
+     * group): BR_MAST_NONE leaves out the tubes and the ball (the hinge and slider must stay
+     * locked); a thin ring of rim_mass kg along the rim (u = 1), uniform along its length, and
+     * a point of apex_mass kg at the apex (u = 0), both part of body A */
+    enum br_mast mast;
+    double rim_mass, apex_mass; /* kg */
 };
 
 /* The memo's nominal configuration P*: 22 cm cone, 6 cm high, 33 cm mast, n = 2.5, source
@@ -292,6 +301,8 @@ enum br_body {
     BR_BODY_TUBE_B,          /* tube from the hinge to the ball */
     BR_BODY_SUBSTRUCTURE_B,  /* ball + tube B */
     BR_BODY_VEHICLE,
+    BR_BODY_RIM,             /* the rim ballast ring (part of substructure A) */
+    BR_BODY_APEX,            /* the apex point mass (part of substructure A) */
     BR_BODY_COUNT
 };
 
@@ -1264,6 +1275,11 @@ void br_spinup_result_free(struct br_spinup_result *r);
  * against the spin-up time; each file atomically */
 enum br_status br_write_spinup(const char *dir, const struct br_spinup_options *opt,
                                const struct br_spinup_result *r, int plot, struct br_error *err);
+/* ---- vehicles without a mast ------------------------------------------------------------ */
+
+/* The case files' optional group of the mast choice and the reflector's ballast (params mast,
+ * rim_mass, apex_mass; enum br_mast and the bodies BR_BODY_RIM, BR_BODY_APEX). */
+#define BR_MAST_GROUP "Mast and Ballast"
 
 #ifdef __cplusplus
 }

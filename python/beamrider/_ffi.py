@@ -28,6 +28,7 @@ const char *br_status_string(enum br_status s);
 
 enum br_quadrature { BR_QUAD_MEMO_GRID, BR_QUAD_POLAR_GAUSS };
 enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
+enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
 enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
 enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
 enum br_integrator_kind { BR_INTEGRATOR_RK4, BR_INTEGRATOR_RK8PD };
@@ -109,6 +110,8 @@ struct br_params {
     double spinup_torque;
     double spinup_start, spinup_time;
     char spinup_table[1024];
+    enum br_mast mast;
+    double rim_mass, apex_mass;
 };
 
 struct br_params br_params_default(void);
@@ -466,7 +469,7 @@ def _open():
 lib, LIBRARY_PATH = _open()
 
 # the struct layout these declarations mirror (beamrider.h's BR_ABI_VERSION)
-ABI_VERSION = 2
+ABI_VERSION = 3
 if lib.br_abi_version() != ABI_VERSION:
     raise ImportError(f"beamrider: {LIBRARY_PATH} has struct layout {lib.br_abi_version()}, this "
                       f"package mirrors layout {ABI_VERSION}: use the package built with it")

@@ -35,6 +35,15 @@ check "[ \$(grep -c '^| [0-9]* | [0-9.e+-]* | bounded | ' '$r') -eq 4 ]" \
 check "grep -q '1000 deg/s neutrally stable' '$r'" "spin-up: Floquet-stable at 1000 deg/s"
 check "grep -q '^| T (s) | -4.412 | -1.332 | +1.317 | +4.895 |' '$r'" \
   "spin-up: the four pendulum-yo-yo whirls of P* at 1000 deg/s, rad/s"
+# beyond the memo: spin in place of the mast; on the Gaussian beam the 6-cm cone has a threshold
+# spin, on the point source it has none (Floquet), and two bounces undo the deep cone's island
+check "grep -q '## 12. Beyond the memo: can spin replace the mast?' '$r'" "section: spin without a mast"
+check "grep -q '(mastless-gaussian/sweep.png)' '$r' && grep -q '(mastless-point/sweep.png)' '$r'" "its two maps"
+check "grep -q '^| 0.06 | [0-9]* | [0-9]* | [0-9]* | [0-9]* | [0-9]* | [0-9]* |' '$r'" "the 6-cm cone: a threshold spin on both beams, bare, with a rim ring and an apex mass"
+check "grep -q '^| 2.5 | [0-9]* |' '$r' && grep -q '^| 40.0 | [0-9]* |' '$r'" "point source: a threshold for the memo's pattern and a narrow one"
+check "grep -q '^| 0.12 | 0.0720 | [0-9]* | none to 200000 |' '$r'" "the deep cap: stable on the Gaussian beam above a spin, never on the point source"
+check "grep -q 'A flat sail (h = 0) on the Gaussian beam at 200000 deg/s: unstable' '$r'" "a flat sail unstable even at 200000 deg/s"
+check "grep -q 'with one bounce neutrally stable .*, with two bounces traced unstable' '$r'" "the single-bounce island undone by two bounces"
 
 # the memo table: each printed number with beamrider's beside it. The values are the memo
 # grid's (docs/model.md); a row "agrees" within half a unit of the memo's last digit
