@@ -527,3 +527,17 @@ void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces)
                     "(--stop-on-bounce ends a run at the first hit)\n",
                 most);
 }
+
+void cli_signals_catch(struct cli_signals *old, void (*handler)(int))
+{
+    struct sigaction sa = {0};
+    sa.sa_handler = handler;
+    sigaction(SIGINT, &sa, &old->sigint);
+    sigaction(SIGTERM, &sa, &old->sigterm);
+}
+
+void cli_signals_restore(const struct cli_signals *old)
+{
+    sigaction(SIGINT, &old->sigint, NULL);
+    sigaction(SIGTERM, &old->sigterm, NULL);
+}

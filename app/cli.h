@@ -2,6 +2,7 @@
 #ifndef BR_CLI_H
 #define BR_CLI_H
 
+#include <signal.h>
 #include <stdio.h>
 
 #include "beamrider.h"
@@ -110,6 +111,14 @@ int cli_run_finish(struct cli_run *r, const struct cli_case *c, const struct br_
                    const char *status, int exit_code);
 
 double cli_now(void);
+
+/* SIGINT and SIGTERM call `handler` (which raises the command's interrupted flag) until
+ * cli_signals_restore puts back what was there */
+struct cli_signals {
+    struct sigaction sigint, sigterm;
+};
+void cli_signals_catch(struct cli_signals *old, void (*handler)(int));
+void cli_signals_restore(const struct cli_signals *old);
 
 /* progress on stderr for long work: from the first second on, at most twice a second on a
  * terminal (one line rewritten) and every ten seconds otherwise (a line each), with an estimate

@@ -140,25 +140,6 @@ static void search_progress(void *ctx, int runs, int rows)
 }
 
 /* a whole number in [lo, hi] for an option, or an error naming it */
-/* SIGINT and SIGTERM raise `interrupted` while a search runs */
-struct signals {
-    struct sigaction sigint, sigterm;
-};
-
-static void catch_signals(struct signals *old)
-{
-    struct sigaction sa = {0};
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old->sigint);
-    sigaction(SIGTERM, &sa, &old->sigterm);
-}
-
-static void restore_signals(const struct signals *old)
-{
-    sigaction(SIGINT, &old->sigint, NULL);
-    sigaction(SIGTERM, &old->sigterm, NULL);
-}
-
 static int parse_axis(const char *text, struct br_sweep_axis *a)
 {
     static char names[3][64];
@@ -361,8 +342,8 @@ int cmd_boundary(int argc, char **argv)
     if (loaded && !r.quiet) printf("resuming: %d finished runs from the checkpoint\n", loaded);
     struct hooks_ctx hc = {ck, &r, 0, "runs"};
     struct br_domain_hooks hooks = {&hc, finished, NULL, search_progress, &interrupted, 0, 1};
-    struct signals old;
-    catch_signals(&old);
+    struct cli_signals old;
+    cli_signals_catch(&old, on_signal);
     double *bx = malloc(MAX * sizeof *bx), *by = malloc(MAX * sizeof *by);
     int n = 0;
     cli_progress_start(&r.progress, r.quiet);
@@ -398,7 +379,7 @@ int cmd_boundary(int argc, char **argv)
         if (!r.quiet && rc != EXIT_FAILURE_IO)
             printf("wrote %s/bnd_data.m and boundary.csv\n", r.rec.dir);
     }
-    restore_signals(&old); /* (a signal while the results were written waited for them) */
+    cli_signals_restore(&old); /* (a signal while the results were written waited for them) */
     free(bx);
     free(by);
     rc = finish_checkpoint(ck, st, rc);
@@ -562,8 +543,8 @@ setup_done:;
         printf("resuming: %d finished runs from the checkpoint\n", loaded);
     hc.ck = ck;
     struct br_domain_hooks hooks = {&hc, finished, progress, NULL, &interrupted, r.rank, r.ranks};
-    struct signals old;
-    catch_signals(&old);
+    struct cli_signals old;
+    cli_signals_catch(&old, on_signal);
     cli_progress_start(&r.progress, r.quiet);
     enum br_status st = br_domain_map(m, axes, naxes, pts, cache, &hooks, &err);
     if (!st && nrays > 0) {
@@ -623,7 +604,7 @@ setup_done:;
     if (mpi) MPI_Barrier(MPI_COMM_WORLD); /* every rank has closed its checkpoint */
 #endif
     if (rc_all == EXIT_OK && r.rank == 0) br_checkpoint_remove_all(r.rec.dir, "domain.ckpt");
-    restore_signals(&old); /* (a signal while the results were written waited for them) */
+    cli_signals_restore(&old); /* (a signal while the results were written waited for them) */
 done:
     rc = cli_run_finish(&r.rec, &r.c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_checkpoint_close(ck, 0);

@@ -307,10 +307,8 @@ int cmd_optimize(int argc, char **argv)
         br_model_free(m);
     }
     br_set_threads(threads);
-    struct sigaction sa = {0}, old, old_term;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old);
-    sigaction(SIGTERM, &sa, &old_term);
+    struct cli_signals old_signals;
+    cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
     cli_progress_start(&pg, quiet);
     struct history h = {NULL, 0, 0, &pg, pb.starts, 0};
@@ -407,8 +405,7 @@ int cmd_optimize(int argc, char **argv)
     if (!quiet && rc != EXIT_FAILURE_IO) printf("wrote %s/report.md\n", run.dir);
 restore:
     rc = cli_run_finish(&run, &c, NULL, NULL, rc);
-    sigaction(SIGINT, &old, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
+    cli_signals_restore(&old_signals);
     free(h.step);
 done:
     cli_case_free(&c);

@@ -192,6 +192,17 @@ static int run(struct study *s, const char *id, const char *const *args, int n, 
     return rc;
 }
 
+/* run a study's command and say in the report when it did not finish (run counts the
+ * failures): 1 when it did */
+static int ran(struct study *s, const char *id, const char *const *args, int n)
+{
+    char reason[600];
+    int rc = run(s, id, args, n, reason, sizeof reason);
+    if (rc == EXIT_INTERRUPTED) md(s, "Not run: interrupted.\n\n");
+    else if (rc != EXIT_OK) md(s, "FAILED: %s\n\n", reason);
+    return rc == EXIT_OK;
+}
+
 /* the parameters a printed command line selects: --case NAME, --memo-numerics, --set ... */
 static int load_case(const char *const *args, int n, struct cli_case *c)
 {
@@ -385,16 +396,9 @@ static void sweep(struct study *s, const struct sweep_spec *w)
     args[n++] = w->to;
     args[n++] = "--step";
     args[n++] = step;
-    char reason[600];
-    int rc = run(s, w->id, args, n, reason, sizeof reason);
     md(s, "### %s\n\n", w->title);
-    if (rc == EXIT_INTERRUPTED) {
-        md(s, "Not run: interrupted.\n\n");
-        return;
-    }
-    if (rc != EXIT_OK) {
-        md(s, "FAILED: %s\n\n", reason);
-        alone(s, args, n, w->id);
+    if (!ran(s, w->id, args, n)) {
+        if (!s->interrupted) alone(s, args, n, w->id);
         return;
     }
     char dir[1200], ranges[1024], franges[1024], why[200];
@@ -1045,18 +1049,8 @@ static void laser(struct study *s)
                           "--from", "0.055",  "--to",           "0.44",    "--step",
                           step};
     const int nargs = 11;
-    char reason[600];
-    int rc = run(s, "laser-widths", args, nargs, reason, sizeof reason);
-    if (rc == EXIT_INTERRUPTED) {
-        md(s, "Not run: interrupted.\n\n");
-        return;
-    }
-    if (rc != EXIT_OK) {
-        md(s, "FAILED: %s\n\n", reason);
-        s->failures++;
-    } else {
-        md(s, "![laser-widths](laser-widths/sweep.png)\n\n");
-    }
+    if (ran(s, "laser-widths", args, nargs)) md(s, "![laser-widths](laser-widths/sweep.png)\n\n");
+    else if (s->interrupted) return;
     md(s, "| w/a | w (m) | a0 (m/s^2) | verdict | largest Re (1/s) | pendulum 1 (rad/s) | "
           "pendulum 2 (rad/s) | basin (m) | basin / a |\n|---|---|---|---|---|---|---|---|---|\n");
     static const double full[] = {0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0}, quick[] = {0.5, 1.0, 2.0, 4.0};
@@ -1115,16 +1109,7 @@ static void laser(struct study *s)
 /* run a figure's sweep and put it in the report */
 static void figure(struct study *s, const char *id, const char *const *args, int n)
 {
-    char reason[600];
-    int rc = run(s, id, args, n, reason, sizeof reason);
-    if (rc == EXIT_INTERRUPTED) {
-        md(s, "Not run: interrupted.\n\n");
-    } else if (rc != EXIT_OK) {
-        md(s, "FAILED: %s\n\n", reason);
-        s->failures++;
-    } else {
-        md(s, "![%s](%s/sweep.png)\n\n", id, id);
-    }
+    if (ran(s, id, args, n)) md(s, "![%s](%s/sweep.png)\n\n", id, id);
     alone(s, args, n, id);
 }
 
@@ -1339,16 +1324,8 @@ static void optimized_hinge(struct study *s)
                           "--vary", "hinge_position=0.05:0.33", "--stable", "--starts",
                           s->quick ? "2" : "8", "--landscape", s->quick ? "11" : "31"};
     const int n = sizeof args / sizeof args[0];
-    char reason[600];
-    int rc = run(s, "optimize-hinge", args, n, reason, sizeof reason);
-    if (rc == EXIT_INTERRUPTED) {
-        md(s, "Not run: interrupted.\n\n");
-        return;
-    }
-    if (rc != EXIT_OK) {
-        md(s, "FAILED: %s\n\n", reason);
-        s->failures++;
-        alone(s, args, n, "optimize-hinge");
+    if (!ran(s, "optimize-hinge", args, n)) {
+        if (!s->interrupted) alone(s, args, n, "optimize-hinge");
         return;
     }
     /* the command's own report, its headings one level down and its figure beside it */
@@ -1453,19 +1430,14 @@ static void spinup(struct study *s)
         const char *args[] = {"spinup", "--case", "p-star", "--set", "power_index=2.3",
                               "--times", times, "--settle", settle, "--floquet", floquet,
                               "--profile", profiles[k]};
-        char id[32], reason[600];
+        char id[32];
         snprintf(id, sizeof id, "spinup-%s", profiles[k]);
         md(s, "### %s torque\n\n", k ? "A smooth (ramp)" : "A constant");
-        int rc = run(s, id, args, 13, reason, sizeof reason);
-        if (rc == EXIT_INTERRUPTED) {
-            md(s, "Not run: interrupted.\n\n");
-            return;
-        }
-        if (rc != EXIT_OK) {
-            md(s, "FAILED: %s\n\n", reason);
-        } else {
+        if (ran(s, id, args, 13)) {
             spinup_tables(s, id);
             md(s, "![%s](%s/spinup.png)\n\n", id, id);
+        } else if (s->interrupted) {
+            return;
         }
         alone(s, args, 13, id);
     }
@@ -1731,10 +1703,8 @@ int cmd_reproduce(int argc, char **argv)
         return cli_run_finish(&rec, NULL, NULL, NULL, EXIT_FAILURE_IO);
     }
     stop_requested = 0;
-    struct sigaction sa = {0}, old_int, old_term;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    struct cli_signals old_signals;
+    cli_signals_catch(&old_signals, on_signal);
     double t0 = cli_now();
     md(&s, "# beamrider: the memo's studies reproduced%s\n\nbeamrider %s. Figures are PNG files "
            "beside this report; every study names the command that makes its figure alone, with "
@@ -1756,8 +1726,7 @@ int cmd_reproduce(int argc, char **argv)
         studies[k](&s);
         fprintf(stderr, "reproduce: %s done in %.1f s\n", names[k], cli_now() - t);
     }
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
+    cli_signals_restore(&old_signals);
     double wall = cli_now() - t0;
     if (stopping(&s)) {
         fclose(s.md);

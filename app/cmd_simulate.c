@@ -195,10 +195,8 @@ int cmd_simulate(int argc, char **argv)
         goto free_model;
     }
     cli_progress_start(&sink.progress, quiet);
-    struct sigaction sa = {0}, old_int, old_term;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    struct cli_signals old_signals;
+    cli_signals_catch(&old_signals, on_signal);
     struct br_sim_observer obs = {&sink, sink_sample, sink_progress, &interrupted};
     struct br_sim_report report;
     enum br_status st = br_simulate(m, &s, &obs, &report, &err);
@@ -242,8 +240,7 @@ int cmd_simulate(int argc, char **argv)
     }
     if (rc != EXIT_FAILURE_IO && (!quiet || report.status)) summary(m, &report, wall, run.dir);
 restore:
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
+    cli_signals_restore(&old_signals);
 free_model:
     br_sim_writer_free(sink.writer);
     rc = cli_run_finish(&run, &c, NULL, NULL, rc); /* (a failed run: its stage goes) */

@@ -284,10 +284,8 @@ int cmd_spinup(int argc, char **argv)
     }
     cli_run_init(&run, "spinup", argc, argv, &c, out);
     br_set_threads(threads);
-    struct sigaction sa = {0}, old_int, old_term;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
+    struct cli_signals old_signals;
+    cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
     cli_progress_start(&pg, quiet);
     o.ctx = &pg;
@@ -295,8 +293,7 @@ int cmd_spinup(int argc, char **argv)
     struct br_spinup_result r;
     enum br_status st = br_spinup_study(&c.p, &o, &r, &err);
     cli_progress_end(&pg);
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
+    cli_signals_restore(&old_signals);
     if (st) {
         if (st == BR_INTERRUPTED)
             fprintf(stderr, "beamrider spinup: interrupted; nothing written\n");

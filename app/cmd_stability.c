@@ -434,10 +434,8 @@ int cmd_sweep(int argc, char **argv)
         goto done;
     }
     br_set_threads(threads);
-    struct sigaction sa = {0}, old, old_term;
-    sa.sa_handler = on_signal;
-    sigaction(SIGINT, &sa, &old);
-    sigaction(SIGTERM, &sa, &old_term);
+    struct cli_signals old_signals;
+    cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
     cli_progress_start(&pg, o.quiet);
     struct br_error err = {0};
@@ -486,8 +484,7 @@ int cmd_sweep(int argc, char **argv)
 free_points:
     rc = cli_run_finish(&o.run, &o.c, NULL, NULL, rc);
     /* (a signal while the results were written waited for them) */
-    sigaction(SIGINT, &old, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
+    cli_signals_restore(&old_signals);
     free(pts);
 done:
     cli_case_free(&o.c);

@@ -61,8 +61,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         /* what was set reads back */
         char shown[64];
         br_params_format(&p, line, shown, sizeof shown);
-        /* (a file parameter set to nothing, "no file", shows as nothing) */
-        if ((!shown[0] && eq[1]) || !strcmp(shown, "?"))
+        /* (a file parameter set to nothing, "no file", shows as nothing; "?" is what an
+         * unknown name shows, and a file may be called that) */
+        if ((!shown[0] && eq[1]) || (!strcmp(shown, "?") && strcmp(eq + 1, "?")))
             fuzz_fail("a parameter set but not shown", line);
     }
     free(text);
