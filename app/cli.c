@@ -279,6 +279,7 @@ void cli_echo_params(FILE *fp, const struct br_params *p, int all)
         if (!all && info->case_group && strcmp(info->name, "power") &&
             br_params_is_default(p, info->name))
             continue;
+        if (!all && br_param_is_component(info->name)) continue; /* help params lists them */
         char value[BR_PATH_MAX + 8];
         br_params_format(p, info->name, value, sizeof value);
         fprintf(fp, "  %-16s = %-14s %-7s %s\n", info->name, value, info->unit, info->help);

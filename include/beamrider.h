@@ -1164,6 +1164,15 @@ int br_case_holds(const char *name);
 void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
                             double *tol);
 
+/* The parameter table as the case files' schema: every value of a memo line has a name of its
+ * own. 1 when `name` is one of the names that exist for that alone, the single components of
+ * the memo's vectors and states that no other row names (shape_c5 to shape_c8, r1_x ... r2_z,
+ * joint1_x ... joint2_z, gravity_x ... gravity_z, source_z, lin_x ... lin_wz, wz0,
+ * boundary_y0): --set, sweeps, help params and the case files take them like any other name;
+ * the echo of inputs, the run record's parameters and a map's input key list the table
+ * without them. 0 for every other name. */
+int br_param_is_component(const char *name);
+
 #ifdef __cplusplus
 }
 #endif

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "error.h"
+#include "params.h"
 
 struct br_params br_params_default(void)
 {
@@ -280,11 +281,59 @@ struct entry {
     X(INTEGER, bounces, "", "hits traced per specular ray (1: the memo's single bounce)",      \
       p->bounces)
 
+/* a name for each value of the case files' lines that the rows above leave without one of its
+ * own (the case files read and write every value through the table: src/io/case.c) */
+#define CASE_PARAMS(X)                                                                          \
+    X(REAL, shape_c5, "m", "shape coefficient c5 (Shape Coeff 5 to 8 are optional)", p->shape[5]) \
+    X(REAL, shape_c6, "m", "shape coefficient c6", p->shape[6])                                 \
+    X(REAL, shape_c7, "m", "shape coefficient c7", p->shape[7])                                 \
+    X(REAL, shape_c8, "m", "shape coefficient c8", p->shape[8])                                 \
+    X(REAL, r1_x, "m", "vector r1, reflector CM to hinge in frame A: x", p->r1[0])              \
+    X(REAL, r1_y, "m", "vector r1: y", p->r1[1])                                                \
+    X(REAL, r1_z, "m", "vector r1: z (mast_length = -r1_z)", p->r1[2])                          \
+    X(REAL, r2_x, "m", "vector r2, ball centre to hinge in frame A: x", p->r2[0])               \
+    X(REAL, r2_y, "m", "vector r2: y", p->r2[1])                                                \
+    X(REAL, r2_z, "m", "vector r2: z", p->r2[2])                                                \
+    X(REAL, joint1_x, "", "hinge axis 1 (Joint1Orientation) in frame A: x", p->joint_axis[0][0]) \
+    X(REAL, joint1_y, "", "hinge axis 1: y", p->joint_axis[0][1])                              \
+    X(REAL, joint1_z, "", "hinge axis 1: z", p->joint_axis[0][2])                              \
+    X(REAL, joint2_x, "", "hinge axis 2 (Joint2Orientation), after the first rotation: x",     \
+      p->joint_axis[1][0])                                                                      \
+    X(REAL, joint2_y, "", "hinge axis 2: y", p->joint_axis[1][1])                              \
+    X(REAL, joint2_z, "", "hinge axis 2: z", p->joint_axis[1][2])                              \
+    X(REAL, gravity_x, "m/s^2", "gravity vector G, inertial: x", p->gravity[0])                 \
+    X(REAL, gravity_y, "m/s^2", "gravity vector G: y", p->gravity[1])                           \
+    X(REAL, gravity_z, "m/s^2", "gravity vector G: z (gravity = -gravity_z)", p->gravity[2])    \
+    X(REAL, source_z, "m", "Z of the vector from the nominal reflector CM to the source "       \
+      "(distance = -source_z)",                                                                \
+      p->source[2])                                                                             \
+    X(REAL, lin_x, "m", "linearization state: reflector CM x", p->linearization.position[0])   \
+    X(REAL, lin_y, "m", "linearization state: reflector CM y", p->linearization.position[1])   \
+    X(REAL, lin_z, "m", "linearization state: reflector CM z", p->linearization.position[2])   \
+    X(REAL, lin_vx, "m/s", "linearization state: CM velocity x", p->linearization.velocity[0]) \
+    X(REAL, lin_vy, "m/s", "linearization state: CM velocity y", p->linearization.velocity[1]) \
+    X(REAL, lin_vz, "m/s", "linearization state: CM velocity z", p->linearization.velocity[2]) \
+    X(REAL, lin_roll, "deg", "linearization state: attitude phi_x (3-2-1 Euler)",              \
+      p->linearization.attitude_deg[0])                                                         \
+    X(REAL, lin_pitch, "deg", "linearization state: attitude theta_y",                         \
+      p->linearization.attitude_deg[1])                                                         \
+    X(REAL, lin_yaw, "deg", "linearization state: attitude psi_z",                             \
+      p->linearization.attitude_deg[2])                                                         \
+    X(REAL, lin_wx, "deg/s", "linearization state: body rate about x_A",                       \
+      p->linearization.rate_deg_s[0])                                                           \
+    X(REAL, lin_wy, "deg/s", "linearization state: body rate about y_A",                       \
+      p->linearization.rate_deg_s[1])                                                           \
+    X(REAL, lin_wz, "deg/s", "linearization state: body rate about z_A",                       \
+      p->linearization.rate_deg_s[2])                                                           \
+    X(REAL, wz0, "deg/s", "initial body rate about z_A", p->initial.rate_deg_s[2])              \
+    X(REAL, boundary_y0, "m", "boundary search: initial y", p->boundary_start[1])
+
 #define ACCESSORS(kind, name, unit, help, lv)                                                  \
     static double get_##name(const struct br_params *p) { return (double)(lv); }              \
     static void set_##name(struct br_params *p, double v) { (lv) = v; }
 DIRECT_PARAMS(ACCESSORS)
 BEYOND_PARAMS(ACCESSORS)
+CASE_PARAMS(ACCESSORS)
 #undef ACCESSORS
 
 /* parameters that set several stored values at once */
@@ -416,6 +465,7 @@ static const struct entry table[] = {
     {{"power", "MW", "transmitted power, or 'trim' for the levitation power", G, 0}, CHOICE,
      get_power, set_power, NULL, 0, 0},
     DIRECT_PARAMS(ROW)
+    CASE_PARAMS(ROW)
     TEXT_ROW(beam, "beam kind (beamrider help beams lists them; cosn: the memo's)", beam)
     PATH_ROW(beam_table, "table beams: file of I(rho) (m) or G(theta) (deg)", beam_table)
     {{"power_waveform", "", "power modulation: sine or pulse", G, 1}, CHOICE, get_waveform,
@@ -598,6 +648,62 @@ int br_params_is_default(const struct br_params *p, const char *name)
     br_params_format(p, name, a, sizeof a);
     br_params_format(&d, name, b, sizeof b);
     return !strcmp(a, b);
+}
+
+/* ---- the table as the case files' schema (src/io/case.c) ---------------------------------- */
+
+/* the names that set several stored values at once, with those values' names */
+static const struct shortcut {
+    const char *name;
+    const char *sets[BR_PARAM_SETS_MAX + 1];
+} shortcuts[] = {
+    {"span", {"half_span_x", "half_span_y", NULL}},
+    {"height", {"shape_c1", NULL}},
+    {"elements", {"elements_x", "elements_y", NULL}},
+    {"distance", {"source_z", NULL}},
+    {"mast_length", {"r1_x", "r1_y", "r1_z", NULL}},
+    {"hinge_position", {"r1_x", "r1_y", "r1_z", "r2_x", "r2_y", "r2_z", NULL}},
+    {"hinge_freq", {"hinge_freq_1", "hinge_freq_2", NULL}},
+    {"hinge_damping", {"hinge_damping_1", "hinge_damping_2", NULL}},
+    {"power_index", {"power_index_x", "power_index_y", NULL}},
+    {"spin", {"wz0", "lin_wz", NULL}},
+    {"gravity", {"gravity_x", "gravity_y", "gravity_z", NULL}},
+};
+
+const char *const *br_param_sets(const char *name)
+{
+    for (size_t i = 0; i < sizeof shortcuts / sizeof shortcuts[0]; i++)
+        if (!strcmp(shortcuts[i].name, name)) return shortcuts[i].sets;
+    return NULL;
+}
+
+#define NAME_OF(kind, name, unit, help, lv) #name,
+static const char *const component_names[] = {CASE_PARAMS(NAME_OF) NULL};
+#undef NAME_OF
+
+int br_param_is_component(const char *name)
+{
+    for (int i = 0; component_names[i]; i++)
+        if (!strcmp(component_names[i], name)) return 1;
+    return 0;
+}
+
+int br_param_whole(const char *name)
+{
+    const struct entry *e = find(name);
+    return e && (e->kind == INTEGER || e->kind == FLAG);
+}
+
+double br_param_raw(const struct br_params *p, const char *name)
+{
+    const struct entry *e = find(name);
+    return e && e->get ? e->get(p) : NAN;
+}
+
+void br_param_put(struct br_params *p, const char *name, double value)
+{
+    const struct entry *e = find(name);
+    if (e && e->set) e->set(p, value);
 }
 
 /* ---- input checks ------------------------------------------------------------------------ */

@@ -9,81 +9,101 @@
 #include <string.h>
 
 #include "core/error.h"
+#include "core/params.h"
 #include "io.h"
 
 enum file_id { INPUTS, SIM, IC, FILE_COUNT };
 static const char *const file_names[FILE_COUNT] = {"param_inputs", "param_sim", "param_ic"};
 
-enum vtype { REAL, INT };
+enum { VALUES_MAX = 3 }; /* the most values a line holds */
 
-/* One line of a case file. `label` is written as is; reading folds it (see fold()). */
+/* One line of a case file: its label, written as is (reading folds it, see fold()), and the
+ * parameter table's names of the values it holds, in order. The table says each value's type
+ * (counts and flags whole numbers) and reads and stores it. */
 struct field {
     enum file_id file;
     const char *group; /* group header without the colon; NULL in param_sim */
     const char *label;
-    int count;
-    enum vtype type;
-    size_t offset; /* into struct br_params: the first of `count` doubles or ints */
-    int optional;  /* OPTIONAL: may be absent; GROUP_OPTIONAL: the whole group may be */
+    const char *names[VALUES_MAX];
+    int optional; /* OPTIONAL: may be absent; GROUP_OPTIONAL: the whole group may be */
 };
 
 enum { REQUIRED, OPTIONAL, GROUP_OPTIONAL };
 
-#define AT(member) offsetof(struct br_params, member)
-#define INIT_FIELDS(group, member)                                                              \
-    {IC, group, "Position (m)", 3, REAL, AT(member.position), 0},                               \
-    {IC, group, "Velocity (m/s)", 3, REAL, AT(member.velocity), 0},                             \
-    {IC, group, "Attitude[x,y,z] (deg)", 3, REAL, AT(member.attitude_deg), 0},                  \
-    {IC, group, "Angular Rate (deg/s)", 3, REAL, AT(member.rate_deg_s), 0}
-#define SHAPE(k, label, opt)                                                                    \
-    {INPUTS, "Reflector Data", label, 1, REAL, AT(shape) + (k) * sizeof(double), opt}
+#define SHAPE(k, opt) {INPUTS, "Reflector Data", "Shape Coeff " #k "   ", {"shape_c" #k}, opt}
+#define SLIDER(label, name) {INPUTS, "Slider Joint Properties", label, {name}, GROUP_OPTIONAL}
 
 static const struct field fields[] = {
-    {INPUTS, "Reflector Data", "Mass / Area      (gm/m2)   ", 1, REAL, AT(areal_density_g_m2), 0},
-    {INPUTS, "Reflector Data", "Half-Span X,Y    (m)       ", 2, REAL, AT(half_span), 0},
-    {INPUTS, "Reflector Data", "Number Of X,Y Elements", 2, INT, AT(elements), 0},
-    SHAPE(0, "Shape Coeff 0   ", 0), SHAPE(1, "Shape Coeff 1   ", 0),
-    SHAPE(2, "Shape Coeff 2   ", 0), SHAPE(3, "Shape Coeff 3   ", 0),
-    SHAPE(4, "Shape Coeff 4   ", 0), SHAPE(5, "Shape Coeff 5   ", OPTIONAL),
-    SHAPE(6, "Shape Coeff 6   ", OPTIONAL), SHAPE(7, "Shape Coeff 7   ", OPTIONAL),
-    SHAPE(8, "Shape Coeff 8   ", OPTIONAL),
-    {INPUTS, "Mast Data", "vector r1          (m)     ", 3, REAL, AT(r1), 0},
-    {INPUTS, "Mast Data", "vector r2          (m)     ", 3, REAL, AT(r2), 0},
-    {INPUTS, "Mast Data", "tube density       (kg/m3) ", 1, REAL, AT(tube_density), 0},
-    {INPUTS, "Mast Data", "tube radius        (m)     ", 1, REAL, AT(tube_radius), 0},
-    {INPUTS, "Mast Data", "tube thickness     (m)     ", 1, REAL, AT(tube_thickness), 0},
-    {INPUTS, "Mast Data", "ball density       (kg/m3) ", 1, REAL, AT(ball_density), 0},
-    {INPUTS, "Mast Data", "ball radius        (m)     ", 1, REAL, AT(ball_radius), 0},
-    {INPUTS, "Hinge Joint Properties", "Prescribed Motion Flag", 2, INT, AT(hinge_locked), 0},
-    {INPUTS, "Hinge Joint Properties", "Joint1Orientation     ", 3, REAL, AT(joint_axis[0]), 0},
-    {INPUTS, "Hinge Joint Properties", "Joint2Orientation     ", 3, REAL, AT(joint_axis[1]), 0},
-    {INPUTS, "Hinge Joint Properties", "Stiffness              (Hz)", 2, REAL, AT(hinge_freq_hz), 0},
-    {INPUTS, "Hinge Joint Properties", "Damping               ", 2, REAL,
-     AT(hinge_damping_ratio), 0},
-    {INPUTS, "Slider Joint Properties", "Prescribed Motion Flag", 1, INT, AT(slider_locked),
-     GROUP_OPTIONAL},
-    {INPUTS, "Slider Joint Properties", "Stiffness              (Hz)", 1, REAL, AT(slider_freq_hz),
-     GROUP_OPTIONAL},
-    {INPUTS, "Slider Joint Properties", "Damping               ", 1, REAL,
-     AT(slider_damping_ratio), GROUP_OPTIONAL},
-    {INPUTS, "Slider Joint Properties", "Initial Offset        (m)", 1, REAL, AT(slider_offset),
-     GROUP_OPTIONAL},
-    {INPUTS, "Slider Joint Properties", "Initial Rate          (m/s)", 1, REAL, AT(slider_rate),
-     GROUP_OPTIONAL},
-    {INPUTS, "Gravity Field", "Accel Vector          (m/s2)", 3, REAL, AT(gravity), 0},
-    {INPUTS, "Beam Data", "ReflectorCM2Source   (m)     ", 3, REAL, AT(source), 0},
-    {INPUTS, "Beam Data", "Power Index          (x, y)  ", 2, REAL, AT(power_index), 0},
-    {SIM, NULL, "Integration Step Size (sec)", 1, REAL, AT(step), 0},
-    {SIM, NULL, "Simulation Final Time (sec)", 1, REAL, AT(final_time), 0},
-    {SIM, NULL, "Simulation Output dt (sec)", 1, REAL, AT(output_dt), 0},
-    INIT_FIELDS("Inputs for linearization", linearization),
-    INIT_FIELDS("Reflector Initial State", initial),
-    {IC, "Pendulum Angles Initial State", "Hinge (deg)", 2, REAL, AT(hinge_angle_deg), 0},
-    {IC, "Pendulum Angles Initial State", "Hinge Rates (deg/s)", 2, REAL, AT(hinge_rate_deg_s), 0},
-    {IC, "Inputs for stability analysis", "Initial value (x,y)", 2, REAL, AT(boundary_start), 0},
-    {IC, "Inputs for stability analysis", "Increment (x,y)", 2, REAL, AT(boundary_increment), 0},
+    {INPUTS, "Reflector Data", "Mass / Area      (gm/m2)   ", {"areal_density"}, 0},
+    {INPUTS, "Reflector Data", "Half-Span X,Y    (m)       ", {"half_span_x", "half_span_y"}, 0},
+    {INPUTS, "Reflector Data", "Number Of X,Y Elements", {"elements_x", "elements_y"}, 0},
+    SHAPE(0, 0), SHAPE(1, 0), SHAPE(2, 0), SHAPE(3, 0), SHAPE(4, 0),
+    SHAPE(5, OPTIONAL), SHAPE(6, OPTIONAL), SHAPE(7, OPTIONAL), SHAPE(8, OPTIONAL),
+    {INPUTS, "Mast Data", "vector r1          (m)     ", {"r1_x", "r1_y", "r1_z"}, 0},
+    {INPUTS, "Mast Data", "vector r2          (m)     ", {"r2_x", "r2_y", "r2_z"}, 0},
+    {INPUTS, "Mast Data", "tube density       (kg/m3) ", {"tube_density"}, 0},
+    {INPUTS, "Mast Data", "tube radius        (m)     ", {"tube_radius"}, 0},
+    {INPUTS, "Mast Data", "tube thickness     (m)     ", {"tube_thickness"}, 0},
+    {INPUTS, "Mast Data", "ball density       (kg/m3) ", {"ball_density"}, 0},
+    {INPUTS, "Mast Data", "ball radius        (m)     ", {"ball_radius"}, 0},
+    {INPUTS, "Hinge Joint Properties", "Prescribed Motion Flag",
+     {"hinge_locked_1", "hinge_locked_2"}, 0},
+    {INPUTS, "Hinge Joint Properties", "Joint1Orientation     ",
+     {"joint1_x", "joint1_y", "joint1_z"}, 0},
+    {INPUTS, "Hinge Joint Properties", "Joint2Orientation     ",
+     {"joint2_x", "joint2_y", "joint2_z"}, 0},
+    {INPUTS, "Hinge Joint Properties", "Stiffness              (Hz)",
+     {"hinge_freq_1", "hinge_freq_2"}, 0},
+    {INPUTS, "Hinge Joint Properties", "Damping               ",
+     {"hinge_damping_1", "hinge_damping_2"}, 0},
+    SLIDER("Prescribed Motion Flag", "slider_locked"),
+    SLIDER("Stiffness              (Hz)", "slider_freq"),
+    SLIDER("Damping               ", "slider_damping"),
+    SLIDER("Initial Offset        (m)", "slider0"),
+    SLIDER("Initial Rate          (m/s)", "slider_rate0"),
+    {INPUTS, "Gravity Field", "Accel Vector          (m/s2)",
+     {"gravity_x", "gravity_y", "gravity_z"}, 0},
+    {INPUTS, "Beam Data", "ReflectorCM2Source   (m)     ", {"source_x", "source_y", "source_z"},
+     0},
+    {INPUTS, "Beam Data", "Power Index          (x, y)  ", {"power_index_x", "power_index_y"},
+     0},
+    {SIM, NULL, "Integration Step Size (sec)", {"step"}, 0},
+    {SIM, NULL, "Simulation Final Time (sec)", {"final_time"}, 0},
+    {SIM, NULL, "Simulation Output dt (sec)", {"output_dt"}, 0},
+    {IC, "Inputs for linearization", "Position (m)", {"lin_x", "lin_y", "lin_z"}, 0},
+    {IC, "Inputs for linearization", "Velocity (m/s)", {"lin_vx", "lin_vy", "lin_vz"}, 0},
+    {IC, "Inputs for linearization", "Attitude[x,y,z] (deg)", {"lin_roll", "lin_pitch", "lin_yaw"},
+     0},
+    {IC, "Inputs for linearization", "Angular Rate (deg/s)", {"lin_wx", "lin_wy", "lin_wz"}, 0},
+    {IC, "Reflector Initial State", "Position (m)", {"x0", "y0", "z0"}, 0},
+    {IC, "Reflector Initial State", "Velocity (m/s)", {"vx0", "vy0", "vz0"}, 0},
+    {IC, "Reflector Initial State", "Attitude[x,y,z] (deg)", {"roll0", "pitch0", "yaw0"}, 0},
+    {IC, "Reflector Initial State", "Angular Rate (deg/s)", {"wx0", "wy0", "wz0"}, 0},
+    {IC, "Pendulum Angles Initial State", "Hinge (deg)", {"hinge1_0", "hinge2_0"}, 0},
+    {IC, "Pendulum Angles Initial State", "Hinge Rates (deg/s)", {"hinge1_rate0", "hinge2_rate0"},
+     0},
+    {IC, "Inputs for stability analysis", "Initial value (x,y)", {"boundary_x0", "boundary_y0"},
+     0},
+    {IC, "Inputs for stability analysis", "Increment (x,y)", {"boundary_dx", "boundary_dy"}, 0},
 };
+#undef SHAPE
+#undef SLIDER
 enum { FIELD_COUNT = sizeof fields / sizeof fields[0] };
+
+/* how many values the line holds */
+static int value_count(const struct field *f)
+{
+    int n = 0;
+    while (n < VALUES_MAX && f->names[n]) n++;
+    return n;
+}
+
+/* k for the line of shape coefficient c_k, -1 for the others */
+static int shape_index(const struct field *f)
+{
+    int k;
+    return sscanf(f->names[0], "shape_c%d", &k) == 1 ? k : -1;
+}
 
 /* A label's identity: case, white space, underscores, a trailing colon and parenthesised
  * units are folded away, so "Prescribed_Motion_Flag" and "Power Index (x, y)" match. */
@@ -135,18 +155,34 @@ static void field_name(const struct field *f, char *out, size_t size)
 
 /* ---- provenance ---------------------------------------------------------------------------- */
 
-enum { BEYOND_MAX = 128 }; /* room for the parameter table's entries */
-
 struct br_provenance {
     char file[FIELD_COUNT][1024];
     int line[FIELD_COUNT];
-    /* the "Beam, Optics and Frame" group, by parameter table index */
-    char beyond_file[BEYOND_MAX][1024];
-    int beyond_line[BEYOND_MAX];
+    /* the groups beyond the memo, by parameter table index */
+    char (*beyond_file)[1024];
+    int *beyond_line;
 };
 
-struct br_provenance *br_provenance_create(void) { return calloc(1, sizeof(struct br_provenance)); }
-void br_provenance_free(struct br_provenance *pv) { free(pv); }
+struct br_provenance *br_provenance_create(void)
+{
+    struct br_provenance *pv = calloc(1, sizeof *pv);
+    if (!pv) return NULL;
+    pv->beyond_file = calloc((size_t)br_param_count(), sizeof *pv->beyond_file);
+    pv->beyond_line = calloc((size_t)br_param_count(), sizeof *pv->beyond_line);
+    if (!pv->beyond_file || !pv->beyond_line) {
+        br_provenance_free(pv);
+        return NULL;
+    }
+    return pv;
+}
+
+void br_provenance_free(struct br_provenance *pv)
+{
+    if (!pv) return;
+    free(pv->beyond_file);
+    free(pv->beyond_line);
+    free(pv);
+}
 
 void br_provenance_locate(const struct br_provenance *pv, struct br_error *err)
 {
@@ -154,7 +190,7 @@ void br_provenance_locate(const struct br_provenance *pv, struct br_error *err)
     if (err->file[0] && err->line > 0) return; /* it names its own place: a table file's row */
     char want[160], key[160];
     fold(err->field, want, sizeof want);
-    for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
+    for (int i = 0; i < br_param_count(); i++) {
         fold(br_param_at(i)->name, key, sizeof key);
         if (strcmp(key, want) == 0 && pv->beyond_line[i] > 0) {
             snprintf(err->file, sizeof err->file, "%s", pv->beyond_file[i]);
@@ -212,32 +248,28 @@ static enum br_status parse_values(struct reader *r, const struct field *f, char
 {
     char name[128];
     field_name(f, name, sizeof name);
-    double v[8];
+    const int count = value_count(f), whole = br_param_whole(f->names[0]);
+    double v[VALUES_MAX];
     int n = 0;
     char *save = NULL;
     for (char *tok = strtok_r(text, " \t", &save); tok; tok = strtok_r(NULL, " \t", &save)) {
-        if (n == f->count)
-            return fail_at(r, r->line, name, "expected %d value%s, found more", f->count,
-                           f->count > 1 ? "s" : "");
+        if (n == count)
+            return fail_at(r, r->line, name, "expected %d value%s, found more", count,
+                           count > 1 ? "s" : "");
         char *end;
         errno = 0;
         double x = strtod(tok, &end);
         if (end == tok || *end != '\0')
             return fail_at(r, r->line, name, "'%s' is not a number", tok);
         if (!isfinite(x)) return fail_at(r, r->line, name, "'%s' is not a finite number", tok);
-        if (f->type == INT && (x != floor(x) || fabs(x) > INT_MAX))
+        if (whole && (x != floor(x) || fabs(x) > INT_MAX))
             return fail_at(r, r->line, name, "'%s' is not a whole number", tok);
         v[n++] = x;
     }
-    if (n != f->count)
-        return fail_at(r, r->line, name, "expected %d value%s, found %d", f->count,
-                       f->count > 1 ? "s" : "", n);
-    for (int i = 0; i < n; i++) {
-        if (f->type == REAL)
-            ((double *)((char *)p + f->offset))[i] = v[i];
-        else
-            ((int *)((char *)p + f->offset))[i] = (int)v[i];
-    }
+    if (n != count)
+        return fail_at(r, r->line, name, "expected %d value%s, found %d", count,
+                       count > 1 ? "s" : "", n);
+    for (int i = 0; i < n; i++) br_param_put(p, f->names[i], v[i]);
     return BR_OK;
 }
 
@@ -300,7 +332,7 @@ static enum br_status read_beyond(struct reader *r, const char *group, const cha
     char want[128], key[128], g[128];
     fold(label, want, sizeof want);
     int idx = -1;
-    for (int i = 0; i < br_param_count() && i < BEYOND_MAX; i++) {
+    for (int i = 0; i < br_param_count(); i++) {
         const struct br_param_info *info = br_param_at(i);
         if (!info->case_group) continue;
         fold(info->name, key, sizeof key);
@@ -359,7 +391,11 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     if (!fp) return fail_at(&r, 0, file_names[file], "cannot open: %s", strerror(errno));
     char line[1024], group[128] = "", group_text[128] = "";
     int group_lines[FIELD_COUNT] = {0}; /* header line of each field's group, as seen */
-    int beyond_seen[BEYOND_MAX] = {0};
+    int *beyond_seen = calloc((size_t)br_param_count(), sizeof *beyond_seen);
+    if (!beyond_seen) {
+        fclose(fp);
+        return br_fail(err, BR_ERR_NOMEM, file_names[file], "no memory to read the file");
+    }
     char beyond_headers[4][128] = {{0}};
     int beyond_lines[4] = {0};
     enum br_status s = BR_OK;
@@ -493,6 +529,7 @@ static enum br_status read_file(const char *dir, enum file_id file, struct br_pa
     }
     if (!s && ferror(fp)) s = fail_at(&r, r.line, file_names[file], "read error");
     fclose(fp);
+    free(beyond_seen);
     if (s) return s;
     for (int i = 0; i < FIELD_COUNT; i++) {
         const struct field *f = &fields[i];
@@ -527,10 +564,9 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
     resolve_path(dir, p, "profile_table");
     resolve_path(dir, p, "mesh_file");
     p->shape_terms = 5;
-    for (int k = 5; k < BR_SHAPE_MAX; k++)
-        for (int i = 0; i < FIELD_COUNT; i++)
-            if (seen[i] && fields[i].offset == AT(shape) + (size_t)k * sizeof(double))
-                p->shape_terms = k + 1;
+    for (int i = 0; i < FIELD_COUNT; i++)
+        if (seen[i] && shape_index(&fields[i]) + 1 > p->shape_terms)
+            p->shape_terms = shape_index(&fields[i]) + 1;
     br_params_use_memo_numerics(p);
     enum br_status s = br_params_check(p, err);
     if (s) br_provenance_locate(pv, err);
@@ -542,24 +578,30 @@ enum br_status br_case_read(const char *dir, struct br_params *p, struct br_prov
 static void write_field(FILE *fp, const struct field *f, const struct br_params *p)
 {
     fprintf(fp, f->file == IC ? "%s =" : f->file == SIM ? "%s:" : "  %s =", f->label);
-    for (int i = 0; i < f->count; i++) {
+    const int whole = br_param_whole(f->names[0]);
+    for (int i = 0; i < value_count(f); i++) {
         char buf[40];
-        if (f->type == REAL)
-            br_format_exact(((const double *)((const char *)p + f->offset))[i], buf, sizeof buf);
+        const double v = br_param_raw(p, f->names[i]);
+        if (whole)
+            snprintf(buf, sizeof buf, "%d", (int)v);
         else
-            snprintf(buf, sizeof buf, "%d", ((const int *)((const char *)p + f->offset))[i]);
+            br_format_exact(v, buf, sizeof buf);
         fprintf(fp, " %s", buf);
     }
     fputc('\n', fp);
 }
 
-/* the slider group is written only when it says more than its defaults */
-static int slider_written(const struct br_params *p)
+/* the optional group (the slider's) is written only when it says more than its defaults */
+static int group_written(const struct br_params *p, const char *group)
 {
-    struct br_params d = br_params_default();
-    return p->slider_locked != d.slider_locked || p->slider_freq_hz != d.slider_freq_hz ||
-           p->slider_damping_ratio != d.slider_damping_ratio ||
-           p->slider_offset != d.slider_offset || p->slider_rate != d.slider_rate;
+    const struct br_params d = br_params_default();
+    for (int i = 0; i < FIELD_COUNT; i++) {
+        if (!fields[i].group || strcmp(fields[i].group, group)) continue;
+        for (int k = 0; k < value_count(&fields[i]); k++)
+            if (br_param_raw(p, fields[i].names[k]) != br_param_raw(&d, fields[i].names[k]))
+                return 1;
+    }
+    return 0;
 }
 
 /* the parameters of a group beyond the memo that differ from their defaults, as
@@ -598,10 +640,9 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
         for (int i = 0; i < FIELD_COUNT; i++) {
             const struct field *f = &fields[i];
             if ((int)f->file != file) continue;
-            if (f->optional == OPTIONAL &&
-                (int)((f->offset - AT(shape)) / sizeof(double)) >= p->shape_terms)
+            if (f->optional == OPTIONAL && shape_index(f) >= p->shape_terms)
                 continue; /* the optional shape coefficients */
-            if (f->optional == GROUP_OPTIONAL && !slider_written(p)) continue;
+            if (f->optional == GROUP_OPTIONAL && !group_written(p, f->group)) continue;
             if (f->group && (!group || strcmp(group, f->group) != 0)) {
                 fprintf(out[file].fp, "%s%s:\n", group ? "\n" : "", f->group);
                 group = f->group;
@@ -633,24 +674,36 @@ enum br_status br_case_write(const char *dir, const struct br_params *p, struct 
 
 /* ---- what the files hold ------------------------------------------------------------------- */
 
-/* a parameter is held when changing it changes a value under one of the labels; the table's
- * words without a group (quadrature, integrator) have no label, the labels holding numbers */
+/* the memo line that holds a table name, NULL for none */
+static const struct field *line_of(const char *name)
+{
+    for (int i = 0; i < FIELD_COUNT; i++)
+        for (int k = 0; k < value_count(&fields[i]); k++)
+            if (!strcmp(fields[i].names[k], name)) return &fields[i];
+    return NULL;
+}
+
+/* held: a name on a memo line, a line of a group beyond the memo, or a name that sets several
+ * values (span) when the files hold each of them */
 int br_case_holds(const char *name)
 {
     const struct br_param_info *info = br_param_find(name);
     if (!info) return 0;
-    if (info->case_group) return 1;
-    if (info->text) return 0;
-    struct br_params p = br_params_default(), q = p;
-    char text[64];
-    br_params_format(&p, name, text, sizeof text);
-    double v = strtod(text, NULL);
-    if (br_params_set_value(&q, name, v + 1, NULL) && br_params_set_value(&q, name, 1 - v, NULL))
-        return 0;
-    for (int i = 0; i < FIELD_COUNT; i++) {
-        const struct field *f = &fields[i];
-        size_t size = (size_t)f->count * (f->type == REAL ? sizeof(double) : sizeof(int));
-        if (memcmp((const char *)&p + f->offset, (const char *)&q + f->offset, size)) return 1;
-    }
-    return 0;
+    if (info->case_group || line_of(name)) return 1;
+    const char *const *sets = br_param_sets(name);
+    if (!sets) return 0;
+    for (int k = 0; sets[k]; k++)
+        if (!line_of(sets[k])) return 0;
+    return 1;
+}
+
+int br_case_line_count(void) { return FIELD_COUNT; }
+
+const char *br_case_line(int index, const char **group, const char *const **names, int *count)
+{
+    if (index < 0 || index >= FIELD_COUNT) return NULL;
+    *group = fields[index].group;
+    *names = fields[index].names;
+    *count = value_count(&fields[index]);
+    return fields[index].label;
 }

@@ -129,6 +129,7 @@ void br_domain_key(const struct br_params *p, const char *what, char *key, size_
     for (int i = 0; i < br_param_count(); i++) {
         char value[BR_PATH_MAX + 8];
         const struct br_param_info *info = br_param_at(i);
+        if (br_param_is_component(info->name)) continue; /* their values are hashed above */
         br_params_format(p, info->name, value, sizeof value);
         h = fnv(h, info->name, strlen(info->name) + 1);
         h = fnv(h, value, strlen(value) + 1);

@@ -67,4 +67,10 @@ enum br_status br_page_write(FILE *fp, const char *page, const char *three_dir,
                              enum br_status (*data)(void *ctx, FILE *fp, struct br_error *err),
                              void *ctx, struct br_error *err);
 
+/* the case files' lines as the parameter table's names (the schema of src/io/case.c): line
+ * `index` (0 to br_case_line_count() - 1), in `group` (NULL in param_sim), holds the values of
+ * names[0 .. count - 1]; its label as written, NULL past the end */
+int br_case_line_count(void);
+const char *br_case_line(int index, const char **group, const char *const **names, int *count);
+
 #endif

@@ -203,11 +203,13 @@ static void put_entry(FILE *fp, const struct br_run_info *run, char names[][256]
     fprintf(fp, ", \"exit_code\": %d", run->exit_code);
     if (run->params) {
         fputs(", \"parameters\": {", fp);
+        int listed = 0;
         for (int i = 0; i < br_param_count(); i++) {
             const struct br_param_info *info = br_param_at(i);
+            if (br_param_is_component(info->name)) continue;
             char value[BR_PATH_MAX + 8];
             br_params_format(run->params, info->name, value, sizeof value);
-            fprintf(fp, "%s\"%s\": ", i ? ", " : "", info->name);
+            fprintf(fp, "%s\"%s\": ", listed++ ? ", " : "", info->name);
             char *end;
             double v = strtod(value, &end);
             if (*end == '\0' && end != value && v == v) fputs(value, fp);
