@@ -122,3 +122,4 @@ add_test(NAME cli_spinup
 br_test(test_mastless physics/test_mastless.c)
 add_test(NAME cli_mastless
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mastless.sh $<TARGET_FILE:beamrider-cli>)
+br_test(test_case_schema io/test_case_schema.c)
