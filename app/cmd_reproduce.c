@@ -1345,7 +1345,12 @@ static void optimized_hinge(struct study *s)
             md(s, "%s", line);
     }
     fclose(fp);
-    md(s, "\n");
+    md(s, "\nThe optimum puts the hinge micrometres above the ball's centre: the ball then hangs "
+          "from it as a physical pendulum tuned between the vehicle's pendulum modes (a tuned "
+          "absorber), and along the ridge of designs found only the dashpot c = 2 zeta sqrt(k I) "
+          "matters. It is sharp; with the hinge exactly at the ball (`--vary` the spring and the "
+          "ratio alone) the ball's turning on the spring is the absorber instead "
+          "(docs/commands.md, optimize).\n\n");
     alone(s, args, n, "optimize-hinge");
 }
 
