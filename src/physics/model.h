@@ -65,6 +65,7 @@ struct br_model {
     struct br_ray_region rays;   /* where its reflected rays are looked for (bounce.c) */
     struct br_elements strike_grid; /* the striking region's samples (striking.c) */
     double *strike_rule;         /* and its Gauss-Legendre rules on [0, 1] */
+    const double *strike_cs;     /* and cos, sin of each sector's angle (in strike_rule's block) */
 
     struct br_mass_props body[BR_BODY_COUNT];
     double mass;                 /* vehicle */

@@ -62,8 +62,15 @@ enum br_status br_striking_prepare(struct br_model *m, struct br_error *err)
     const int n = m->p.gauss_radial, nt = m->p.gauss_angular, levels = rule_count(n);
     size_t doubles = 0;
     for (int l = 0; l < levels; l++) doubles += 2 * (size_t)rule_nodes(n, l);
-    m->strike_rule = malloc(doubles * sizeof *m->strike_rule);
+    m->strike_rule = malloc((doubles + 2 * (size_t)nt) * sizeof *m->strike_rule);
     if (!m->strike_rule) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the striking rules");
+    double *cs = m->strike_rule + doubles;
+    for (int l = 0; l < nt; l++) {
+        const double phi = (l + 0.5) * 2.0 * M_PI / nt;
+        cs[2 * l] = cos(phi);
+        cs[2 * l + 1] = sin(phi);
+    }
+    m->strike_cs = cs;
     for (int l = 0; l < levels; l++) {
         const int k = rule_nodes(n, l);
         double *at = rule_at(m->strike_rule, n, l);
@@ -77,10 +84,9 @@ enum br_status br_striking_prepare(struct br_model *m, struct br_error *err)
     enum br_status s = br_elements_allocate(grid, nt * (n + 1), err);
     if (s) return s;
     for (int l = 0; l < nt; l++) {
-        const double phi = (l + 0.5) * 2.0 * M_PI / nt;
         for (int k = 0; k <= n; k++) {
             struct br_strike_node at;
-            surface_point(m, sample_u(k, n), cos(phi), sin(phi), &at);
+            surface_point(m, sample_u(k, n), cs[2 * l], cs[2 * l + 1], &at);
             const int i = grid->n++;
             grid->px[i] = at.p.x;
             grid->py[i] = at.p.y;
@@ -168,8 +174,7 @@ static void sector_nodes(const struct br_model *m, int sector, const double *mar
                          const struct edge *e, br_strike_sink sink, void *ctx)
 {
     const int n = m->p.gauss_radial;
-    const double phi = (sector + 0.5) * 2.0 * M_PI / m->p.gauss_angular;
-    const double c = cos(phi), s = sin(phi);
+    const double c = m->strike_cs[2 * sector], s = m->strike_cs[2 * sector + 1];
     const double ab_dphi = m->shape.a * m->shape.b * 2.0 * M_PI / m->p.gauss_angular;
     double lo = 0.0;
     int inside = margin[0] >= 0.0;
@@ -213,23 +218,27 @@ void br_striking_region(const struct br_model *m, const struct br_beam_view *v,
                                   all->pz + base, all->nx + base, all->ny + base,
                                   all->nz + base, NULL, NULL, NULL, NULL, NULL};
         br_strike_margins(m, &g, v, &pts, margin);
-        /* the edges between samples of opposite sign, all refined together */
-        int count = 0;
-        for (int l = l0; l < l1; l++) {
-            const double *at = margin + (l - l0) * per, phi = (l + 0.5) * 2.0 * M_PI / nt;
-            for (int k = 1; k < per; k++)
-                if ((at[k] >= 0.0) != (at[k - 1] >= 0.0))
-                    edges[count++] = (struct edge){cos(phi), sin(phi), sample_u(k - 1, per - 1),
-                                                   sample_u(k, per - 1), at[k - 1], at[k], 0.0, 0};
-        }
-        refine(m, &g, v, edges, count);
-        const struct edge *e = edges;
+        /* the edges between samples of opposite sign, all refined together; each sector's
+         * first edge, and whether any of its rays strike */
+        int count = 0, first[BLOCK], any[BLOCK];
         for (int l = l0; l < l1; l++) {
             const double *at = margin + (l - l0) * per;
-            int any = 0;
-            for (int k = 0; k < per; k++) any |= at[k] >= 0.0;
-            if (any) sector_nodes(m, l, at, e, sink, ctx);
-            for (int k = 1; k < per; k++) e += (at[k] >= 0.0) != (at[k - 1] >= 0.0);
+            const double c = m->strike_cs[2 * l], sn = m->strike_cs[2 * l + 1];
+            int was = at[0] >= 0.0, some = was;
+            first[l - l0] = count;
+            for (int k = 1; k < per; k++) {
+                const int is = at[k] >= 0.0;
+                some |= is;
+                if (is != was)
+                    edges[count++] = (struct edge){c, sn, sample_u(k - 1, per - 1),
+                                                   sample_u(k, per - 1), at[k - 1], at[k], 0.0, 0};
+                was = is;
+            }
+            any[l - l0] = some;
         }
+        refine(m, &g, v, edges, count);
+        for (int l = l0; l < l1; l++)
+            if (any[l - l0])
+                sector_nodes(m, l, margin + (l - l0) * per, edges + first[l - l0], sink, ctx);
     }
 }
