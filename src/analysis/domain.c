@@ -10,10 +10,7 @@
 
 #include "core/error.h"
 #include "physics/model.h"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "threads.h"
 
 /* ---- the cache: results by their exact values, open addressing ----------------------------- */
 
@@ -175,18 +172,6 @@ enum br_status br_domain_run(const struct br_model *m, const char *const *names,
 }
 
 static int bounded(const struct br_domain_point *pt) { return pt->status == BR_OK; }
-
-/* the threads a search uses: OpenMP's default (OMP_NUM_THREADS, br_set_threads), at most
- * BR_MAX_THREADS */
-static int max_threads(void)
-{
-#ifdef _OPENMP
-    int n = omp_get_max_threads();
-    return n < BR_MAX_THREADS ? n : BR_MAX_THREADS;
-#else
-    return 1;
-#endif
-}
 
 /* the first error of several threads wins; `stop` tells the others (read and written
  * atomically, status and err only under the critical section and after the loop) */
@@ -417,7 +402,7 @@ enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cac
      * bound_radius in bx, by just end the search early (the caller asked for no more) */
     enum br_status status = br_boundary_check(&m->p, BR_MAX_ROW_STEPS, err);
     if (status) return status;
-    const int threads = max_threads();
+    const int threads = br_max_threads();
     struct br_domain_cache *own = cache ? NULL : br_domain_cache_create(2);
     struct search s = {m, cache ? cache : own, hooks, bx, by, malloc(sizeof(double) * (size_t)max),
                        malloc(sizeof(double) * (size_t)max), max, 0, 0,
@@ -499,7 +484,7 @@ enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axi
     const int rank = hooks ? hooks->rank : 0, ranks = hooks && hooks->ranks > 0 ? hooks->ranks : 1;
     const int mine = (int)(total / ranks + (rank < total % ranks));
     int done = 0, stop = 0;
-#pragma omp parallel for schedule(dynamic, 4) num_threads(max_threads())
+#pragma omp parallel for schedule(dynamic, 4) num_threads(br_max_threads())
     for (int64_t k = 0; k < total; k++) {
         struct br_domain_point *pt = &out[k];
         int64_t i = k, idx[3];
@@ -595,7 +580,7 @@ enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, 
     const int rank = hooks ? hooks->rank : 0, ranks = hooks && hooks->ranks > 0 ? hooks->ranks : 1;
     int done = 0, stop = 0;
     const int mine = nrays / ranks + (rank < nrays % ranks);
-#pragma omp parallel for schedule(dynamic, 1) num_threads(max_threads())
+#pragma omp parallel for schedule(dynamic, 1) num_threads(br_max_threads())
     for (int k = 0; k < nrays; k++) {
         r[k] = NAN;
         if (k % ranks != rank) continue;

@@ -11,12 +11,10 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 #include "core/error.h"
 #include "physics/model.h"
+#include "threads.h"
 
 /* ---- the pendulum-yo-yo modes at the final spin ----------------------------------------------
  * With the lateral position and velocity taken in axes turning with the spin, y = (rho, theta,
@@ -403,13 +401,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
     out->nruns = nd;
     out->nfloquet = nf;
     int done = 0;
-#ifdef _OPENMP
-    const int threads = omp_get_max_threads() < BR_MAX_THREADS ? omp_get_max_threads()
-                                                                : BR_MAX_THREADS;
-#else
-    const int threads = 1;
-#endif
-    (void)threads;
+    const int threads = br_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int j = 0; j < jobs; j++) {
         if (opt->cancel && *opt->cancel) {

@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "physics/model.h"
+#include "threads.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -96,13 +97,7 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
     memset(out, 0, sizeof *out * (size_t)total);
     int done = 0, stopped = 0;
 
-#ifdef _OPENMP
-    const int threads = omp_get_max_threads() < BR_MAX_THREADS ? omp_get_max_threads()
-                                                                : BR_MAX_THREADS;
-#else
-    const int threads = 1;
-#endif
-    (void)threads;
+    const int threads = br_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int64_t k = 0; k < total; k++) {
         struct br_sweep_point *pt = &out[k];
@@ -134,6 +129,16 @@ enum br_status br_threads_check(int n, const char *field, struct br_error *err)
         return br_fail(err, BR_ERR_INPUT, field, "the number of threads must be 1 to %d, got %d",
                        BR_MAX_THREADS, n);
     return BR_OK;
+}
+
+int br_max_threads(void)
+{
+#ifdef _OPENMP
+    int n = omp_get_max_threads();
+    return n < BR_MAX_THREADS ? n : BR_MAX_THREADS;
+#else
+    return 1;
+#endif
 }
 
 void br_set_threads(int n)
