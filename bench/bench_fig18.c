@@ -7,17 +7,10 @@
  * usage: bench_fig18 [repeats=5] */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "beamrider.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench_util.h"
 
 static int cmp(const void *a, const void *b)
 {
@@ -32,7 +25,7 @@ static void run(const struct br_params *p, int reps, const char *dir, double *be
     double times[100];
     struct br_error err;
     for (int r = 0; r < reps; r++) {
-        double t0 = now();
+        double t0 = bench_now();
         struct br_model *m;
         if (br_model_create(p, &m, &err)) {
             fprintf(stderr, "%s\n", err.message);
@@ -52,7 +45,7 @@ static void run(const struct br_params *p, int reps, const char *dir, double *be
         br_sim_writer_free(w);
         *steps = rep.steps;
         br_model_free(m);
-        times[r] = now() - t0;
+        times[r] = bench_now() - t0;
     }
     qsort(times, (size_t)reps, sizeof times[0], cmp);
     *best = times[0];

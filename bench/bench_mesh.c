@@ -8,17 +8,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "physics/model.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench_util.h"
 
 /* the cone apex up, rim radius a at z = -h, as OBJ */
 static void write_cone(const char *path, double a, double h, int sectors, int rings)
@@ -47,7 +40,7 @@ static double run(const struct br_params *p, int reps, long *steps)
     double best = INFINITY;
     struct br_error err;
     for (int r = 0; r < reps; r++) {
-        double t0 = now();
+        double t0 = bench_now();
         struct br_model *m;
         if (br_model_create(p, &m, &err)) {
             fprintf(stderr, "%s\n", err.message);
@@ -59,7 +52,7 @@ static double run(const struct br_params *p, int reps, long *steps)
         br_simulate(m, &s, NULL, &rep, &err);
         *steps = rep.steps;
         br_model_free(m);
-        best = fmin(best, now() - t0);
+        best = fmin(best, bench_now() - t0);
     }
     return best;
 }
@@ -98,7 +91,7 @@ int main(int argc, char **argv)
     struct br_beam_view v = br_beam_view(m, s.t, s.x, m->power);
     const int n = m->el.n, rounds = 200;
     long rays = 0, hits = 0;
-    double t0 = now();
+    double t0 = bench_now();
     /* the shape's own query, past the clear cones: every ray goes through Embree */
     const vec3 off = m->surface_offset;
     for (int k = 0; k < rounds; k++)
@@ -111,7 +104,7 @@ int main(int argc, char **argv)
                                        INFINITY, i, &q, &nq) >= 0;
             rays += 2;
         }
-    double dt = now() - t0;
+    double dt = bench_now() - t0;
     printf("\nray queries (single rays, one thread, %d triangles): %.3g rays/s (%ld rays, %ld "
            "hits, %.3g s)\n",
            n, rays / dt, rays, hits, dt);

@@ -4,16 +4,9 @@
  * usage: bench_record [repeats=20] */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "beamrider.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench_util.h"
 
 static int cmp(const void *a, const void *b)
 {
@@ -31,7 +24,7 @@ int main(int argc, char **argv)
     br_params_case("fig18", &p, NULL);
     long rows = 0;
     for (int r = 0; r < reps; r++) {
-        double t0 = now();
+        double t0 = bench_now();
         struct br_model *m;
         if (br_model_create(&p, &m, &err)) {
             fprintf(stderr, "%s\n", err.message);
@@ -46,7 +39,7 @@ int main(int argc, char **argv)
         rows = br_sim_record_rows(rec, NULL, NULL);
         br_sim_record_free(rec);
         br_model_free(m);
-        times[r] = now() - t0;
+        times[r] = bench_now() - t0;
     }
     qsort(times, (size_t)reps, sizeof *times, cmp);
     printf("%.6f %.6f %ld\n", times[0], times[reps / 2], rows);

@@ -2,16 +2,9 @@
  * on 1 thread and on 2; best of five. usage: bench_sweep [points=101] */
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
 #include "beamrider.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
+#include "bench_util.h"
 
 static double best_of(int threads, const struct br_params *p, struct br_sweep_axis *ax,
                       struct br_sweep_point *pts)
@@ -20,9 +13,9 @@ static double best_of(int threads, const struct br_params *p, struct br_sweep_ax
     double best = 1e30;
     struct br_error err;
     for (int r = 0; r < 5; r++) {
-        double t0 = now();
+        double t0 = bench_now();
         br_sweep_run(p, ax, 1, BR_JACOBIAN_TANGENT, pts, NULL, NULL, NULL, &err);
-        double dt = now() - t0;
+        double dt = bench_now() - t0;
         if (dt < best) best = dt;
     }
     return best;
