@@ -160,10 +160,9 @@ static int parse_modes(const char *arg, unsigned *kinds)
 static int eigen_of(const struct br_params *base, const struct br_design_problem *pb,
                     const double *x, struct br_stability *out)
 {
-    struct br_params p = *base;
+    struct br_params p;
     struct br_error err;
-    for (int i = 0; i < pb->nvar; i++)
-        if (br_params_set_value(&p, pb->var[i].name, x[i], &err)) return -1;
+    if (br_design_params(base, pb, x, &p, &err)) return -1;
     struct br_model *m;
     if (br_model_create(&p, &m, &err)) return -1;
     struct br_state s;

@@ -1034,6 +1034,10 @@ struct br_design_eval {
     enum br_verdict verdict;
 };
 
+/* The case of a design: the base with the design parameters set to x. */
+enum br_status br_design_params(const struct br_params *base, const struct br_design_problem *pb,
+                                const double *x, struct br_params *p, struct br_error *err);
+
 /* Judge one design: the base with the design parameters set to x. An error only for inputs no
  * design could have (an unknown or text parameter, ...). */
 enum br_status br_design_evaluate(const struct br_params *base, const struct br_design_problem *pb,

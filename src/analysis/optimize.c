@@ -53,8 +53,8 @@ static double slowest_decay(const struct br_model *m, const struct br_stability 
     return isfinite(slowest) ? slowest : NAN;
 }
 
-static enum br_status design_params(const struct br_params *base, const struct br_design_problem *pb,
-                                    const double *x, struct br_params *p, struct br_error *err)
+enum br_status br_design_params(const struct br_params *base, const struct br_design_problem *pb,
+                                const double *x, struct br_params *p, struct br_error *err)
 {
     *p = *base;
     for (int i = 0; i < pb->nvar; i++) {
@@ -74,7 +74,7 @@ enum br_status br_design_evaluate(const struct br_params *base, const struct br_
     out->domain_radius = out->decay = out->growth = NAN;
     out->verdict = BR_UNSTABLE;
     struct br_params p;
-    enum br_status s = design_params(base, pb, x, &p, err);
+    enum br_status s = br_design_params(base, pb, x, &p, err);
     if (s) return s;
     struct br_error why;
     struct br_model *m;
@@ -429,7 +429,7 @@ enum br_status br_design_decay_run(const struct br_params *base, const struct br
     if (!(final_time > 0) || !isfinite(final_time))
         return br_fail(err, BR_ERR_INPUT, "final_time", "a positive run time, got %g", final_time);
     struct br_params p;
-    enum br_status s = design_params(base, pb, x, &p, err);
+    enum br_status s = br_design_params(base, pb, x, &p, err);
     if (s) return s;
     p.final_time = final_time;
     /* rows enough to find each window's peak: 200 a window, at least the case's */
