@@ -458,17 +458,19 @@ void cli_stable_ranges(const struct br_sweep_point *pt, int n, int floquet, char
     free(ranges);
 }
 
-void cli_progress_start(struct cli_progress *pg, int quiet)
+void cli_progress_start(struct cli_progress *pg, const char *what, int quiet)
 {
+    pg->what = what;
     pg->start = pg->last = cli_now();
     pg->quiet = quiet;
     pg->shown = 0;
     pg->tty = isatty(STDERR_FILENO);
 }
 
-void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
-                       const char *unit)
+static void progress_show(void *ctx, const char *unit, double done, double total)
 {
+    struct cli_progress *pg = ctx;
+    const char *what = pg->what;
     /* on a terminal one line rewritten twice a second; in a log a line every ten seconds */
     double now = cli_now(), elapsed = now - pg->start;
     int last = total > 0 && done >= total;
@@ -494,6 +496,19 @@ void cli_progress_end(struct cli_progress *pg)
 {
     if (pg->shown && pg->tty) fputc('\n', stderr);
     pg->shown = 0;
+}
+
+static void warn(void *ctx, const char *message)
+{
+    struct cli_progress *pg = ctx;
+    if (pg->shown && pg->tty) fputc('\n', stderr); /* off the progress line */
+    pg->shown = 0;
+    fprintf(stderr, "beamrider: warning: %s\n", message);
+}
+
+struct br_hooks cli_hooks(struct cli_progress *pg, const volatile sig_atomic_t *cancel)
+{
+    return (struct br_hooks){pg, progress_show, warn, cancel};
 }
 
 void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces)

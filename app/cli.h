@@ -124,14 +124,17 @@ void cli_signals_restore(const struct cli_signals *old);
  * terminal (one line rewritten) and every ten seconds otherwise (a line each), with an estimate
  * of the time left when `total` is known (> 0); quiet: never */
 struct cli_progress {
+    const char *what; /* the line's label: the command */
     double start, last;
     int quiet, shown, tty;
 };
-void cli_progress_start(struct cli_progress *pg, int quiet);
-void cli_progress_show(struct cli_progress *pg, const char *what, double done, double total,
-                       const char *unit);
+void cli_progress_start(struct cli_progress *pg, const char *what, int quiet);
 /* end the progress line, if one was shown */
 void cli_progress_end(struct cli_progress *pg);
+
+/* the library's hooks as the command line answers them: progress on pg's line, warnings as
+ * "beamrider: warning: ..." on standard error, `cancel` (the signal handler's flag) */
+struct br_hooks cli_hooks(struct cli_progress *pg, const volatile sig_atomic_t *cancel);
 
 /* the single-bounce measurement of a run in words: the share of the reflected power that
  * strikes the reflector again and whether it matters (or that the run traced it: bounces > 1) */

@@ -109,12 +109,10 @@ struct run {
     struct cli_progress progress;
 };
 
-/* the hooks' context: the checkpoint takes the points, the run shows progress */
+/* where new results go: the checkpoint takes the points */
 struct hooks_ctx {
     struct br_checkpoint *ck;
-    struct run *run;
-    long runs;        /* runs made now (not from the checkpoint) */
-    const char *what; /* what the progress counts: "points" or "rays" */
+    long runs; /* runs made now (not from the checkpoint) */
 };
 
 static enum br_status finished(void *ctx, const struct br_domain_point *pt, struct br_error *err)
@@ -122,21 +120,6 @@ static enum br_status finished(void *ctx, const struct br_domain_point *pt, stru
     struct hooks_ctx *h = ctx;
     h->runs++;
     return br_checkpoint_append(h->ck, pt, err);
-}
-
-static void progress(void *ctx, int done, int total)
-{
-    struct hooks_ctx *h = ctx;
-    if (h->run->rank == 0) cli_progress_show(&h->run->progress, "domain", done, total, h->what);
-}
-
-/* the boundary search's total is not known in advance: runs made and rows finished */
-static void search_progress(void *ctx, int runs, int rows)
-{
-    struct hooks_ctx *h = ctx;
-    char unit[64];
-    snprintf(unit, sizeof unit, "runs, %d row%s finished", rows, rows == 1 ? "" : "s");
-    cli_progress_show(&h->run->progress, "boundary", runs, 0, unit);
 }
 
 /* a whole number in [lo, hi] for an option, or an error naming it */
@@ -340,13 +323,13 @@ int cmd_boundary(int argc, char **argv)
         goto done;
     }
     if (loaded && !r.quiet) printf("resuming: %d finished runs from the checkpoint\n", loaded);
-    struct hooks_ctx hc = {ck, &r, 0, "runs"};
-    struct br_domain_hooks hooks = {&hc, finished, NULL, search_progress, &interrupted, 0, 1};
+    struct hooks_ctx hc = {ck, 0};
+    struct br_domain_hooks hooks = {cli_hooks(&r.progress, &interrupted), &hc, finished, 0, 1};
     struct cli_signals old;
     cli_signals_catch(&old, on_signal);
     double *bx = malloc(MAX * sizeof *bx), *by = malloc(MAX * sizeof *by);
     int n = 0;
-    cli_progress_start(&r.progress, r.quiet);
+    cli_progress_start(&r.progress, "boundary", r.quiet);
     enum br_status st = BR_ERR_NOMEM;
     if (bx && by) st = br_boundary_search(m, cache, &hooks, bx, by, MAX, &n, &err);
     else snprintf(err.message, sizeof err.message, "no memory for the search");
@@ -491,7 +474,7 @@ int cmd_domain(int argc, char **argv)
     int64_t total = 0;
     int loaded = 0;
     double dr = 0, rmax = 0, tol = 0;
-    struct hooks_ctx hc = {NULL, &r, 0, "points"};
+    struct hooks_ctx hc = {NULL, 0};
     const struct br_params *p = NULL;
     int rc = prepare(&r, argc, argv, "domain", &m);
     if (rc) goto setup_done;
@@ -542,14 +525,15 @@ setup_done:;
     if (loaded && !r.quiet && r.rank == 0)
         printf("resuming: %d finished runs from the checkpoint\n", loaded);
     hc.ck = ck;
-    struct br_domain_hooks hooks = {&hc, finished, progress, NULL, &interrupted, r.rank, r.ranks};
+    /* progress from the first rank alone */
+    cli_progress_start(&r.progress, "domain", r.quiet || r.rank != 0);
+    struct br_domain_hooks hooks = {cli_hooks(&r.progress, &interrupted), &hc, finished, r.rank,
+                                    r.ranks};
     struct cli_signals old;
     cli_signals_catch(&old, on_signal);
-    cli_progress_start(&r.progress, r.quiet);
     enum br_status st = br_domain_map(m, axes, naxes, pts, cache, &hooks, &err);
     if (!st && nrays > 0) {
         cli_progress_end(&r.progress);
-        hc.what = "rays";
         st = br_domain_rays(m, nrays, rmax, dr, tol, rays, cache, &hooks, &err);
     }
     cli_progress_end(&r.progress);

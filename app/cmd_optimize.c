@@ -67,8 +67,7 @@ static void on_signal(int sig)
 struct history {
     struct br_optimize_step *step;
     long n, cap;
-    struct cli_progress *pg;
-    int starts, failed;
+    int failed;
 };
 
 static void evaluated(void *ctx, int start, int iter, const struct br_design_eval *e)
@@ -85,7 +84,6 @@ static void evaluated(void *ctx, int start, int iter, const struct br_design_eva
         h->cap = cap;
     }
     h->step[h->n++] = (struct br_optimize_step){start, iter, *e};
-    cli_progress_show(h->pg, "optimize", start + 1, h->starts, "starts");
 }
 
 static int parse_vary(const char *arg, struct br_design_var *v)
@@ -309,9 +307,9 @@ int cmd_optimize(int argc, char **argv)
     struct cli_signals old_signals;
     cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
-    cli_progress_start(&pg, quiet);
-    struct history h = {NULL, 0, 0, &pg, pb.starts, 0};
-    struct br_optimize_hooks hooks = {&h, evaluated, &interrupted};
+    cli_progress_start(&pg, "optimize", quiet);
+    struct history h = {NULL, 0, 0, 0};
+    struct br_optimize_hooks hooks = {cli_hooks(&pg, &interrupted), &h, evaluated};
     struct br_optimize_result res;
     struct br_error err = {0};
     enum br_status st = br_optimize(&c.p, &pb, &hooks, &res, &err);
@@ -336,10 +334,14 @@ int cmd_optimize(int argc, char **argv)
         double T = check_run > 0 ? check_run : fmin(fmax(3.0 / res.best.decay, 100.0), 20000.0);
         if (!(T > 0) || !isfinite(T)) T = 1000.0;
         if (!quiet) fprintf(stderr, "beamrider optimize: time runs of %.6g s\n", T);
-        enum br_status s1 = br_design_decay_run(&c.p, &pb, res.start.x, T, &run_before,
-                                                &interrupted, &err);
-        enum br_status s2 = s1 ? s1 : br_design_decay_run(&c.p, &pb, res.best.x, T, &run_after,
-                                                          &interrupted, &err);
+        struct cli_progress rp;
+        cli_progress_start(&rp, "time runs", quiet);
+        struct br_hooks rh = cli_hooks(&rp, &interrupted);
+        enum br_status s1 = br_design_decay_run(&c.p, &pb, res.start.x, T, &run_before, &rh,
+                                                &err);
+        enum br_status s2 =
+            s1 ? s1 : br_design_decay_run(&c.p, &pb, res.best.x, T, &run_after, &rh, &err);
+        cli_progress_end(&rp);
         if (s2 == BR_INTERRUPTED) st = BR_INTERRUPTED;
         else if (s2) cli_report(&err);
         have_runs = !s2;

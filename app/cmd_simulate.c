@@ -51,18 +51,10 @@ static void on_signal(int sig)
     interrupted = 1;
 }
 
-/* the writer's sample callback with progress on top */
-struct sink {
-    struct br_sim_writer *writer;
-    struct cli_progress progress;
-};
+/* the writer takes the rows */
 static int sink_sample(void *ctx, const struct br_model *m, const struct br_sample *s)
 {
-    return br_sim_writer_sample(((struct sink *)ctx)->writer, m, s);
-}
-static void sink_progress(void *ctx, double t, double tf)
-{
-    cli_progress_show(&((struct sink *)ctx)->progress, "simulate", t, tf, "s");
+    return br_sim_writer_sample(ctx, m, s);
 }
 
 static void summary(const struct br_model *m, const struct br_sim_report *r, double wall,
@@ -100,27 +92,6 @@ static void summary(const struct br_model *m, const struct br_sim_report *r, dou
     cli_bounce_report(stdout, r, p->bounces);
 }
 
-/* rows further apart than half the fastest mode's period cannot show it: say so */
-static void warn_aliasing(const struct br_model *m)
-{
-    const struct br_params *p = br_model_params(m);
-    struct br_state at;
-    struct br_stability st;
-    struct br_error err;
-    br_state_from_initial(m, &p->linearization, &at);
-    if (br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) return;
-    double fastest = 0.0;
-    for (int i = 0; i < st.n; i++) fastest = fmax(fastest, st.mode[i].freq);
-    if (!(fastest > 0 && p->output_dt > M_PI / fastest)) return;
-    /* a tenth of the period, rounded down to 1, 2 or 5 times a power of ten */
-    double tenth = 0.2 * M_PI / fastest, decade = pow(10.0, floor(log10(tenth)));
-    double nice = tenth >= 5 * decade ? 5 * decade : (tenth >= 2 * decade ? 2 * decade : decade);
-    fprintf(stderr,
-            "beamrider: warning: output every %g s is slower than half the period of the "
-            "fastest mode (%.3g Hz, %.3g s): the rows alias it; --set output_dt=%g shows it\n",
-            p->output_dt, fastest / (2 * M_PI), 2 * M_PI / fastest, nice);
-}
-
 int cmd_simulate(int argc, char **argv)
 {
     static const struct option opts[] = {
@@ -131,7 +102,8 @@ int cmd_simulate(int argc, char **argv)
         {0, 0, 0, 0}};
     struct cli_case c = {0};
     struct cli_run run = {0};
-    struct sink sink = {0};
+    struct br_sim_writer *writer = NULL;
+    struct cli_progress progress;
     const char *out = NULL;
     int quiet = 0, plot = 1, stop_bounce = 0, animate = 0, movie = 0, opt;
     optind = 1;
@@ -187,26 +159,25 @@ int cmd_simulate(int argc, char **argv)
         cli_echo_joints(stdout, m);
         fflush(stdout);
     }
-    warn_aliasing(m);
     rc = EXIT_FAILURE_IO;
     if (cli_run_start(&run)) goto free_model;
-    if (br_sim_writer_open(run.out, &sink.writer, &err)) {
+    if (br_sim_writer_open(run.out, &writer, &err)) {
         cli_report(&err);
         goto free_model;
     }
-    cli_progress_start(&sink.progress, quiet);
+    cli_progress_start(&progress, "simulate", quiet);
     struct cli_signals old_signals;
     cli_signals_catch(&old_signals, on_signal);
-    struct br_sim_observer obs = {&sink, sink_sample, sink_progress, &interrupted};
+    struct br_sim_observer obs = {writer, sink_sample, cli_hooks(&progress, &interrupted)};
     struct br_sim_report report;
     enum br_status st = br_simulate(m, &s, &obs, &report, &err);
-    cli_progress_end(&sink.progress);
-    if (st || br_sim_writer_commit(sink.writer, &err)) {
+    cli_progress_end(&progress);
+    if (st || br_sim_writer_commit(writer, &err)) {
         cli_report(&err);
         rc = st ? cli_exit_code(st) : EXIT_FAILURE_IO;
         goto restore;
     }
-    double wall = cli_now() - sink.progress.start;
+    double wall = cli_now() - progress.start;
     char status[160], title[1200];
     if (report.criterion)
         snprintf(status, sizeof status, "%s at t = %.4g s (%s)", br_status_string(report.status),
@@ -242,7 +213,7 @@ int cmd_simulate(int argc, char **argv)
 restore:
     cli_signals_restore(&old_signals);
 free_model:
-    br_sim_writer_free(sink.writer);
+    br_sim_writer_free(writer);
     rc = cli_run_finish(&run, &c, NULL, NULL, rc); /* (a failed run: its stage goes) */
     br_model_free(m);
 done:

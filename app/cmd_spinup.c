@@ -96,10 +96,6 @@ static int parse_positive(const char *option, const char *text, int zero_ok, dou
     return 0;
 }
 
-static void progress(void *ctx, int done, int total)
-{
-    cli_progress_show(ctx, "spinup", done, total, "jobs");
-}
 
 static const char *outcome(const struct br_spinup_run *u)
 {
@@ -227,7 +223,7 @@ int cmd_spinup(int argc, char **argv)
     const char *out = NULL;
     double times[MAX_LIST] = {2, 5, 10, 20, 50}, spins[MAX_LIST] = {250, 500, 750, 1000};
     struct br_spinup_options o = {1000.0, BR_SPINUP_CONSTANT, times, 5, 20.0, 0.05,
-                                  spins, 4, progress, NULL, &interrupted};
+                                  spins, 4, {0}};
     int quiet = 0, plot = 1, threads = 0, opt;
     optind = 1;
     while ((opt = getopt_long(argc, argv, "o:s:c:j:qh", opts, NULL)) != -1) {
@@ -287,8 +283,8 @@ int cmd_spinup(int argc, char **argv)
     struct cli_signals old_signals;
     cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
-    cli_progress_start(&pg, quiet);
-    o.ctx = &pg;
+    cli_progress_start(&pg, "spinup", quiet);
+    o.hooks = cli_hooks(&pg, &interrupted);
     struct br_error err = {0};
     struct br_spinup_result r;
     enum br_status st = br_spinup_study(&c.p, &o, &r, &err);

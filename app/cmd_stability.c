@@ -327,11 +327,6 @@ static int parse_number(const char *opt, const char *arg, double *out)
     return 0;
 }
 
-static void sweep_progress(void *ctx, int done, int total)
-{
-    cli_progress_show(ctx, "sweep", done, total, "points");
-}
-
 static void print_ranges(const char *label, const struct br_sweep_point *pt, int n, int floquet,
                          const char *name, const char *unit)
 {
@@ -437,10 +432,10 @@ int cmd_sweep(int argc, char **argv)
     struct cli_signals old_signals;
     cli_signals_catch(&old_signals, on_signal);
     struct cli_progress pg;
-    cli_progress_start(&pg, o.quiet);
+    cli_progress_start(&pg, "sweep", o.quiet);
     struct br_error err = {0};
-    enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, sweep_progress, &pg,
-                                     &interrupted, &err);
+    struct br_hooks hooks = cli_hooks(&pg, &interrupted);
+    enum br_status st = br_sweep_run(&o.c.p, axes, naxes, form, pts, &hooks, &err);
     cli_progress_end(&pg);
     if (st && st != BR_INTERRUPTED) {
         cli_report(&err);

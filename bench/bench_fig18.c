@@ -39,7 +39,7 @@ static void run(const struct br_params *p, int reps, const char *dir, double *be
             fprintf(stderr, "%s\n", err.message);
             exit(1);
         }
-        struct br_sim_observer obs = {w, br_sim_writer_sample, NULL, NULL};
+        struct br_sim_observer obs = {w, br_sim_writer_sample, {0}};
         br_simulate(m, &s, dir ? &obs : NULL, &rep, &err);
         if (w && br_sim_writer_commit(w, &err)) fprintf(stderr, "%s\n", err.message);
         br_sim_writer_free(w);

@@ -14,7 +14,7 @@ static double best_of(int threads, const struct br_params *p, struct br_sweep_ax
     struct br_error err;
     for (int r = 0; r < 5; r++) {
         double t0 = bench_now();
-        br_sweep_run(p, ax, 1, BR_JACOBIAN_TANGENT, pts, NULL, NULL, NULL, &err);
+        br_sweep_run(p, ax, 1, BR_JACOBIAN_TANGENT, pts, NULL, &err);
         double dt = bench_now() - t0;
         if (dt < best) best = dt;
     }

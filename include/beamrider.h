@@ -23,7 +23,7 @@ extern "C" {
 #define BR_VERSION "0.1.0"
 /* The layout of the public structs: raised whenever one of them changes, so that a binding or a
  * program built against another header can tell (br_abi_version). */
-#define BR_ABI_VERSION 3
+#define BR_ABI_VERSION 4
 
 /* Largest number of shape polynomial coefficients c0..c(N-1). */
 #define BR_SHAPE_MAX 9
@@ -64,6 +64,23 @@ int br_abi_version(void);
 
 /* A short English name for a status ("ok", "fell over", ...). */
 const char *br_status_string(enum br_status s);
+
+/* ---- what a caller hands a long computation ------------------------------------------------ */
+
+/* Progress, cancellation and warnings, the same for every long computation (a run, a sweep, a
+ * map or search, an optimisation, a spin-up study): an argument `hooks`, or the member `hooks` of
+ * the study's observer or options. Every member may be NULL; so may the pointer. */
+struct br_hooks {
+    void *ctx;
+    /* `done` of `total` (0: not known ahead) `unit`s - "s" of a run, "points" of a sweep or map,
+     * "rays", "runs, N rows finished" of a boundary search, "starts", "jobs"; from one thread at
+     * a time, now and then */
+    void (*progress)(void *ctx, const char *unit, double done, double total);
+    /* something the caller should know that does not stop the computation, as a sentence */
+    void (*warning)(void *ctx, const char *message);
+    /* checked often; once non-zero the computation stops with BR_INTERRUPTED */
+    const volatile sig_atomic_t *cancel;
+};
 
 /* ---- inputs --------------------------------------------------------------------------------- */
 
@@ -466,10 +483,9 @@ struct br_sim_observer {
     void *ctx;
     /* called at t = 0 and every output interval; a non-zero return stops the run */
     int (*sample)(void *ctx, const struct br_model *m, const struct br_sample *s);
-    /* called now and then with the time reached; may be NULL */
-    void (*progress)(void *ctx, double t, double final_time);
-    /* checked every step; when it becomes non-zero the run stops with BR_INTERRUPTED */
-    const volatile sig_atomic_t *cancel;
+    /* progress in "s" of the final time; cancel checked every step; a warning when the output
+     * interval is longer than half the period of the fastest mode (the rows alias it) */
+    struct br_hooks hooks;
 };
 
 struct br_sim_report {
@@ -616,11 +632,10 @@ struct br_sweep_point {
 
 /* Re-trims and linearises at every point (in parallel with OpenMP; each point on its own, so
  * results do not depend on the thread count). `out` holds count(axis 0) x count(axis 1) points,
- * the first axis varying fastest. `progress` (may be NULL) is called as points finish. */
+ * the first axis varying fastest; progress in "points". */
 enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
                             int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
-                            void (*progress)(void *ctx, int done, int total), void *ctx,
-                            const volatile sig_atomic_t *cancel, struct br_error *err);
+                            const struct br_hooks *hooks, struct br_error *err);
 
 /* The most threads sweeps and searches use. */
 #define BR_MAX_THREADS 1024
@@ -653,15 +668,13 @@ void br_domain_cache_free(struct br_domain_cache *c);
 int br_domain_cache_put(struct br_domain_cache *c, const struct br_domain_point *pt);
 
 struct br_domain_hooks {
+    /* progress: maps and rays in "points" or "rays" of this rank's share; the boundary search,
+     * whose total is not known in advance, in "runs, N rows finished" */
+    struct br_hooks hooks;
     void *ctx;
     /* a new result (not from the cache); called from one thread at a time. A status other than
      * BR_OK (with `err` filled) stops the search with that status. */
     enum br_status (*finished)(void *ctx, const struct br_domain_point *pt, struct br_error *err);
-    /* maps and rays: `done` of `total` points or rays of this rank's share */
-    void (*progress)(void *ctx, int done, int total);
-    /* the boundary search, whose total is not known in advance: runs made, rows finished */
-    void (*search_progress)(void *ctx, int runs, int rows);
-    const volatile sig_atomic_t *cancel;
     int rank, ranks; /* this process's share of the points: index % ranks == rank */
 };
 
@@ -1045,10 +1058,10 @@ enum br_status br_design_evaluate(const struct br_params *base, const struct br_
                                   struct br_error *err);
 
 struct br_optimize_hooks {
+    struct br_hooks hooks; /* progress in "starts" */
     void *ctx;
     /* every design judged, with its start and iteration */
     void (*evaluated)(void *ctx, int start, int iter, const struct br_design_eval *e);
-    const volatile sig_atomic_t *cancel;
 };
 
 struct br_optimize_result {
@@ -1082,7 +1095,7 @@ struct br_decay_run {
 };
 enum br_status br_design_decay_run(const struct br_params *base, const struct br_design_problem *pb,
                                    const double *x, double final_time, struct br_decay_run *out,
-                                   const volatile sig_atomic_t *cancel, struct br_error *err);
+                                   const struct br_hooks *hooks, struct br_error *err);
 
 /* The objective over a grid of two design parameters (ix, iy; nx x ny points from lo to hi,
  * evenly or evenly in the logarithm, ix fastest), the others at x: a landscape (in parallel with
@@ -1213,9 +1226,7 @@ struct br_spinup_options {
     double sample_dt;            /* s between the samples the peaks are taken from */
     const double *floquet_spins; /* deg/s: the Floquet test of the frozen spin at each */
     int nfloquet;
-    void (*progress)(void *ctx, int done, int total);
-    void *ctx;
-    const volatile sig_atomic_t *cancel;
+    struct br_hooks hooks;       /* progress in "jobs" (runs and Floquet tests) */
 };
 
 /* The most pendulum-yo-yo modes a study tells apart (two whirls of each of two pendulums). */

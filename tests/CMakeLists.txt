@@ -113,6 +113,7 @@ endif()
 br_test(test_mesh physics/test_mesh.c)
 br_test(test_groove physics/test_groove.c)
 br_test(test_studies analysis/test_studies.c)
+br_test(test_hooks analysis/test_hooks.c)
 br_test(test_case_holds io/test_case_holds.c)
 
 # the spin-up torque and study: impulse laws, profiles, none unchanged, the study, bad inputs
@@ -123,3 +124,12 @@ br_test(test_mastless physics/test_mastless.c)
 add_test(NAME cli_mastless
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mastless.sh $<TARGET_FILE:beamrider-cli>)
 br_test(test_case_schema io/test_case_schema.c)
+
+# docs/README.md's library example builds against the shared library and prints what it says
+# (not in sanitizer builds, whose library needs the sanitizers' runtime linked in)
+if(NOT BR_SANITIZE)
+  add_test(NAME docs_example
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_docs_example.sh
+            ${PROJECT_SOURCE_DIR}/docs/README.md ${PROJECT_SOURCE_DIR}/include
+            $<TARGET_FILE:beamrider_shared> ${CMAKE_C_COMPILER})
+endif()

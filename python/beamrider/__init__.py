@@ -9,8 +9,8 @@
 Every call goes to the C library (libbeamrider.so) through cffi in ABI mode; the GIL is
 released while C runs, and Ctrl-C stops the C loop (beamrider.Interrupted)."""
 from ._ffi import ffi, lib, LIBRARY_PATH
-from ._errors import (BeamriderError, InputError, UnknownParameter, CannotLevitate,
-                      Unsupported, FileError, Interrupted)
+from ._errors import (BeamriderError, BeamriderWarning, InputError, UnknownParameter,
+                      CannotLevitate, Unsupported, FileError, Interrupted)
 from ._params import Params, ParamInfo, param_table, case_names, case_description
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, Design, Optimum,
                         COLUMNS, simulate, linearize, floquet, sweep, boundary, domain,
@@ -22,5 +22,5 @@ __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
            "linearize", "floquet", "sweep", "boundary", "domain", "boundary_quadrants",
            "Design", "Optimum", "optimize", "SpinUp", "spinup", "BeamriderError",
-           "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
-           "Interrupted", "LIBRARY_PATH"]
+           "BeamriderWarning", "InputError", "UnknownParameter", "CannotLevitate", "Unsupported",
+           "FileError", "Interrupted", "LIBRARY_PATH"]

@@ -160,10 +160,8 @@ def simulate(params, progress=None):
         raise MemoryError("no memory for the rows")
     record = ffi.gc(record, lib.br_sim_record_free)
     control = Control(progress)
-    cb = control.callback("void(*)(void *, double, double)")
     obs = ffi.new("struct br_sim_observer *",
-                  {"ctx": record, "sample": lib.br_sim_record_sample, "progress": cb,
-                   "cancel": control.cancel})
+                  {"ctx": record, "sample": lib.br_sim_record_sample, "hooks": control.hooks()})
     report = ffi.new("struct br_sim_report *")
     st = control.run(lambda: lib.br_simulate(model._m, s, obs, report, err))
     control.raise_pending()
@@ -376,10 +374,10 @@ def sweep(params, axes, form="tangent", progress=None, threads=None):
     counts = [lib.br_sweep_axis_count(ffi.addressof(c, i)) for i in range(len(items))]
     pts = ffi.new("struct br_sweep_point[]", total[0])
     control = Control(progress)
-    cb = control.callback("void(*)(void *, int, int)")
+    hooks = ffi.new("struct br_hooks *", control.hooks())
     _threads(threads)
-    st = control.run(lambda: lib.br_sweep_run(params._p, c, len(items), _FORMS[form], pts, cb,
-                                              ffi.NULL, control.cancel, err))
+    st = control.run(lambda: lib.br_sweep_run(params._p, c, len(items), _FORMS[form], pts, hooks,
+                                              err))
     control.raise_pending()
     if control.keyboard:
         raise Interrupted(None)
@@ -388,13 +386,14 @@ def sweep(params, axes, form="tangent", progress=None, threads=None):
     return Sweep([k for k, _ in items], counts, pts, total[0])
 
 
-def _hooks(control, progress_type):
-    cb = control.callback("void(*)(void *, int, int)")
-    h = ffi.new("struct br_domain_hooks *",
-                {"ctx": ffi.NULL, "finished": ffi.NULL, "cancel": control.cancel,
-                 "rank": 0, "ranks": 1})
-    setattr(h, progress_type, cb)
-    return h, cb
+def _hooks(control):
+    return ffi.new("struct br_domain_hooks *", {"hooks": control.hooks(), "ctx": ffi.NULL,
+                                                "finished": ffi.NULL, "rank": 0, "ranks": 1})
+
+
+def _runs_rows(unit, runs, total):
+    """The boundary search's progress, "runs, N rows finished", as (runs, rows)."""
+    return int(runs), int(unit.split()[1])
 
 
 def boundary(params, progress=None, threads=None, max_points=4096):
@@ -405,8 +404,8 @@ def boundary(params, progress=None, threads=None, max_points=4096):
     check(lib.br_boundary_check(model._resolved, max_points, err), err,
           model.params._provenance)
     cache = ffi.gc(lib.br_domain_cache_create(2), lib.br_domain_cache_free)
-    control = Control(progress)
-    hooks, cb = _hooks(control, "search_progress")
+    control = Control(progress, _runs_rows)
+    hooks = _hooks(control)
     bx = np.zeros(max_points)
     by = np.zeros(max_points)
     n = ffi.new("int *")
@@ -489,7 +488,7 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     pts = ffi.new("struct br_domain_point[]", total[0])
     cache = ffi.gc(lib.br_domain_cache_create(len(items)), lib.br_domain_cache_free)
     control = Control(progress)
-    hooks, cb = _hooks(control, "progress")
+    hooks = _hooks(control)
     _threads(threads)
     st = control.run(lambda: lib.br_domain_map(model._m, c, len(items), pts, cache, hooks, err))
     control.raise_pending()
@@ -604,8 +603,10 @@ def optimize(params, vary, objective="decay", stable=False, power_budget=None, b
         control.report(start, it, d)
 
     cb = ffi.callback("void(*)(void *, int, int, const struct br_design_eval *)", evaluated)
-    hooks = ffi.new("struct br_optimize_hooks *", {"ctx": ffi.NULL, "evaluated": cb,
-                                                    "cancel": control.cancel})
+    # (the progress callback takes every design: `evaluated`, not the hooks' "starts")
+    hooks = ffi.new("struct br_optimize_hooks *",
+                    {"hooks": dict(control.hooks(), progress=ffi.NULL), "ctx": ffi.NULL,
+                     "evaluated": cb})
     res = ffi.new("struct br_optimize_result *")
     err = ffi.new("struct br_error *")
     st = control.run(lambda: lib.br_optimize(params._p, pb, hooks, res, err))
@@ -665,12 +666,10 @@ def spinup(params, target=1000.0, durations=(2, 5, 10, 20, 50), profile="constan
     dur = ffi.new("double[]", [float(d) for d in durations])
     spins = ffi.new("double[]", [float(w) for w in floquet])
     control = Control(progress)
-    cb = control.callback("void(*)(void *, int, int)")
     opt = ffi.new("struct br_spinup_options *", {
         "target_spin_deg_s": float(target), "profile": _PROFILES[profile], "durations": dur,
         "ndurations": len(durations), "settle": float(settle), "sample_dt": float(sample_dt),
-        "floquet_spins": spins, "nfloquet": len(floquet), "progress": cb, "ctx": ffi.NULL,
-        "cancel": control.cancel})
+        "floquet_spins": spins, "nfloquet": len(floquet), "hooks": control.hooks()})
     res = ffi.new("struct br_spinup_result *")
     err = ffi.new("struct br_error *")
     st = control.run(lambda: lib.br_spinup_study(params._p, opt, res, err))

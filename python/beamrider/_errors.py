@@ -49,6 +49,11 @@ class Interrupted(KeyboardInterrupt):
         self.result = result
 
 
+class BeamriderWarning(UserWarning):
+    """Something the C library says that does not stop the computation (rows that alias the
+    fastest mode, ...)."""
+
+
 _CLASSES = {
     lib.BR_ERR_INPUT: InputError,
     lib.BR_ERR_CANNOT_LEVITATE: CannotLevitate,

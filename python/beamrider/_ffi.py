@@ -26,6 +26,13 @@ struct br_error {
 };
 const char *br_status_string(enum br_status s);
 
+struct br_hooks {
+    void *ctx;
+    void (*progress)(void *ctx, const char *unit, double done, double total);
+    void (*warning)(void *ctx, const char *message);
+    const volatile sig_atomic_t *cancel;
+};
+
 enum br_quadrature { BR_QUAD_MEMO_GRID, BR_QUAD_POLAR_GAUSS };
 enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
 enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
@@ -176,8 +183,7 @@ struct br_sample {
 struct br_sim_observer {
     void *ctx;
     int (*sample)(void *ctx, const struct br_model *m, const struct br_sample *s);
-    void (*progress)(void *ctx, double t, double final_time);
-    const volatile sig_atomic_t *cancel;
+    struct br_hooks hooks;
 };
 
 struct br_sim_report {
@@ -254,8 +260,7 @@ struct br_sweep_point {
 };
 enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
                             int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
-                            void (*progress)(void *ctx, int done, int total), void *ctx,
-                            const volatile sig_atomic_t *cancel, struct br_error *err);
+                            const struct br_hooks *hooks, struct br_error *err);
 void br_set_threads(int n);
 enum br_status br_threads_check(int n, const char *field, struct br_error *err);
 
@@ -268,12 +273,10 @@ struct br_domain_cache;
 struct br_domain_cache *br_domain_cache_create(int naxes);
 void br_domain_cache_free(struct br_domain_cache *c);
 struct br_domain_hooks {
+    struct br_hooks hooks;
     void *ctx;
     enum br_status (*finished)(void *ctx, const struct br_domain_point *pt,
                                struct br_error *err);
-    void (*progress)(void *ctx, int done, int total);
-    void (*search_progress)(void *ctx, int runs, int rows);
-    const volatile sig_atomic_t *cancel;
     int rank, ranks;
 };
 enum br_status br_boundary_check(const struct br_params *p, int max, struct br_error *err);
@@ -331,9 +334,9 @@ enum br_status br_design_evaluate(const struct br_params *base,
                                   const struct br_design_problem *pb, const double *x,
                                   struct br_design_eval *out, struct br_error *err);
 struct br_optimize_hooks {
+    struct br_hooks hooks;
     void *ctx;
     void (*evaluated)(void *ctx, int start, int iter, const struct br_design_eval *e);
-    const volatile sig_atomic_t *cancel;
 };
 struct br_optimize_result {
     struct br_design_eval start;
@@ -358,9 +361,7 @@ struct br_spinup_options {
     double sample_dt;
     const double *floquet_spins;
     int nfloquet;
-    void (*progress)(void *ctx, int done, int total);
-    void *ctx;
-    const volatile sig_atomic_t *cancel;
+    struct br_hooks hooks;
 };
 struct br_spinup_run {
     double duration;
@@ -427,7 +428,7 @@ BR_SAMPLE_COLUMNS = 26
 BR_BODY_VEHICLE = 6
 
 # the structs and the sizes, offsets compared against C by the tests
-STRUCTS = ["br_error", "br_initial", "br_params", "br_param_info", "br_mass_props", "br_state",
+STRUCTS = ["br_error", "br_hooks", "br_initial", "br_params", "br_param_info", "br_mass_props", "br_state",
            "br_sample", "br_sim_observer", "br_sim_report", "br_mode", "br_stability",
            "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks",
            "br_design_var", "br_design_problem", "br_design_eval", "br_optimize_hooks",
@@ -469,7 +470,7 @@ def _open():
 lib, LIBRARY_PATH = _open()
 
 # the struct layout these declarations mirror (beamrider.h's BR_ABI_VERSION)
-ABI_VERSION = 3
+ABI_VERSION = 4
 if lib.br_abi_version() != ABI_VERSION:
     raise ImportError(f"beamrider: {LIBRARY_PATH} has struct layout {lib.br_abi_version()}, this "
                       f"package mirrors layout {ABI_VERSION}: use the package built with it")

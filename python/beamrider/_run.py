@@ -3,20 +3,42 @@ call), so that Ctrl-C in the main thread raises the C loop's cancel flag; callba
 stop the loop."""
 import queue
 import threading
+import warnings
 
+from ._errors import BeamriderWarning
 from ._ffi import ffi
 
 
 class Control:
-    """The cancel flag a C loop checks, and the user's progress callback. The callback
-    returning True raises the flag (the run stops with status interrupted); an exception in it
-    raises the flag too and is raised again once the C call has returned."""
+    """The struct br_hooks a C loop takes: its cancel flag, the user's progress callback and the
+    library's warnings. The callback returning True raises the flag (the run stops with status
+    interrupted); an exception in it raises the flag too and is raised again once the C call has
+    returned, as the warnings are issued then (beamrider.BeamriderWarning).
 
-    def __init__(self, progress=None):
+    `arguments(unit, done, total)` turns the library's progress into the callback's arguments:
+    (done, total) by default, whole numbers unless the unit is seconds."""
+
+    def __init__(self, progress=None, arguments=None):
         self.cancel = ffi.new("sig_atomic_t *")
         self.progress = progress
+        self.arguments = arguments or _counts
         self.error = None
         self.keyboard = False  # stopped by Ctrl-C or a KeyboardInterrupt in a callback
+        self.warnings = []
+        self._progress_cb = ffi.NULL
+        if progress is not None:
+            self._progress_cb = ffi.callback(
+                "void(*)(void *, const char *, double, double)",
+                lambda ctx, unit, done, total: self.report(
+                    *self.arguments(ffi.string(unit).decode(), done, total)))
+        self._warning_cb = ffi.callback("void(*)(void *, const char *)",
+                                        lambda ctx, text: self.warnings.append(
+                                            ffi.string(text).decode()))
+
+    def hooks(self):
+        """The fields of a struct br_hooks (as a dict for ffi.new or a struct's member)."""
+        return {"ctx": ffi.NULL, "progress": self._progress_cb, "warning": self._warning_cb,
+                "cancel": self.cancel}
 
     def report(self, *args):
         if self.progress is None or self.cancel[0]:
@@ -30,12 +52,6 @@ class Control:
         except BaseException as e:  # noqa: B902 - handed back to the caller after the call
             self.error = e
             self.cancel[0] = 1
-
-    def callback(self, ctype):
-        """A C callback of type `ctype` (ctx first) that reports its other arguments."""
-        if self.progress is None:
-            return ffi.NULL
-        return ffi.callback(ctype, lambda ctx, *args: self.report(*args))
 
     def run(self, call):
         """call() in the worker thread; Ctrl-C meanwhile raises the cancel flag and waits for
@@ -57,8 +73,18 @@ class Control:
         return job.value
 
     def raise_pending(self):
+        """The warnings the call gave, then the callback's exception, if any."""
+        for text in self.warnings:
+            warnings.warn(text, BeamriderWarning, stacklevel=3)
+        self.warnings = []
         if self.error is not None:
             raise self.error
+
+
+def _counts(unit, done, total):
+    if unit == "s":
+        return done, total
+    return int(done), int(total)
 
 
 class _Job:

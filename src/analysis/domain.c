@@ -3,11 +3,13 @@
  * Points run in parallel (OpenMP; MPI ranks take shares); each point's run depends only on its
  * own values, so results are the same for any number of threads or ranks. */
 #include <math.h>
-#include <time.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
 #include <string.h>
 
+#include "analysis/hooks.h"
 #include "core/error.h"
 #include "physics/model.h"
 #include "threads.h"
@@ -128,7 +130,7 @@ static enum br_status run_point(const struct br_model *m, const char *const *nam
     }
     struct br_state s;
     br_state_from_initial(m, &p.initial, &s);
-    struct br_sim_observer obs = {NULL, NULL, NULL, cancel};
+    struct br_sim_observer obs = {NULL, NULL, {NULL, NULL, NULL, cancel}};
     struct br_sim_report r;
     enum br_status st = br_simulate(m, &s, &obs, &r, err);
     if (st) return st;
@@ -146,7 +148,7 @@ static enum br_status point(const struct br_model *m, const char *const *names, 
 #pragma omp critical(br_domain_cache)
     hit = cache_get(cache, pt);
     if (hit) return BR_OK;
-    enum br_status s = run_point(m, names, naxes, pt, hooks ? hooks->cancel : NULL, err);
+    enum br_status s = run_point(m, names, naxes, pt, hooks ? hooks->hooks.cancel : NULL, err);
     if (s) return s;
     if (pt->status == BR_INTERRUPTED) return BR_INTERRUPTED;
 #pragma omp critical(br_domain_cache)
@@ -161,7 +163,7 @@ static enum br_status point(const struct br_model *m, const char *const *names, 
 
 static int cancelled(const struct br_domain_hooks *hooks)
 {
-    return hooks && hooks->cancel && *hooks->cancel;
+    return hooks && br_hooks_cancelled(&hooks->hooks);
 }
 
 enum br_status br_domain_run(const struct br_model *m, const char *const *names, int naxes,
@@ -433,7 +435,11 @@ enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cac
         {
             landed(&s, x, y);
             s.runs++;
-            if (hooks && hooks->search_progress) hooks->search_progress(hooks->ctx, s.runs, s.n);
+            if (hooks && hooks->hooks.progress) {
+                char unit[64];
+                snprintf(unit, sizeof unit, "runs, %d row%s finished", s.n, s.n == 1 ? "" : "s");
+                br_hooks_progress(&hooks->hooks, unit, s.runs, 0);
+            }
         }
     }
     if (!status && !s.complete) status = BR_INTERRUPTED;
@@ -506,7 +512,7 @@ enum br_status br_domain_map(const struct br_model *m, const struct br_sweep_axi
 #pragma omp critical(br_domain_progress)
         {
             done++;
-            if (hooks && hooks->progress) hooks->progress(hooks->ctx, done, mine);
+            if (hooks) br_hooks_progress(&hooks->hooks, "points", done, mine);
         }
     }
     if (!status && cancelled(hooks)) status = BR_INTERRUPTED;
@@ -594,7 +600,7 @@ enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, 
 #pragma omp critical(br_domain_progress)
         {
             done++;
-            if (hooks && hooks->progress) hooks->progress(hooks->ctx, done, mine);
+            if (hooks) br_hooks_progress(&hooks->hooks, "rays", done, mine);
         }
     }
     if (!status && cancelled(hooks)) status = BR_INTERRUPTED;

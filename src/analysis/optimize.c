@@ -14,6 +14,7 @@
 #include <gsl/gsl_multimin.h>
 #include <gsl/gsl_rng.h>
 
+#include "analysis/hooks.h"
 #include "core/error.h"
 #include "physics/model.h"
 
@@ -177,7 +178,7 @@ static double judged(const gsl_vector *y, void *arg)
 {
     struct search *s = arg;
     if (s->error || s->cancelled) return INFEASIBLE * 1e3;
-    if (s->hooks && s->hooks->cancel && *s->hooks->cancel) {
+    if (s->hooks && br_hooks_cancelled(&s->hooks->hooks)) {
         s->cancelled = 1;
         return INFEASIBLE * 1e3;
     }
@@ -188,6 +189,7 @@ static double judged(const gsl_vector *y, void *arg)
     if (s->error) return INFEASIBLE * 1e3;
     s->evaluations++;
     if (s->hooks && s->hooks->evaluated) s->hooks->evaluated(s->hooks->ctx, s->start, s->iter, &e);
+    if (s->hooks) br_hooks_progress(&s->hooks->hooks, "starts", s->start, s->pb->starts);
     double f = score(s->pb, &e);
     if (f < s->best_score) {
         s->best_score = f;
@@ -353,6 +355,7 @@ enum br_status br_optimize(const struct br_params *base, const struct br_design_
         out->start_best[k] = s.best;
         out->start_iterations[k] = s.iter;
         out->starts = k + 1;
+        if (hooks) br_hooks_progress(&hooks->hooks, "starts", k + 1, pb->starts);
         if (s.best_score < best_score && s.best.feasible) {
             best_score = s.best_score;
             out->best = s.best;
@@ -422,7 +425,7 @@ static int take_peak(void *ctx, const struct br_model *m, const struct br_sample
 
 enum br_status br_design_decay_run(const struct br_params *base, const struct br_design_problem *pb,
                                    const double *x, double final_time, struct br_decay_run *out,
-                                   const volatile sig_atomic_t *cancel, struct br_error *err)
+                                   const struct br_hooks *hooks, struct br_error *err)
 {
     memset(out, 0, sizeof *out);
     out->rate = out->first_peak = out->last_peak = NAN;
@@ -447,7 +450,8 @@ enum br_status br_design_decay_run(const struct br_params *base, const struct br
     br_state_vehicle_cm(m, &null, axis);
     pk.x0 = axis[0];
     pk.y0 = axis[1];
-    struct br_sim_observer obs = {&pk, take_peak, NULL, cancel};
+    struct br_sim_observer obs = {&pk, take_peak, {0}};
+    if (hooks) obs.hooks = *hooks;
     struct br_sim_report rep;
     s = br_simulate(m, &st, &obs, &rep, err);
     br_model_free(m);

@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "analysis/hooks.h"
 #include "core/error.h"
 #include "physics/model.h"
 
@@ -122,7 +123,7 @@ static int over_budget(const struct br_model *m, struct br_sim_report *r)
 
 static int cancelled(const struct br_sim_observer *obs, struct br_sim_report *r)
 {
-    if (!(obs && obs->cancel && *obs->cancel)) return 0;
+    if (!(obs && br_hooks_cancelled(&obs->hooks))) return 0;
     r->criterion = "interrupted";
     return 1;
 }
@@ -184,8 +185,8 @@ static enum br_status fixed_steps(const struct br_model *m, struct br_integrator
             enum br_status e = emit(m, s, obs, r, &stop);
             if (e) status = e;
         }
-        if (obs && obs->progress && i % progress_every == 0)
-            obs->progress(obs->ctx, s->t, t0 + nsteps * h);
+        if (obs && i % progress_every == 0)
+            br_hooks_progress(&obs->hooks, "s", s->t, t0 + nsteps * h);
     }
     return status;
 }
@@ -251,8 +252,8 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
             enum br_status e = emit(m, s, obs, r, &stop);
             if (e) status = e;
         }
-        if (obs && obs->progress && s->t - last_progress >= 0.01 * p->final_time) {
-            obs->progress(obs->ctx, s->t, tf);
+        if (obs && s->t - last_progress >= 0.01 * p->final_time) {
+            br_hooks_progress(&obs->hooks, "s", s->t, tf);
             last_progress = s->t;
         }
     }
@@ -274,6 +275,28 @@ enum br_status br_state_check(const struct br_model *m, const struct br_state *s
                    s->x[BR_X_POS], s->x[BR_X_POS + 1], s->x[BR_X_POS + 2]);
 }
 
+/* rows further apart than half the fastest mode's period cannot show it: say so, with an
+ * interval that shows it (a tenth of the period, rounded down to 1, 2 or 5 times a power of 10) */
+static void warn_aliasing(const struct br_model *m, const struct br_sim_observer *obs)
+{
+    if (!obs || !obs->sample || !br_hooks_warns(&obs->hooks)) return;
+    const struct br_params *p = &m->p;
+    struct br_state at;
+    struct br_stability st;
+    struct br_error err;
+    br_state_from_initial(m, &p->linearization, &at);
+    if (br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) return;
+    double fastest = 0.0;
+    for (int i = 0; i < st.n; i++) fastest = fmax(fastest, st.mode[i].freq);
+    if (!(fastest > 0 && p->output_dt > M_PI / fastest)) return;
+    double tenth = 0.2 * M_PI / fastest, decade = pow(10.0, floor(log10(tenth)));
+    double nice = tenth >= 5 * decade ? 5 * decade : (tenth >= 2 * decade ? 2 * decade : decade);
+    br_hooks_warn(&obs->hooks,
+                  "output every %g s is slower than half the period of the fastest mode (%.3g "
+                  "Hz, %.3g s): the rows alias it; output_dt=%g shows it",
+                  p->output_dt, fastest / (2 * M_PI), 2 * M_PI / fastest, nice);
+}
+
 enum br_status br_simulate(const struct br_model *m, struct br_state *s,
                            const struct br_sim_observer *obs, struct br_sim_report *r,
                            struct br_error *err)
@@ -283,6 +306,7 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
     r->first_violation_t = NAN;
     enum br_status st = br_state_check(m, s, err);
     if (st) return st;
+    warn_aliasing(m, obs);
     struct br_integrator *it = br_integrator_create(br_integrator_of(m->p.integrator), s->n);
     if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");
     br_integrator_set_tolerance(it, m->p.tolerance);

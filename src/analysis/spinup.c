@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/hooks.h"
 #include "core/error.h"
 #include "physics/model.h"
 #include "threads.h"
@@ -269,7 +270,7 @@ static enum br_status run_job(const struct br_params *base, const struct br_spin
     if (s) return s;
     struct br_state st;
     br_state_from_initial(m, &p.initial, &st);
-    struct br_sim_observer obs = {w, watch_sample, NULL, o->cancel};
+    struct br_sim_observer obs = {w, watch_sample, {NULL, NULL, NULL, o->hooks.cancel}};
     struct br_sim_report rep;
     s = br_simulate(m, &st, &obs, &rep, err);
     br_model_free(m);
@@ -404,7 +405,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
     const int threads = br_max_threads();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int j = 0; j < jobs; j++) {
-        if (opt->cancel && *opt->cancel) {
+        if (br_hooks_cancelled(&opt->hooks)) {
             status[j] = br_fail(&errs[j], BR_INTERRUPTED, NULL, "interrupted");
             continue;
         }
@@ -418,7 +419,7 @@ enum br_status br_spinup_study(const struct br_params *base, const struct br_spi
 #pragma omp critical(br_spinup_progress)
         {
             done++;
-            if (opt->progress) opt->progress(opt->ctx, done, jobs);
+            br_hooks_progress(&opt->hooks, "jobs", done, jobs);
         }
     }
     /* the first failure, in job order (the same whatever the threads) */

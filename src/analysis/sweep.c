@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "analysis/hooks.h"
 #include "core/error.h"
 #include "physics/model.h"
 #include "threads.h"
@@ -76,8 +77,7 @@ static void sweep_point(const struct br_params *base, const struct br_sweep_axis
 
 enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_axis *axes,
                             int naxes, enum br_jacobian_form form, struct br_sweep_point *out,
-                            void (*progress)(void *ctx, int done, int total), void *ctx,
-                            const volatile sig_atomic_t *cancel, struct br_error *err)
+                            const struct br_hooks *hooks, struct br_error *err)
 {
     if (naxes < 1 || naxes > 2)
         return br_fail(err, BR_ERR_INPUT, "param", "a sweep has one or two parameters");
@@ -107,7 +107,7 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
         int skip;
 #pragma omp atomic read
         skip = stopped;
-        if (skip || (cancel && *cancel)) {
+        if (skip || br_hooks_cancelled(hooks)) {
             pt->status = BR_INTERRUPTED;
 #pragma omp atomic write
             stopped = 1;
@@ -117,7 +117,7 @@ enum br_status br_sweep_run(const struct br_params *base, const struct br_sweep_
 #pragma omp critical(br_sweep_progress)
         {
             done++;
-            if (progress) progress(ctx, done, (int)total); /* (below the limit, an int) */
+            br_hooks_progress(hooks, "points", done, (double)total);
         }
     }
     return stopped ? BR_INTERRUPTED : BR_OK;

@@ -30,7 +30,7 @@ static enum br_status run_start(const struct br_model *m, const struct br_domain
     struct br_state s;
     br_state_from_initial(m, &p.initial, &s);
     memset(tr, 0, sizeof *tr);
-    struct br_sim_observer obs = {tr, br_track_sample, NULL, NULL};
+    struct br_sim_observer obs = {tr, br_track_sample, {0}};
     struct br_sim_report r;
     enum br_status st = br_simulate(m, &s, &obs, &r, err);
     if (st) {

@@ -43,7 +43,7 @@ int main(void)
     if (br_model_create(&p, &m, &err)) return printf("model: %s\n", err.message), 1;
     struct compare c = {fopen(DATA_DIR "/fig18_reference/pos_data", "r"), 0, 0, 0};
     if (!c.ref) return printf("no reference file\n"), 1;
-    struct br_sim_observer obs = {&c, against_reference, NULL, NULL};
+    struct br_sim_observer obs = {&c, against_reference, {0}};
     struct br_sim_report r;
     struct br_state s;
     br_state_from_initial(m, &p.initial, &s);

@@ -47,7 +47,7 @@ int main(void)
     struct br_model *m = test_model(&p);
     CHECK(br_domain_map(m, big, 2, NULL, NULL, NULL, &err) == BR_ERR_INPUT,
           "br_domain_map refuses 2^32 points");
-    CHECK(br_sweep_run(&p, big, 2, BR_JACOBIAN_TANGENT, NULL, NULL, NULL, NULL, &err) ==
+    CHECK(br_sweep_run(&p, big, 2, BR_JACOBIAN_TANGENT, NULL, NULL, &err) ==
               BR_ERR_INPUT,
           "br_sweep_run refuses 2^32 points");
 

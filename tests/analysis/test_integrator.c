@@ -62,7 +62,7 @@ int main(void)
     q.output_dt = 0.1;
     struct br_model *mq = test_model(&q);
     struct counter c = {0};
-    struct br_sim_observer obs = {&c, count, NULL, NULL};
+    struct br_sim_observer obs = {&c, count, {0}};
     struct br_sim_report r;
     struct br_state s;
     br_state_from_initial(mq, &q.initial, &s);
@@ -76,7 +76,7 @@ int main(void)
     /* a raised cancel flag stops the run with BR_INTERRUPTED and keeps what was sampled */
     volatile sig_atomic_t cancel = 0;
     struct counter cc = {0, 0, &cancel, 5};
-    struct br_sim_observer obs2 = {&cc, count, NULL, &cancel};
+    struct br_sim_observer obs2 = {&cc, count, {NULL, NULL, NULL, &cancel}};
     br_state_from_initial(mq, &q.initial, &s);
     br_simulate(mq, &s, &obs2, &r, NULL);
     CHECK(r.status == BR_INTERRUPTED, "cancel flag interrupts");
@@ -88,7 +88,7 @@ int main(void)
     mq = test_model(&q);
     br_state_from_initial(mq, &q.initial, &s);
     struct counter cf = {0};
-    struct br_sim_observer obs3 = {&cf, count, NULL, NULL};
+    struct br_sim_observer obs3 = {&cf, count, {0}};
     br_simulate(mq, &s, &obs3, &r, NULL);
     CHECK(r.status == BR_FELL_OVER, "a reflector tilted 91 deg has fallen over");
     CHECK(cf.rows == 1 && r.t_end == 0.0, "the bounds hold at the start: one row, at t = 0");

@@ -22,7 +22,7 @@ static struct br_sim_report run(const struct br_params *p, enum br_status *st)
     br_state_from_initial(m, &p->initial, &s);
     struct br_sim_report r;
     struct br_error err = {0};
-    struct br_sim_observer obs = {NULL, take_row, NULL, NULL};
+    struct br_sim_observer obs = {NULL, take_row, {0}};
     *st = br_simulate(m, &s, &obs, &r, &err);
     br_model_free(m);
     return r;

@@ -171,9 +171,9 @@ int main(void)
     CHECK(np == 101, "101 points from 0.200 to 0.300 by 0.001");
     struct br_sweep_point *p1 = calloc((size_t)np, sizeof *p1), *p2 = calloc((size_t)np, sizeof *p2);
     br_set_threads(1);
-    br_sweep_run(&ps, &ax, 1, BR_JACOBIAN_TANGENT, p1, NULL, NULL, NULL, &err);
+    br_sweep_run(&ps, &ax, 1, BR_JACOBIAN_TANGENT, p1, NULL, &err);
     br_set_threads(2);
-    br_sweep_run(&ps, &ax, 1, BR_JACOBIAN_TANGENT, p2, NULL, NULL, NULL, &err);
+    br_sweep_run(&ps, &ax, 1, BR_JACOBIAN_TANGENT, p2, NULL, &err);
     CHECK(memcmp(p1, p2, sizeof *p1 * (size_t)np) == 0, "1 and 2 threads: bit-identical sweep");
     double lo[2] = {0}, hi[2] = {0};
     int ranges = 0;

@@ -92,7 +92,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (run) {
         struct br_state st;
         br_state_from_initial(m, &q.initial, &st);
-        struct br_sim_observer obs = {NULL, fuzz_finite_row, NULL, NULL};
+        struct br_sim_observer obs = {NULL, fuzz_finite_row, {0}};
         struct br_sim_report report;
         s = br_simulate(m, &st, &obs, &report, &err);
         if (s && s != BR_ERR_INPUT) fuzz_fail("simulate failed", err.message);

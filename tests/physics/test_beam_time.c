@@ -174,7 +174,7 @@ static struct rows run(const struct br_params *p)
     r.v = calloc((size_t)r.cap * r.width, sizeof(double));
     struct br_state s;
     br_state_from_initial(m, &p->initial, &s);
-    struct br_sim_observer obs = {&r, keep, NULL, NULL};
+    struct br_sim_observer obs = {&r, keep, {0}};
     struct br_sim_report rep;
     struct br_error err;
     enum br_status st = br_simulate(m, &s, &obs, &rep, &err);

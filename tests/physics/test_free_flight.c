@@ -50,7 +50,7 @@ static void run(const struct br_model *m, struct rows *r)
     r->n = 0;
     struct br_state s;
     br_state_from_initial(m, &br_model_params(m)->initial, &s);
-    struct br_sim_observer obs = {r, keep, NULL, NULL};
+    struct br_sim_observer obs = {r, keep, {0}};
     struct br_sim_report rep;
     struct br_error err;
     CHECK(br_simulate(m, &s, &obs, &rep, &err) == BR_OK && rep.status == BR_OK,

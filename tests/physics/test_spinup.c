@@ -33,7 +33,7 @@ static struct br_sim_report simulate(const struct br_params *p, const struct br_
     struct br_model *m = test_model(p);
     struct br_state s;
     br_state_from_initial(m, ic, &s);
-    struct br_sim_observer obs = {r, keep, NULL, NULL};
+    struct br_sim_observer obs = {r, keep, {0}};
     struct br_sim_report rep;
     struct br_error err;
     r->n = 0;
@@ -247,8 +247,7 @@ int main(void)
         br_params_case("p-star", &p, NULL);
         p.power_index[0] = p.power_index[1] = 2.3;
         const double T[2] = {1.0, 3.0}, spin[1] = {1000.0};
-        struct br_spinup_options o = {1000.0, BR_SPINUP_RAMP, T, 2, 0.5, 0.05, spin, 1,
-                                      NULL, NULL, NULL};
+        struct br_spinup_options o = {1000.0, BR_SPINUP_RAMP, T, 2, 0.5, 0.05, spin, 1, {0}};
         struct br_spinup_result r;
         struct br_error err;
         enum br_status st = br_spinup_study(&p, &o, &r, &err);

@@ -5,6 +5,7 @@ import signal
 import subprocess
 import threading
 import time
+import warnings
 
 import numpy as np
 import pytest
@@ -88,6 +89,15 @@ def test_progress_can_stop_the_run():
     assert sim.status == "interrupted" and sim.criterion == "interrupted"
     assert 5 < sim.t_end < 50 and len(sim) < 501
     assert calls and all(tf == 50 for _, tf in calls)
+
+
+def test_the_library_warns_of_rows_that_alias_the_fastest_mode():
+    # the Figure-18 vehicle's hop is near 1.1 Hz: rows a second apart cannot show it
+    with pytest.warns(br.BeamriderWarning, match="alias.*output_dt=0.05"):
+        br.simulate(br.Params.case("fig18", final_time=3, output_dt=1))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        br.simulate(br.Params.case("fig18", final_time=3, output_dt=0.05))
 
 
 def test_keyboard_interrupt_in_a_callback():

@@ -95,8 +95,9 @@ def test_boundary_as_the_cli(cli):
         p[k] = v
     calls = []
     x, y = br.boundary(p, progress=lambda runs, rows: calls.append((runs, rows)))
-    # the search reports the runs it made, never fewer as it goes
-    assert calls and all(a[0] <= b[0] for a, b in zip(calls, calls[1:]))
+    # the search reports the runs it made and the rows it finished, never fewer as it goes
+    assert calls and all(a[0] <= b[0] and a[1] <= b[1] for a, b in zip(calls, calls[1:]))
+    assert calls[-1][1] >= 1
     header, rows = read_csv(cli.dir / "bd" / "boundary.csv")
     first = [r for r in rows if r[2] == "1"]
     assert len(first) == len(x) > 1
