@@ -202,8 +202,8 @@ int cli_load(struct cli_case *c)
         return EXIT_BAD_INPUT;
     }
     if (c->dir) {
-        c->pv = br_provenance_create();
-        s = br_case_read(c->dir, &c->p, c->pv, &err);
+        s = br_provenance_create(&c->pv, &err);
+        if (!s) s = br_case_read(c->dir, &c->p, c->pv, &err);
         if (s) {
             cli_report(&err);
             return cli_exit_code(s);

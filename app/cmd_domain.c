@@ -300,10 +300,10 @@ int cmd_boundary(int argc, char **argv)
         rc = EXIT_BAD_INPUT;
         goto done;
     }
-    struct br_domain_cache *cache = br_domain_cache_create(2);
-    if (!cache) {
-        fprintf(stderr, "beamrider boundary: no memory for the search\n");
-        rc = EXIT_FAILURE_IO;
+    struct br_domain_cache *cache;
+    if (br_domain_cache_create(2, &cache, &err)) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
         goto done;
     }
     if (cli_run_start(&r.rec)) {
@@ -491,8 +491,12 @@ int cmd_domain(int argc, char **argv)
     }
     pts = calloc((size_t)total, sizeof *pts);
     rays = nrays > 0 ? calloc((size_t)nrays, sizeof *rays) : NULL;
-    cache = br_domain_cache_create(naxes);
-    if (!pts || (nrays > 0 && !rays) || !cache) {
+    if (br_domain_cache_create(naxes, &cache, &err)) {
+        cli_report(&err);
+        rc = cli_exit_code(err.status);
+        goto setup_done;
+    }
+    if (!pts || (nrays > 0 && !rays)) {
         fprintf(stderr, "beamrider domain: no memory for %lld points\n", (long long)total);
         rc = EXIT_FAILURE_IO;
         goto setup_done;

@@ -26,7 +26,9 @@ def raw():
     lib.br_model_create(p._p, out, err)
     s = ffi.new("struct br_state *")
     lib.br_state_from_initial(out[0], ffi.addressof(p._p[0], "initial"), s)
-    rec = lib.br_sim_record_create(int(p["final_time"] / p["output_dt"]) + 2)
+    made = ffi.new("struct br_sim_record **")
+    lib.br_sim_record_create(int(p["final_time"] / p["output_dt"]) + 2, made, err)
+    rec = made[0]
     obs = ffi.new("struct br_sim_observer *", {"ctx": rec, "sample": lib.br_sim_record_sample})
     report = ffi.new("struct br_sim_report *")
     lib.br_simulate(out[0], s, obs, report, err)

@@ -32,7 +32,8 @@ int main(int argc, char **argv)
         }
         struct br_state s;
         br_state_from_initial(m, &p.initial, &s);
-        struct br_sim_record *rec = br_sim_record_create((long)(p.final_time / p.output_dt) + 2);
+        struct br_sim_record *rec;
+        br_sim_record_create((long)(p.final_time / p.output_dt) + 2, &rec, NULL);
         struct br_sim_observer obs = {rec, br_sim_record_sample, {0}};
         struct br_sim_report rep;
         br_simulate(m, &s, &obs, &rep, &err);

@@ -455,7 +455,10 @@ extern const struct br_integrator_type br_rk8pd;
 
 const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
 
-struct br_integrator *br_integrator_create(const struct br_integrator_type *type, int n);
+/* An integrator of `type` for states of n components (1 to BR_STATE_MAX) into *out; BR_ERR_INPUT
+ * or BR_ERR_NOMEM (with *out NULL) when it cannot be made. */
+enum br_status br_integrator_create(const struct br_integrator_type *type, int n,
+                                    struct br_integrator **out, struct br_error *err);
 void br_integrator_free(struct br_integrator *it);
 const struct br_integrator_type *br_integrator_type_of(const struct br_integrator *it);
 /* the absolute error tolerance per step of an adaptive integrator (state units) */
@@ -662,7 +665,9 @@ void br_params_domain_bounds(struct br_params *p);
 
 /* Results already known (from a checkpoint) and where new ones go as they finish. */
 struct br_domain_cache;
-struct br_domain_cache *br_domain_cache_create(int naxes);
+/* a cache for points of 1 to 3 axes into *out (NULL when it fails: BR_ERR_INPUT, BR_ERR_NOMEM) */
+enum br_status br_domain_cache_create(int naxes, struct br_domain_cache **out,
+                                      struct br_error *err);
 void br_domain_cache_free(struct br_domain_cache *c);
 /* add a known result; returns 0, or -1 without memory */
 int br_domain_cache_put(struct br_domain_cache *c, const struct br_domain_point *pt);
@@ -775,7 +780,8 @@ enum br_status br_write_overlay(const char *out_dir, const char *const *dirs,
 /* Where each input came from, so that model errors can name a file and line. */
 struct br_provenance;
 
-struct br_provenance *br_provenance_create(void);
+/* an empty record into *out (NULL and BR_ERR_NOMEM without memory) */
+enum br_status br_provenance_create(struct br_provenance **out, struct br_error *err);
 void br_provenance_free(struct br_provenance *pv);
 /* Fill err->file and err->line from where err->field was read (if known), unless the error
  * already names a file and line of its own (a row of a table file). */
@@ -975,11 +981,12 @@ const char *br_sample_column_name(int index);
 void br_sample_columns(const struct br_sample *s, double *out);
 
 /* Rows of a run kept in memory: an observer's `sample` callback (ctx the record) keeps each
- * row's columns and its whole state vector. `rows`: the rows to make room for at first (the
- * arrays grow when needed); NULL without memory. The callback returns non-zero (ending the run)
- * when it cannot grow. */
+ * row's columns and its whole state vector. `rows`: the rows to make room for at first, 0 to
+ * BR_MAX_ROWS (the arrays grow when needed); *out NULL when it cannot be made (BR_ERR_INPUT,
+ * BR_ERR_NOMEM). The callback returns non-zero (ending the run) when it cannot grow. */
 struct br_sim_record;
-struct br_sim_record *br_sim_record_create(long rows);
+enum br_status br_sim_record_create(long rows, struct br_sim_record **out,
+                                    struct br_error *err);
 void br_sim_record_free(struct br_sim_record *r);
 int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
 /* The rows kept: count x BR_SAMPLE_COLUMNS values into *columns, count x BR_STATE_MAX state

@@ -16,6 +16,7 @@ endfunction()
 
 br_test(test_params core/test_params.c)
 br_test(test_vecmath core/test_vecmath.c)
+br_test(test_constructors core/test_constructors.c)
 br_test(test_memo_numbers physics/test_memo_numbers.c)
 br_test(test_quadrature physics/test_quadrature.c)
 br_test(test_beam physics/test_beam.c $<TARGET_OBJECTS:radiation_scalar_test>)

@@ -4,8 +4,8 @@ import math
 
 import numpy as np
 
-from ._errors import check, error_from, Interrupted
-from ._ffi import ffi, lib, BR_STATE_MAX, BR_SAMPLE_COLUMNS, BR_BODY_VEHICLE
+from ._errors import check, error_from, made, Interrupted
+from ._ffi import ffi, lib, BR_STATE_MAX, BR_SAMPLE_COLUMNS, BR_BODY_VEHICLE, BR_MAX_ROWS
 from ._params import Params
 from ._run import Control
 
@@ -154,11 +154,9 @@ def simulate(params, progress=None):
     s = model._state("initial")
     err = ffi.new("struct br_error *")
     check(lib.br_state_check(model._m, s, err), err, model.params._provenance)
-    rows = int(min(p.final_time / p.output_dt, 1e6)) + 2 if p.output_dt > 0 else 16
-    record = lib.br_sim_record_create(rows)
-    if record == ffi.NULL:
-        raise MemoryError("no memory for the rows")
-    record = ffi.gc(record, lib.br_sim_record_free)
+    # room for every row at once (the record grows if a run takes more)
+    rows = int(min(p.final_time / p.output_dt + 2, BR_MAX_ROWS)) if p.output_dt > 0 else 16
+    record = made("struct br_sim_record", lib.br_sim_record_create, lib.br_sim_record_free, rows)
     control = Control(progress)
     obs = ffi.new("struct br_sim_observer *",
                   {"ctx": record, "sample": lib.br_sim_record_sample, "hooks": control.hooks()})
@@ -403,7 +401,7 @@ def boundary(params, progress=None, threads=None, max_points=4096):
     err = ffi.new("struct br_error *")
     check(lib.br_boundary_check(model._resolved, max_points, err), err,
           model.params._provenance)
-    cache = ffi.gc(lib.br_domain_cache_create(2), lib.br_domain_cache_free)
+    cache = made("struct br_domain_cache", lib.br_domain_cache_create, lib.br_domain_cache_free, 2)
     control = Control(progress, _runs_rows)
     hooks = _hooks(control)
     bx = np.zeros(max_points)
@@ -486,7 +484,8 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
           err)
     counts = [lib.br_sweep_axis_count(ffi.addressof(c, i)) for i in range(len(items))]
     pts = ffi.new("struct br_domain_point[]", total[0])
-    cache = ffi.gc(lib.br_domain_cache_create(len(items)), lib.br_domain_cache_free)
+    cache = made("struct br_domain_cache", lib.br_domain_cache_create, lib.br_domain_cache_free,
+                 len(items))
     control = Control(progress)
     hooks = _hooks(control)
     _threads(threads)

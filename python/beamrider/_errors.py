@@ -81,3 +81,12 @@ def error_from(status, err, provenance=None):
 def check(status, err, provenance=None):
     if status != lib.BR_OK:
         raise error_from(status, err, provenance)
+
+
+def made(ctype, create, free, *args):
+    """What a C constructor `create(*args, &out, err)` makes, as a `ctype *` that `free`
+    releases when Python lets it go; its error as an exception."""
+    out = ffi.new(ctype + " **")
+    err = ffi.new("struct br_error *")
+    check(create(*args, out, err), err)
+    return ffi.gc(out[0], free)

@@ -270,7 +270,8 @@ struct br_domain_point {
     double t_end;
 };
 struct br_domain_cache;
-struct br_domain_cache *br_domain_cache_create(int naxes);
+enum br_status br_domain_cache_create(int naxes, struct br_domain_cache **out,
+                                      struct br_error *err);
 void br_domain_cache_free(struct br_domain_cache *c);
 struct br_domain_hooks {
     struct br_hooks hooks;
@@ -291,7 +292,7 @@ enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
                                     struct br_error *err);
 
 struct br_provenance;
-struct br_provenance *br_provenance_create(void);
+enum br_status br_provenance_create(struct br_provenance **out, struct br_error *err);
 void br_provenance_free(struct br_provenance *pv);
 void br_provenance_locate(const struct br_provenance *pv, struct br_error *err);
 enum br_status br_case_read(const char *dir, struct br_params *p, struct br_provenance *pv,
@@ -400,7 +401,8 @@ void br_spinup_result_free(struct br_spinup_result *r);
 
 const char *br_sample_column_name(int index);
 struct br_sim_record;
-struct br_sim_record *br_sim_record_create(long rows);
+enum br_status br_sim_record_create(long rows, struct br_sim_record **out,
+                                    struct br_error *err);
 void br_sim_record_free(struct br_sim_record *r);
 int br_sim_record_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
 long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
@@ -424,6 +426,7 @@ void br_boundary_mirror(const double *x, const double *y, int n, double *x4, dou
 
 # the header's macros used here
 BR_STATE_MAX = 21
+BR_MAX_ROWS = 1000000
 BR_SAMPLE_COLUMNS = 26
 BR_BODY_VEHICLE = 6
 

@@ -3,7 +3,7 @@ import collections.abc
 import os
 import re
 
-from ._errors import check, error_from, UnknownParameter
+from ._errors import check, error_from, made, UnknownParameter
 from ._ffi import ffi, lib
 
 
@@ -74,7 +74,7 @@ class Params(collections.abc.MutableMapping):
         """A case directory: param_inputs, param_sim and param_ic. Errors name file and line."""
         p = cls()
         err = ffi.new("struct br_error *")
-        pv = ffi.gc(lib.br_provenance_create(), lib.br_provenance_free)
+        pv = made("struct br_provenance", lib.br_provenance_create, lib.br_provenance_free)
         check(lib.br_case_read(os.fsencode(directory), p._p, pv, err), err)
         p._provenance = pv
         p.source = str(directory)

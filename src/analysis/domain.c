@@ -35,19 +35,25 @@ static uint64_t hash(const double *v, int n)
     return h;
 }
 
-struct br_domain_cache *br_domain_cache_create(int naxes)
+enum br_status br_domain_cache_create(int naxes, struct br_domain_cache **out,
+                                      struct br_error *err)
 {
+    *out = NULL;
+    if (naxes < 1 || naxes > 3)
+        return br_fail(err, BR_ERR_INPUT, "naxes", "a cache holds points of 1 to 3 axes, not %d",
+                       naxes);
     struct br_domain_cache *c = calloc(1, sizeof *c);
-    if (!c) return NULL;
+    if (!c) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the results' cache");
     c->naxes = naxes;
     c->size = 1024;
     c->slot = calloc(c->size, sizeof *c->slot);
     c->full = calloc(c->size, 1);
     if (!c->slot || !c->full) {
         br_domain_cache_free(c);
-        return NULL;
+        return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the results' cache");
     }
-    return c;
+    *out = c;
+    return BR_OK;
 }
 
 void br_domain_cache_free(struct br_domain_cache *c)
@@ -405,7 +411,8 @@ enum br_status br_boundary_search(const struct br_model *m, struct br_domain_cac
     enum br_status status = br_boundary_check(&m->p, BR_MAX_ROW_STEPS, err);
     if (status) return status;
     const int threads = br_max_threads();
-    struct br_domain_cache *own = cache ? NULL : br_domain_cache_create(2);
+    struct br_domain_cache *own = NULL;
+    if (!cache && (status = br_domain_cache_create(2, &own, err))) return status;
     struct search s = {m, cache ? cache : own, hooks, bx, by, malloc(sizeof(double) * (size_t)max),
                        malloc(sizeof(double) * (size_t)max), max, 0, 0,
                        malloc(sizeof *s.flight * (size_t)threads), 0, 0};

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/error.h"
 #include "physics/model.h"
 
 struct br_integrator {
@@ -214,19 +215,26 @@ const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind)
     return kind == BR_INTEGRATOR_RK8PD ? &br_rk8pd : &br_rk4;
 }
 
-struct br_integrator *br_integrator_create(const struct br_integrator_type *type, int n)
+enum br_status br_integrator_create(const struct br_integrator_type *type, int n,
+                                    struct br_integrator **out, struct br_error *err)
 {
+    *out = NULL;
+    if (!type) return br_fail(err, BR_ERR_INPUT, "integrator", "no integrator type given");
+    if (n < 1 || n > BR_STATE_MAX)
+        return br_fail(err, BR_ERR_INPUT, "integrator", "states of 1 to %d components, not %d",
+                       BR_STATE_MAX, n);
     struct br_integrator *it = malloc(sizeof *it);
-    if (!it) return NULL;
+    if (it) it->work = type->alloc(n);
+    if (!it || !it->work) {
+        free(it);
+        return br_fail(err, BR_ERR_NOMEM, "integrator", "no memory for the %s integrator",
+                       type->name);
+    }
     it->type = type;
     it->n = n;
     it->tolerance = 1e-10;
-    it->work = type->alloc(n);
-    if (!it->work) {
-        free(it);
-        return NULL;
-    }
-    return it;
+    *out = it;
+    return BR_OK;
 }
 
 void br_integrator_free(struct br_integrator *it)

@@ -406,8 +406,8 @@ enum br_status br_stability_floquet_with(const struct br_model *m, const struct 
      * adaptive integrator: the span, its steps its own) */
     long steps = (long)ceil(period / fmin(m->p.step, period / 400.0));
     double h = period / (double)steps;
-    struct br_integrator *it = br_integrator_create(type ? type : &br_rk4, n);
-    if (!it) return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the integrator");
+    struct br_integrator *it;
+    if ((st = br_integrator_create(type ? type : &br_rk4, n, &it, err))) return st;
     const int adaptive = br_integrator_type_of(it)->adaptive;
     br_integrator_set_tolerance(it, floquet_tolerance(m));
     double ref[BR_STATE_MAX], x[BR_STATE_MAX], z0[BR_STATE_MAX], z[BR_STATE_MAX];

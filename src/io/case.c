@@ -163,17 +163,20 @@ struct br_provenance {
     int *beyond_line;
 };
 
-struct br_provenance *br_provenance_create(void)
+enum br_status br_provenance_create(struct br_provenance **out, struct br_error *err)
 {
+    *out = NULL;
     struct br_provenance *pv = calloc(1, sizeof *pv);
-    if (!pv) return NULL;
-    pv->beyond_file = calloc((size_t)br_param_count(), sizeof *pv->beyond_file);
-    pv->beyond_line = calloc((size_t)br_param_count(), sizeof *pv->beyond_line);
-    if (!pv->beyond_file || !pv->beyond_line) {
-        br_provenance_free(pv);
-        return NULL;
+    if (pv) {
+        pv->beyond_file = calloc((size_t)br_param_count(), sizeof *pv->beyond_file);
+        pv->beyond_line = calloc((size_t)br_param_count(), sizeof *pv->beyond_line);
     }
-    return pv;
+    if (!pv || !pv->beyond_file || !pv->beyond_line) {
+        br_provenance_free(pv);
+        return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for the inputs' provenance");
+    }
+    *out = pv;
+    return BR_OK;
 }
 
 void br_provenance_free(struct br_provenance *pv)

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "beamrider.h"
+#include "core/error.h"
 
 static const char *const column_names[BR_SAMPLE_COLUMNS] = {
     "time_s",     "refl_x_m",    "refl_y_m",   "refl_z_m",    "cm_x_m",
@@ -36,19 +37,26 @@ struct br_sim_record {
     double *states;  /* count x BR_STATE_MAX */
 };
 
-struct br_sim_record *br_sim_record_create(long rows)
+enum br_status br_sim_record_create(long rows, struct br_sim_record **out,
+                                    struct br_error *err)
 {
+    *out = NULL;
+    if (rows < 0 || rows > BR_MAX_ROWS)
+        return br_fail(err, BR_ERR_INPUT, "rows", "room for 0 to %ld rows, not %ld", BR_MAX_ROWS,
+                       rows);
     struct br_sim_record *r = calloc(1, sizeof *r);
-    if (!r) return NULL;
     if (rows < 16) rows = 16;
-    r->columns = malloc((size_t)rows * BR_SAMPLE_COLUMNS * sizeof(double));
-    r->states = malloc((size_t)rows * BR_STATE_MAX * sizeof(double));
-    if (!r->columns || !r->states) {
+    if (r) {
+        r->columns = malloc((size_t)rows * BR_SAMPLE_COLUMNS * sizeof(double));
+        r->states = malloc((size_t)rows * BR_STATE_MAX * sizeof(double));
+    }
+    if (!r || !r->columns || !r->states) {
         br_sim_record_free(r);
-        return NULL;
+        return br_fail(err, BR_ERR_NOMEM, NULL, "no memory for %ld rows", rows);
     }
     r->capacity = rows;
-    return r;
+    *out = r;
+    return BR_OK;
 }
 
 void br_sim_record_free(struct br_sim_record *r)

@@ -48,7 +48,8 @@ int main(void)
     q.boundary_start[0] = 0.035;
     q.boundary_start[1] = 0.0;
     struct br_model *m = test_model(&q);
-    struct br_domain_cache *cache = br_domain_cache_create(2);
+    struct br_domain_cache *cache;
+    br_domain_cache_create(2, &cache, NULL);
     CHECK(br_boundary_search(m, cache, NULL, bx, by, 1, &n, &err) == BR_OK, "search runs");
     printf("X axis: %d point (%.3f, %.3f)\n", n, bx[0], by[0]);
     CHECK(n == 1 && by[0] == 0.0, "a boundary point on the X axis");
@@ -64,7 +65,7 @@ int main(void)
     q.boundary_start[0] = 0.013;
     q.boundary_start[1] = 0.034;
     m = test_model(&q);
-    cache = br_domain_cache_create(2);
+    br_domain_cache_create(2, &cache, NULL);
     CHECK(br_boundary_search(m, cache, NULL, bx, by, 64, &n, &err) == BR_OK, "search runs");
     printf("Y axis: %d points, last (%.3f, %.3f)\n", n, bx[n - 1], by[n - 1]);
     CHECK(n >= 2 && bx[n - 1] == 0.0, "the boundary closes onto the Y axis");

@@ -9,7 +9,8 @@ static struct br_state run(const struct br_model *m, double h, double tf)
 {
     struct br_state s;
     br_state_from_initial(m, &br_model_params(m)->initial, &s);
-    struct br_integrator *it = br_integrator_create(&br_rk4, s.n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk4, s.n, &it, NULL);
     long n = lround(tf / h);
     for (long i = 0; i < n; i++) br_integrator_step(it, m, &s, h);
     br_integrator_free(it);

@@ -21,7 +21,8 @@ static struct br_state run_to(const struct br_model *m, double hmax, double tol,
 {
     struct br_state s;
     br_state_from_initial(m, &br_model_params(m)->initial, &s);
-    struct br_integrator *it = br_integrator_create(&br_rk8pd, s.n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk8pd, s.n, &it, NULL);
     br_integrator_set_tolerance(it, tol);
     long n = 0;
     while (s.t < tf - 1e-12) {
@@ -40,7 +41,8 @@ static double dense_error(const struct br_model *m, double hmax, double tol, dou
 {
     struct br_state s, landed;
     br_state_from_initial(m, &br_model_params(m)->initial, &s);
-    struct br_integrator *it = br_integrator_create(&br_rk8pd, s.n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk8pd, s.n, &it, NULL);
     br_integrator_set_tolerance(it, tol);
     do {
         landed = s; /* the step's start */
@@ -51,7 +53,8 @@ static double dense_error(const struct br_model *m, double hmax, double tol, dou
     struct br_state interp;
     br_integrator_interpolate(it, t_mid, &interp);
     /* a fresh integrator from the step's start, its steps (from 1 ms up) ending on t_mid */
-    struct br_integrator *it2 = br_integrator_create(&br_rk8pd, landed.n);
+    struct br_integrator *it2;
+    br_integrator_create(&br_rk8pd, landed.n, &it2, NULL);
     br_integrator_set_tolerance(it2, tol);
     while (landed.t < t_mid - 1e-12)
         br_integrator_step(it2, m, &landed, t_mid - landed.t);

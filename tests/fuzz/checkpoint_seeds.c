@@ -16,7 +16,8 @@ static int seed(const char *out, const char *name, const struct br_domain_point 
     char dir[1024], from[1100], to[1100];
     snprintf(dir, sizeof dir, "%s/.seed-XXXXXX", out);
     if (!mkdtemp(dir)) return 1;
-    struct br_domain_cache *cache = br_domain_cache_create(2);
+    struct br_domain_cache *cache;
+    br_domain_cache_create(2, &cache, NULL);
     struct br_checkpoint *ck;
     struct br_error err;
     int loaded;

@@ -69,8 +69,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     struct br_params p;
     struct br_error err;
-    struct br_provenance *pv = br_provenance_create();
-    if (!pv) return 0;
+    struct br_provenance *pv;
+    if (br_provenance_create(&pv, NULL)) return 0;
     enum br_status s = br_case_read(dir, &p, pv, &err);
     if (s) {
         if (s != BR_ERR_INPUT && s != BR_ERR_IO)

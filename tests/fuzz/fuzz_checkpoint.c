@@ -32,8 +32,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fuzz_clear(dir);
     fuzz_write(dir, "domain.ckpt.0", data, size);
 
-    struct br_domain_cache *cache = br_domain_cache_create(2);
-    if (!cache) return 0;
+    struct br_domain_cache *cache;
+    if (br_domain_cache_create(2, &cache, NULL)) return 0;
     struct br_checkpoint *ck = NULL;
     struct br_error err;
     int loaded = -1;
@@ -57,8 +57,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     br_checkpoint_close(ck, 0);
 
     /* what this process appended must resume, and nothing that loaded before may be lost */
-    struct br_domain_cache *again = br_domain_cache_create(2);
-    if (!again) return 0;
+    struct br_domain_cache *again;
+    if (br_domain_cache_create(2, &again, NULL)) return 0;
     int reloaded = -1;
     s = br_checkpoint_open(dir, "domain.ckpt", 0, FUZZ_KEY, 1, again, &reloaded, &ck, &err);
     if (s) fuzz_fail("a checkpoint appended to no longer resumes", err.message);

@@ -8,7 +8,8 @@
 
 static void run(const struct br_model *m, struct br_state *s, double h, int steps)
 {
-    struct br_integrator *it = br_integrator_create(&br_rk4, s->n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk4, s->n, &it, NULL);
     for (int i = 0; i < steps; i++) br_integrator_step(it, m, s, h);
     br_integrator_free(it);
 }

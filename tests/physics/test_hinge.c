@@ -51,7 +51,8 @@ int main(void)
     struct br_state a, b;
     br_state_from_initial(rigid, &p.initial, &a);
     b = a;
-    struct br_integrator *it = br_integrator_create(&br_rk4, a.n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk4, a.n, &it, NULL);
     double worst = 0;
     for (int i = 0; i < 4000; i++) {
         br_integrator_step(it, rigid, &a, 0.005);
@@ -98,7 +99,7 @@ int main(void)
     br_state_momentum(m, &a, p0, h0, &k0);
     double e0 = energy(m, &a);
     br_integrator_free(it);
-    it = br_integrator_create(&br_rk4, a.n);
+    br_integrator_create(&br_rk4, a.n, &it, NULL);
     for (int i = 0; i < 20000; i++)
         br_integrator_step(it, m, &a, 0.001);
     br_state_momentum(m, &a, p1, h1, &k1);
@@ -228,7 +229,7 @@ int main(void)
     /* the hop and the slider's own oscillation: two complex pairs */
     CHECK(vertical == 4, "four vertical eigenvalues (hop and slider pairs) found");
     br_state_from_initial(m, &p.initial, &a);
-    it = br_integrator_create(&br_rk4, a.n);
+    br_integrator_create(&br_rk4, a.n, &it, NULL);
     struct br_mass_props v;
     br_model_mass_props(m, BR_BODY_VEHICLE, &v);
     double t_peak[64], z_peak[64], z1 = 0, z2 = 0;

@@ -52,7 +52,8 @@ int main(void)
     br_state_from_initial(m, &p.initial, &s);
     CHECK(s.n == 19, "three free joints: 19 states");
     double e0 = energy(m, &s), smax = 0;
-    struct br_integrator *it = br_integrator_create(&br_rk4, s.n);
+    struct br_integrator *it;
+    br_integrator_create(&br_rk4, s.n, &it, NULL);
     for (int i = 0; i < 20000; i++) {
         br_integrator_step(it, m, &s, 0.001);
         double off, rate;
@@ -117,7 +118,7 @@ int main(void)
     br_state_from_initial(m, &p.initial, &s);
     double period = 2 * M_PI / w, hs = period / 400, first = -1, last = -1;
     int crossings = 0;
-    it = br_integrator_create(&br_rk4, s.n);
+    br_integrator_create(&br_rk4, s.n, &it, NULL);
     for (int i = 0; i < 400 * 20 + 10; i++) {
         double q0, q1, u;
         br_state_slider(m, &s, &q0, &u);
