@@ -122,6 +122,8 @@ struct br_initial {
 /* The mast: the memo's tube and ballast ball, or none (the reflector with its ballast alone). */
 enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
 
+struct br_integrator_type;
+
 struct br_params {
     /* reflector (param_inputs "Reflector Data") */
     double areal_density_g_m2;
@@ -199,6 +201,11 @@ struct br_params {
     enum br_quadrature quadrature;
     int gauss_radial, gauss_angular; /* polar Gauss nodes N_r, N_t */
     enum br_integrator_kind integrator;
+    /* NULL: the integrator `integrator` names; else this type (a caller's own, or br_rk4,
+     * br_rk8pd) integrates every run made from these parameters - time runs, maps and searches,
+     * the optimiser's and spin-up's runs. The case files and the parameter table hold the
+     * enum only. */
+    const struct br_integrator_type *integrator_type;
     double tolerance;                   /* adaptive integrator: absolute error per step */
     double max_step;                    /* adaptive integrator: largest step, s */
     int max_steps;                      /* the most steps a run may take; 0: BR_MAX_STEPS */
@@ -454,6 +461,8 @@ extern const struct br_integrator_type br_rk4;
 extern const struct br_integrator_type br_rk8pd;
 
 const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
+/* the type that integrates runs made from p: p->integrator_type, or integrator's */
+const struct br_integrator_type *br_params_integrator(const struct br_params *p);
 
 /* An integrator of `type` for states of n components (1 to BR_STATE_MAX) into *out; BR_ERR_INPUT
  * or BR_ERR_NOMEM (with *out NULL) when it cannot be made. */
@@ -1183,8 +1192,8 @@ int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
  * br_stability_floquet uses): a fixed-step type at steps of at most the case's step (and 1/400
  * of the period), an adaptive one with steps of at most max_step to the case's tolerance
  * relative to the perturbations (tolerance x 5e-6, not below 1e-14: the multipliers are
- * differences of flows started that far apart). br_integrator_of(params->integrator) gives the
- * case's integrator. */
+ * differences of flows started that far apart). br_params_integrator(params) gives the case's
+ * integrator. */
 enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
                                          double period, const struct br_integrator_type *type,
                                          struct br_stability *out, struct br_error *err);

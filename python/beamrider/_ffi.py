@@ -10,6 +10,7 @@ CDEF = r"""
 const char *br_version(void);
 int br_abi_version(void);
 typedef int sig_atomic_t;
+struct br_integrator_type;
 
 enum br_status {
     BR_OK = 0, BR_ERR_INPUT, BR_ERR_CANNOT_LEVITATE, BR_ERR_UNSUPPORTED, BR_ERR_IO,
@@ -102,6 +103,7 @@ struct br_params {
     enum br_quadrature quadrature;
     int gauss_radial, gauss_angular;
     enum br_integrator_kind integrator;
+    const struct br_integrator_type *integrator_type;
     double tolerance;
     double max_step;
     int max_steps;
@@ -412,7 +414,6 @@ void br_params_use_fast_numerics(struct br_params *p);
 int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
 int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
                            double (*ranges)[2], int max);
-struct br_integrator_type;
 const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);
 enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,
                                          double period, const struct br_integrator_type *type,

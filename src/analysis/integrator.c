@@ -215,6 +215,11 @@ const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind)
     return kind == BR_INTEGRATOR_RK8PD ? &br_rk8pd : &br_rk4;
 }
 
+const struct br_integrator_type *br_params_integrator(const struct br_params *p)
+{
+    return p->integrator_type ? p->integrator_type : br_integrator_of(p->integrator);
+}
+
 enum br_status br_integrator_create(const struct br_integrator_type *type, int n,
                                     struct br_integrator **out, struct br_error *err)
 {

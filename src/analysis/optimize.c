@@ -437,7 +437,7 @@ enum br_status br_design_decay_run(const struct br_params *base, const struct br
     p.final_time = final_time;
     /* rows enough to find each window's peak: 200 a window, at least the case's */
     p.output_dt = fmin(p.output_dt, final_time / (WINDOWS * 200.0));
-    if (p.integrator == BR_INTEGRATOR_RK4) p.output_dt = fmax(p.step, floor(p.output_dt / p.step) * p.step);
+    if (!br_params_integrator(&p)->adaptive) p.output_dt = fmax(p.step, floor(p.output_dt / p.step) * p.step);
     struct br_model *m;
     if ((s = br_model_create(&p, &m, err))) return s;
     struct br_state st;

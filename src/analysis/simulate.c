@@ -308,7 +308,7 @@ enum br_status br_simulate(const struct br_model *m, struct br_state *s,
     if (st) return st;
     warn_aliasing(m, obs);
     struct br_integrator *it;
-    if ((st = br_integrator_create(br_integrator_of(m->p.integrator), s->n, &it, err))) return st;
+    if ((st = br_integrator_create(br_params_integrator(&m->p), s->n, &it, err))) return st;
     br_integrator_set_tolerance(it, m->p.tolerance);
     r->status = br_integrator_type_of(it)->adaptive ? adaptive_steps(m, it, s, obs, r)
                                                     : fixed_steps(m, it, s, obs, r);

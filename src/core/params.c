@@ -955,7 +955,8 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         return br_fail(err, bad, "Simulation Final Time",
                        "%g s is out of range (up to 1e9 s, 32 years)", p->final_time);
     /* fixed steps land on the outputs; the adaptive integrator interpolates to them */
-    const int fixed = p->integrator == BR_INTEGRATOR_RK4;
+    const int fixed = p->integrator_type ? !p->integrator_type->adaptive
+                                         : p->integrator == BR_INTEGRATOR_RK4;
     if (fixed && p->final_time / p->step > (double)BR_MAX_STEPS)
         return br_fail(err, bad, "Integration Step Size",
                        "%g s in steps of %g s are %.3g steps, more than the %.0e a run may take",

@@ -40,8 +40,50 @@ static int count(void *ctx, const struct br_model *m, const struct br_sample *s)
     return 0;
 }
 
+/* a caller's own integrator: RK4 that counts its steps */
+static long own_steps;
+static enum br_status counted_step(void *work, const struct br_model *m, struct br_state *s,
+                                   double h, double tolerance)
+{
+    own_steps++;
+    return br_rk4.step(work, m, s, h, tolerance);
+}
+
+/* every driver runs with the parameters' integrator type: a run, a map's points and the
+ * optimiser's time runs take the counted RK4's steps, and agree with br_rk4's to the bit */
+static void own_integrator(void)
+{
+    const struct br_integrator_type counted = {"counted rk4", 4, 0, br_rk4.alloc, br_rk4.free,
+                                               counted_step, NULL};
+    struct br_params p;
+    br_params_case("fig18", &p, NULL);
+    br_params_use_memo_numerics(&p);
+    p.final_time = 2.0;
+    struct br_state a, b;
+    struct br_sim_report ra, rb;
+    struct br_error err;
+    struct br_model *m = test_model(&p);
+    br_state_from_initial(m, &p.initial, &a);
+    br_simulate(m, &a, NULL, &ra, &err);
+    br_model_free(m);
+    p.integrator_type = &counted;
+    m = test_model(&p);
+    br_state_from_initial(m, &p.initial, &b);
+    own_steps = 0;
+    CHECK(br_simulate(m, &b, NULL, &rb, &err) == BR_OK && rb.status == BR_OK, "the run is made");
+    CHECK(own_steps == 400 && rb.steps == 400, "2 s in RK4 steps of 5 ms: 400 of its own steps");
+    CHECK(distance(&a, &b) == 0.0, "the same state as br_rk4's, bit for bit");
+    struct br_sweep_axis ax = {"x0", 0.0, 0.01, 0.01};
+    struct br_domain_point pts[2];
+    own_steps = 0;
+    CHECK(br_domain_map(m, &ax, 1, pts, NULL, NULL, &err) == BR_OK, "a map of 2 points");
+    CHECK(own_steps == 800, "both points' runs take the parameters' integrator");
+    br_model_free(m);
+}
+
 int main(void)
 {
+    own_integrator();
     struct br_params p;
     br_params_case("fig18", &p, NULL);
     struct br_model *m = test_model(&p);
