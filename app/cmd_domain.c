@@ -54,7 +54,7 @@ static const char domain_help[] =
     "\n"
     "A complete map of the domain of stability: a run from \"Reflector Initial State\" at every\n"
     "point of a grid of one to three initial-state parameters (x0, y0, z0, vx0, vy0, vz0,\n"
-    "roll0, pitch0, yaw0, wx0, wy0, spin; default: x0 and y0 over +-bound_radius, 21 values),\n"
+    "roll0, pitch0, yaw0, wx0, wy0, wz0, spin; default: x0 and y0 over +-bound_radius, 21 values),\n"
     "each classified bounded or by the criterion that ended it (see 'boundary --help'). With\n"
     "--rays K the boundary is also found along K rays from the origin of the (x0, y0) plane,\n"
     "bracketed at the grid step and bisected to --ray-tol (default step / 64), so that its\n"

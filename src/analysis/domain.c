@@ -115,7 +115,7 @@ int br_domain_cache_put(struct br_domain_cache *c, const struct br_domain_point 
 /* ---- one point ------------------------------------------------------------------------------ */
 
 static const char *const allowed[] = {"x0", "y0", "z0", "vx0", "vy0", "vz0", "roll0",
-                                      "pitch0", "yaw0", "wx0", "wy0", "spin", NULL};
+                                      "pitch0", "yaw0", "wx0", "wy0", "wz0", "spin", NULL};
 
 static int is_initial_state(const char *name)
 {
@@ -470,7 +470,7 @@ enum br_status br_domain_check_axes(const struct br_sweep_axis *axes, int naxes,
         if (!is_initial_state(axes[a].name))
             return br_fail(err, BR_ERR_INPUT, axes[a].name,
                            "'%s' is not an initial-state parameter (x0, y0, z0, vx0, vy0, vz0, "
-                           "roll0, pitch0, yaw0, wx0, wy0, spin)",
+                           "roll0, pitch0, yaw0, wx0, wy0, wz0, spin)",
                            axes[a].name);
         if (!(axes[a].step > 0) || !(axes[a].to >= axes[a].from) || !isfinite(axes[a].from) ||
             !isfinite(axes[a].to))

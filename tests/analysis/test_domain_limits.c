@@ -110,5 +110,13 @@ int main(void)
                   !memcmp(sy[t], sy[0], sizeof(double) * (size_t)sn[0]),
               "2 and 3 threads: the serial search's boundary points exactly");
     br_model_free(m);
+    /* a map's axes: the initial state's parameters, the initial spin alone (wz0) among them;
+     * a linearisation's is refused by name */
+    {
+        struct br_sweep_axis spin_only = {"wz0", 0, 100, 50}, lin = {"lin_wz", 0, 100, 50};
+        CHECK(br_domain_check_axes(&spin_only, 1, &err) == BR_OK, "wz0 is an axis of a map");
+        CHECK(br_domain_check_axes(&lin, 1, &err) == BR_ERR_INPUT && !strcmp(err.field, "lin_wz"),
+              "lin_wz is not: it is no initial state");
+    }
     return check_summary();
 }
