@@ -7,9 +7,13 @@ from ._errors import check, error_from, made, UnknownParameter
 from ._ffi import ffi, lib
 
 
-class ParamInfo(collections.namedtuple("ParamInfo", "name unit help case_group text")):
+class ParamInfo(collections.namedtuple(
+        "ParamInfo", "name unit help case_group text component in_case_files")):
     """One entry of the parameter table: name, unit ("" for none), a line of help, the case
-    files' optional group that holds it (or None) and whether it takes a word or a path."""
+    files' optional group that holds it (or None), whether it takes a word or a path, whether
+    it is a single component of a vector or state that no other row names (shape_c5, r1_x,
+    wz0, ...: the echo of inputs and a map's key leave those out) and whether the case files
+    hold it (the numerics and bounds come from the defaults and --set instead)."""
 
 
 def _text(p):
@@ -18,7 +22,8 @@ def _text(p):
 
 def _info(c):
     return ParamInfo(_text(c.name), _text(c.unit), _text(c.help), _text(c.case_group),
-                     bool(c.text))
+                     bool(c.text), bool(lib.br_param_is_component(c.name)),
+                     bool(lib.br_case_holds(c.name)))
 
 
 def param_table():

@@ -17,6 +17,11 @@ def test_table_matches_the_command_line(cli):
         assert info.name in text, info.name
     span = br.Params.info("span")
     assert span.unit == "m" and span.help and not span.text
+    assert span.in_case_files and not span.component
+    # a vector's single components, and the numerics the case files do not hold
+    assert br.Params.info("r1_x").component and br.Params.info("wz0").component
+    assert not br.Params.info("tolerance").in_case_files
+    assert sum(i.component for i in table) == 34
 
 
 def test_values_read_back_exactly():
