@@ -331,8 +331,7 @@ int cmd_optimize(int argc, char **argv)
     struct br_decay_run run_before, run_after;
     int have_runs = 0;
     if (st == BR_OK && res.found && pb.objective == BR_OBJECTIVE_DECAY && check_run != 0) {
-        double T = check_run > 0 ? check_run : fmin(fmax(3.0 / res.best.decay, 100.0), 20000.0);
-        if (!(T > 0) || !isfinite(T)) T = 1000.0;
+        double T = check_run > 0 ? check_run : br_design_decay_run_time(res.best.decay);
         if (!quiet) fprintf(stderr, "beamrider optimize: time runs of %.6g s\n", T);
         struct cli_progress rp;
         cli_progress_start(&rp, "time runs", quiet);

@@ -1109,6 +1109,9 @@ struct br_decay_run {
     double first_peak, last_peak; /* m */
     double rate;             /* fitted decay rate of the peaks, 1/s (NAN if the run ended early) */
 };
+/* How long a time run must be to show a decay rate (1/s): three e-folding times, within 100 to
+ * 20000 s; 1000 s when the rate is not a positive number. */
+double br_design_decay_run_time(double decay);
 enum br_status br_design_decay_run(const struct br_params *base, const struct br_design_problem *pb,
                                    const double *x, double final_time, struct br_decay_run *out,
                                    const struct br_hooks *hooks, struct br_error *err);

@@ -13,7 +13,7 @@ from ._errors import (BeamriderError, BeamriderWarning, InputError, UnknownParam
                       CannotLevitate, Unsupported, FileError, Interrupted)
 from ._params import Params, ParamInfo, param_table, case_names, case_description
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, Design, Optimum,
-                        COLUMNS, simulate, linearize, floquet, sweep, boundary, domain,
+                        DecayRun, COLUMNS, simulate, linearize, floquet, sweep, boundary, domain,
                         boundary_quadrants, optimize, SpinUp, spinup)
 
 __version__ = ffi.string(lib.br_version()).decode()
@@ -21,6 +21,6 @@ __version__ = ffi.string(lib.br_version()).decode()
 __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description", "Model",
            "Simulation", "Stability", "Mode", "Sweep", "DomainMap", "COLUMNS", "simulate",
            "linearize", "floquet", "sweep", "boundary", "domain", "boundary_quadrants",
-           "Design", "Optimum", "optimize", "SpinUp", "spinup", "BeamriderError",
+           "Design", "Optimum", "DecayRun", "optimize", "SpinUp", "spinup", "BeamriderError",
            "BeamriderWarning", "InputError", "UnknownParameter", "CannotLevitate", "Unsupported",
            "FileError", "Interrupted", "LIBRARY_PATH"]

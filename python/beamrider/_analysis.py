@@ -530,8 +530,9 @@ class Optimum:
     every design judged: "start", "iteration", each design parameter, "objective",
     "feasible"."""
 
-    def __init__(self, names, res, history):
+    def __init__(self, names, res, history, params=None, problem=None):
         self.names = names
+        self._params, self._problem = params, problem
         self.base = Design(names, res.start)
         self.best = Design(names, res.best) if res.found else None
         self.starts = [Design(names, res.start_best[k]) for k in range(res.starts)]
@@ -548,6 +549,82 @@ class Optimum:
             for i, n in enumerate(names):
                 cols[n].append(e.values[n])
         self.history = {k: np.array(v) for k, v in cols.items()}
+
+    def _x(self, design):
+        design = {"best": self.best, "base": self.base}.get(design, design)
+        if design is None:
+            raise ValueError("no feasible design was found")
+        return ffi.new("double[8]", [design.values[n] for n in self.names])
+
+    def params(self, design="best"):
+        """The case of a design ("best", "base" or a Design of the history): Params to
+        linearize, simulate or map."""
+        p = Params(self._params._p[0])
+        err = ffi.new("struct br_error *")
+        check(lib.br_design_params(self._params._p, self._problem, self._x(design), p._p, err),
+              err)
+        p.source = f"{self._params.source}, optimised design"
+        p._provenance = self._params._provenance
+        return p
+
+    def time_runs(self, final_time=None, progress=None):
+        """The base's and the best design's time runs from the case's initial state, as
+        `beamrider optimize --check-run`: {"base": DecayRun, "best": DecayRun}; `final_time`
+        by default three e-folding times of the best's decay (100 to 20000 s).
+        `progress(t, final_time)` in each run; True stops it."""
+        if self.best is None:
+            raise ValueError("no feasible design was found")
+        T = final_time or lib.br_design_decay_run_time(self.best.decay)
+        out = {}
+        for which in ("base", "best"):
+            control = Control(progress)
+            hooks = ffi.new("struct br_hooks *", control.hooks())
+            run = ffi.new("struct br_decay_run *")
+            err = ffi.new("struct br_error *")
+            x = self._x(which)
+            st = control.run(lambda: lib.br_design_decay_run(self._params._p, self._problem, x,
+                                                              T, run, hooks, err))
+            control.raise_pending()
+            if control.keyboard or st == lib.BR_INTERRUPTED:
+                raise Interrupted(None)
+            check(st, err, self._params._provenance)
+            out[which] = DecayRun(run)
+        return out
+
+    def landscape(self, n=21, axes=(0, 1)):
+        """The objective over an n x n grid of two design parameters (`axes`: their indices
+        in `vary`, within their bounds, in the logarithm for log ones), the others at the best
+        design's: {"x", "y" (the values, n each), "objective", "feasible" (n x n, rows along
+        y)}."""
+        ix, iy = axes
+        if len(self.names) < 2 or not (0 <= ix < len(self.names) and 0 <= iy < len(self.names)):
+            raise ValueError("landscape: two distinct design parameters of vary")
+        evals = ffi.new("struct br_design_eval[]", n * n)
+        err = ffi.new("struct br_error *")
+        control = Control()
+        st = control.run(lambda: lib.br_design_landscape(self._params._p, self._problem,
+                                                          self._x("best"), ix, iy, n, n, evals,
+                                                          err))
+        check(st, err, self._params._provenance)
+        obj = np.array([evals[k].objective for k in range(n * n)]).reshape(n, n)
+        feas = np.array([bool(evals[k].feasible) for k in range(n * n)]).reshape(n, n)
+        xs = np.array([evals[k].x[ix] for k in range(n)])
+        ys = np.array([evals[k * n].x[iy] for k in range(n)])
+        return {"x": xs, "y": ys, "objective": obj, "feasible": feas}
+
+
+class DecayRun:
+    """A design's time run: `status`, `t_end` (s), `first_peak` and `last_peak` (m, the
+    vehicle CM's largest distance from the axis in the first and last of 20 windows) and
+    `rate` (1/s, the peaks' fitted decay over the second half; NaN if the run ended early)."""
+
+    def __init__(self, r):
+        self.status = status_name(r.status)
+        self.t_end, self.first_peak, self.last_peak, self.rate = (
+            r.t_end, r.first_peak, r.last_peak, r.rate)
+
+    def __repr__(self):
+        return f"DecayRun({self.status}, rate {self.rate:.4g} 1/s, t_end {self.t_end:g} s)"
 
 
 def optimize(params, vary, objective="decay", stable=False, power_budget=None, bounce_max=None,
@@ -614,7 +691,7 @@ def optimize(params, vary, objective="decay", stable=False, power_budget=None, b
         raise Interrupted(None)
     if st:
         raise error_from(st, err, params._provenance)
-    return Optimum(names, res, history)
+    return Optimum(names, res, history, params, pb)
 
 
 _PROFILES = {"constant": lib.BR_SPINUP_CONSTANT, "ramp": lib.BR_SPINUP_RAMP}

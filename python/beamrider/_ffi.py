@@ -338,6 +338,23 @@ struct br_design_eval {
 enum br_status br_design_evaluate(const struct br_params *base,
                                   const struct br_design_problem *pb, const double *x,
                                   struct br_design_eval *out, struct br_error *err);
+enum br_status br_design_params(const struct br_params *base, const struct br_design_problem *pb,
+                                const double *x, struct br_params *p, struct br_error *err);
+struct br_decay_run {
+    enum br_status status;
+    double t_end;
+    double first_peak, last_peak;
+    double rate;
+};
+double br_design_decay_run_time(double decay);
+enum br_status br_design_decay_run(const struct br_params *base,
+                                   const struct br_design_problem *pb, const double *x,
+                                   double final_time, struct br_decay_run *out,
+                                   const struct br_hooks *hooks, struct br_error *err);
+enum br_status br_design_landscape(const struct br_params *base,
+                                   const struct br_design_problem *pb, const double *x, int ix,
+                                   int iy, int nx, int ny, struct br_design_eval *out,
+                                   struct br_error *err);
 struct br_optimize_hooks {
     struct br_hooks hooks;
     void *ctx;
@@ -434,12 +451,12 @@ BR_SAMPLE_COLUMNS = 26
 BR_BODY_VEHICLE = 6
 
 # the structs and the sizes, offsets compared against C by the tests
-STRUCTS = ["br_error", "br_hooks", "br_initial", "br_params", "br_param_info", "br_mass_props", "br_state",
-           "br_sample", "br_sim_observer", "br_sim_report", "br_mode", "br_stability",
-           "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks",
-           "br_design_var", "br_design_problem", "br_design_eval", "br_optimize_hooks",
-           "br_optimize_result", "br_spinup_options", "br_spinup_run", "br_spinup_floquet",
-           "br_spinup_result"]
+STRUCTS = ["br_error", "br_hooks", "br_initial", "br_params", "br_param_info", "br_mass_props",
+           "br_state", "br_sample", "br_sim_observer", "br_sim_report", "br_mode",
+           "br_stability", "br_sweep_axis", "br_sweep_point", "br_domain_point",
+           "br_domain_hooks", "br_design_var", "br_design_problem", "br_design_eval",
+           "br_decay_run", "br_optimize_hooks", "br_optimize_result", "br_spinup_options",
+           "br_spinup_run", "br_spinup_floquet", "br_spinup_result"]
 
 ffi = cffi.FFI()
 ffi.cdef(CDEF)

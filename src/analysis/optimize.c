@@ -423,6 +423,12 @@ static int take_peak(void *ctx, const struct br_model *m, const struct br_sample
     return 0;
 }
 
+double br_design_decay_run_time(double decay)
+{
+    if (!(decay > 0) || !isfinite(decay)) return 1000.0;
+    return fmin(fmax(3.0 / decay, 100.0), 20000.0);
+}
+
 enum br_status br_design_decay_run(const struct br_params *base, const struct br_design_problem *pb,
                                    const double *x, double final_time, struct br_decay_run *out,
                                    const struct br_hooks *hooks, struct br_error *err)

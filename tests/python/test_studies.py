@@ -173,7 +173,8 @@ def test_model_as_the_cli_echoes_it(cli):
 def test_optimize_as_the_cli(cli):
     vary = ["--vary", "hinge_freq=1e-3:0.1:log", "--vary", "hinge_damping=1e-3:1:log"]
     cli("optimize", "--case", "damped34-released", *vary, "--stable", "--starts", "2",
-        "--iterations", "40", "--landscape", "0", "--check-run", "0", "--quiet", "--out", "op")
+        "--iterations", "40", "--landscape", "4", "--check-run", "30", "--quiet", "--no-plot",
+        "--out", "op")
     calls = []
     op = br.optimize(br.Params.case("damped34-released"),
                      {"hinge_freq": (1e-3, 0.1, "log"), "hinge_damping": (1e-3, 1, "log")},
@@ -189,6 +190,23 @@ def test_optimize_as_the_cli(cli):
     assert len(hist) == len(calls) == op.evaluations == len(op.history["objective"])
     assert op.best.feasible and op.best.objective >= op.base.objective > 0
     assert op.factor == pytest.approx(op.best.objective / op.base.objective)
+    # the optimum's case, its landscape and its time runs, as the command wrote them
+    best = op.params("best")
+    assert best["hinge_freq"] == op.best.values["hinge_freq"]
+    assert br.Params.case("damped34-released")["hinge_freq"] != best["hinge_freq"]
+    land = op.landscape(4)
+    _, lrows = read_csv(cli.dir / "op" / "landscape.csv")
+    assert [float(r[3]) for r in lrows] == pytest.approx(list(land["objective"].ravel()),
+                                                         rel=1e-9)
+    runs = op.time_runs(final_time=30)
+    text = (cli.dir / "op" / "report.md").read_text()
+    for which, label in (("base", "base"), ("best", "optimum")):
+        line = next(ln for ln in text.splitlines() if ln.startswith(f"| {label} | ")
+                    and ln.count("|") == 6)
+        first, last, rate = (float(v) for v in line.split("|")[2:5])
+        assert runs[which].status == "ok"
+        assert runs[which].first_peak == pytest.approx(first, rel=1e-3)
+        assert runs[which].rate == pytest.approx(rate, rel=1e-3)
 
 
 def test_optimize_refuses_and_stops():
