@@ -317,8 +317,15 @@ enum br_status br_optimize(const struct br_params *base, const struct br_design_
     const size_t n = (size_t)pb->nvar;
     double x0[BR_DESIGN_MAX];
     for (int i = 0; i < pb->nvar; i++) {
-        br_params_get_value(base, pb->var[i].name, &x0[i], NULL);
-        x0[i] = fmin(fmax(x0[i], pb->var[i].lo), pb->var[i].hi);
+        const struct br_design_var *v = &pb->var[i];
+        double own;
+        br_params_get_value(base, v->name, &own, NULL);
+        x0[i] = fmin(fmax(own, v->lo), v->hi);
+        if (x0[i] != own && hooks)
+            br_hooks_warn(&hooks->hooks,
+                          "the case's %s = %g lies outside [%g, %g]: the base design and the "
+                          "first start take %g",
+                          v->name, own, v->lo, v->hi, x0[i]);
     }
     st = br_design_evaluate(base, pb, x0, &out->start, err);
     if (st) return st;

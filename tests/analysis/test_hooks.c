@@ -109,5 +109,32 @@ int main(void)
         CHECK(mp.warnings == 0, "a map's runs take no rows: no aliasing warning");
         br_model_free(m);
     }
+
+    /* an optimisation whose case lies outside a design parameter's bounds says where its
+     * first start went; one inside them says nothing */
+    br_params_case("damped34-released", &p, NULL);
+    for (int outside = 0; outside < 2; outside++) {
+        struct br_design_problem pb = {0};
+        pb.nvar = 1;
+        snprintf(pb.var[0].name, sizeof pb.var[0].name, "hinge_freq");
+        pb.var[0].lo = outside ? 0.01 : 0.001; /* the case's: 0.008 Hz */
+        pb.var[0].hi = 0.1;
+        pb.objective = BR_OBJECTIVE_DECAY;
+        pb.method = BR_OPTIMIZER_SIMPLEX;
+        pb.starts = 1;
+        pb.max_iter = 2;
+        pb.tol = 1e-5;
+        pb.seed = 1;
+        struct seen op = {0};
+        struct br_optimize_hooks oh = {{&op, progress, warning, NULL}, NULL, NULL};
+        struct br_optimize_result res;
+        CHECK(br_optimize(&p, &pb, &oh, &res, &err) == BR_OK, "the search runs");
+        CHECK(op.warnings == outside, outside ? "one warning: clamped" : "no warning: inside");
+        if (outside)
+            CHECK(strstr(op.warning, "hinge_freq = 0.008") && strstr(op.warning, "take 0.01"),
+                  "the warning names the value and where the start went");
+        CHECK(!strcmp(op.unit, "starts") && op.done == 1 && op.total == 1,
+              "progress in starts: 1 of 1 at the end");
+    }
     return check_summary();
 }
