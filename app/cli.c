@@ -77,46 +77,6 @@ static int count_names(const char *const *names)
 }
 
 /* parameters that do nothing under the numerics in use: refused, not silently ignored */
-static int check_effect(const struct cli_case *c, const char *name)
-{
-    const struct br_params *p = &c->p;
-    const char *why = NULL;
-    if (p->quadrature == BR_QUAD_POLAR_GAUSS &&
-        (!strcmp(name, "elements") || !strcmp(name, "elements_x") || !strcmp(name, "elements_y")))
-        why = "the memo grid's elements; this run uses polar Gauss elements (gauss_radial, "
-              "gauss_angular; quadrature=memo or --memo-numerics selects the memo grid)";
-    else if (p->quadrature == BR_QUAD_MEMO_GRID &&
-             (!strcmp(name, "gauss_radial") || !strcmp(name, "gauss_angular")))
-        why = "polar Gauss nodes; this run uses the memo grid (elements; quadrature=gauss "
-              "selects polar Gauss)";
-    else if (br_beam_collimated(p->beam) == 1 &&
-             (!strcmp(name, "distance") || !strncmp(name, "source_", 7) ||
-              !strncmp(name, "power_index", 11)))
-        why = "the point source's; this run's beam is collimated (beam_x, beam_y, beam_tilt_x, "
-              "beam_tilt_y place its axis)";
-    else if (strcmp(p->shape_kind, "polynomial") &&
-             (!strncmp(name, "shape_c", 7) || !strcmp(name, "height")) &&
-             /* the groove has the cone's two: its faces z = c0 + c1 |x| / a */
-             !(!strcmp(p->shape_kind, "groove") &&
-               (!strcmp(name, "height") || !strcmp(name, "shape_c0") ||
-                !strcmp(name, "shape_c1"))))
-        why = "the polynomial's coefficients; this run's shape is another kind (shape=polynomial "
-              "selects the memo's)";
-    else if (p->frame == BR_FRAME_FREE && !strcmp(name, "gravity"))
-        why = "gravity; in free flight the beam's acceleration takes its place (frame=levitation "
-              "selects gravity)";
-    else if (p->integrator == BR_INTEGRATOR_RK8PD && !strcmp(name, "step"))
-        why = "RK4's fixed step; this run uses the adaptive integrator (max_step, tolerance; "
-              "integrator=rk4 or --memo-numerics selects RK4)";
-    else if (p->integrator == BR_INTEGRATOR_RK4 &&
-             (!strcmp(name, "max_step") || !strcmp(name, "tolerance")))
-        why = "the adaptive integrator's; this run uses fixed-step RK4 (step; integrator=rk8pd "
-              "selects the adaptive one)";
-    if (!why) return 0;
-    fprintf(stderr, "beamrider: --set %s has no effect: it sets %s\n", name, why);
-    return -1;
-}
-
 int cli_common_option(struct cli_case *c, int opt, const char *arg)
 {
     switch (opt) {
@@ -239,7 +199,11 @@ int cli_load(struct cli_case *c)
         char name[128];
         size_t n = strcspn(c->sets[i], "=");
         snprintf(name, sizeof name, "%.*s", (int)n, c->sets[i]);
-        if (check_effect(c, name)) return EXIT_BAD_INPUT;
+        const char *why = br_param_no_effect(&c->p, name);
+        if (why) {
+            fprintf(stderr, "beamrider: --set %s has no effect: it sets %s\n", name, why);
+            return EXIT_BAD_INPUT;
+        }
     }
     s = br_params_check(&c->p, &err);
     if (s) {

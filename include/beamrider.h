@@ -1213,6 +1213,14 @@ void br_stability_frequencies(const struct br_stability *st, double *pendulum_lo
  * takes from the defaults and the command line's --set - and for an unknown name. */
 int br_case_holds(const char *name);
 
+/* Why setting the parameter `name` changes nothing in a run of p - what it sets and what p
+ * uses instead ("the memo grid's elements; this run uses polar Gauss elements (...)"), or NULL
+ * when it takes effect: the memo grid's counts with polar Gauss and the other way round, the
+ * point source's with a collimated beam, the polynomial's coefficients with another shape,
+ * gravity in free flight, RK4's step with an adaptive integrator and the adaptive one's with a
+ * fixed step. */
+const char *br_param_no_effect(const struct br_params *p, const char *name);
+
 /* The rays of a map over the grid `axes` (the first its x0): out to the farther end of the
  * first axis, bracketed at its step, bisected to a 64th of the step (br_domain_rays' rmax, dr
  * and tol). */

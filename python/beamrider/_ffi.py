@@ -142,6 +142,7 @@ const struct br_param_info *br_param_at(int index);
 const struct br_param_info *br_param_find(const char *name);
 int br_param_is_component(const char *name);
 int br_case_holds(const char *name);
+const char *br_param_no_effect(const struct br_params *p, const char *name);
 enum br_status br_params_set(struct br_params *p, const char *name, const char *value,
                              struct br_error *err);
 enum br_status br_params_set_value(struct br_params *p, const char *name, double value,

@@ -146,6 +146,13 @@ class Params(collections.abc.MutableMapping):
             st = lib.br_params_set(self._p, key, str(value).encode(), err)
         check(st, err)
 
+    def no_effect(self, name):
+        """Why setting `name` changes nothing in a run of these parameters (what it sets and
+        what they use instead), or None when it takes effect: the command line refuses such a
+        --set."""
+        why = lib.br_param_no_effect(self._p, name.encode())
+        return _text(why)
+
     def __delitem__(self, name):
         raise TypeError("parameters cannot be removed; set a value instead")
 

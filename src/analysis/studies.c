@@ -1,6 +1,7 @@
 /* what the studies decide beyond running points: when a boundary mirrors into four quadrants,
  * how the shares of a map run on several processes merge, the fast numerics and default axes of
- * a map, a sweep's stable ranges and the distinct frequencies of a linearisation. Every client
+ * a map, a sweep's stable ranges, the distinct frequencies of a linearisation and which
+ * parameters a run does not use. Every client
  * (the command line, the Python package) takes them from here, so that they agree. */
 #include <math.h>
 #include <string.h>
@@ -154,3 +155,43 @@ void br_stability_frequencies(const struct br_stability *st, double *pendulum_lo
     *pendulum_high = high;
     *hopping = hop;
 }
+
+/* ---- parameters that do nothing ---------------------------------------------------------- */
+
+const char *br_param_no_effect(const struct br_params *p, const char *name)
+{
+    const char *why = NULL;
+    if (p->quadrature == BR_QUAD_POLAR_GAUSS &&
+        (!strcmp(name, "elements") || !strcmp(name, "elements_x") || !strcmp(name, "elements_y")))
+        why = "the memo grid's elements; this run uses polar Gauss elements (gauss_radial, "
+              "gauss_angular; quadrature=memo, as in the memo's numerics, selects the memo grid)";
+    else if (p->quadrature == BR_QUAD_MEMO_GRID &&
+             (!strcmp(name, "gauss_radial") || !strcmp(name, "gauss_angular")))
+        why = "polar Gauss nodes; this run uses the memo grid (elements; quadrature=gauss "
+              "selects polar Gauss)";
+    else if (br_beam_collimated(p->beam) == 1 &&
+             (!strcmp(name, "distance") || !strncmp(name, "source_", 7) ||
+              !strncmp(name, "power_index", 11)))
+        why = "the point source's; this run's beam is collimated (beam_x, beam_y, beam_tilt_x, "
+              "beam_tilt_y place its axis)";
+    else if (strcmp(p->shape_kind, "polynomial") &&
+             (!strncmp(name, "shape_c", 7) || !strcmp(name, "height")) &&
+             /* the groove has the cone's two: its faces z = c0 + c1 |x| / a */
+             !(!strcmp(p->shape_kind, "groove") &&
+               (!strcmp(name, "height") || !strcmp(name, "shape_c0") ||
+                !strcmp(name, "shape_c1"))))
+        why = "the polynomial's coefficients; this run's shape is another kind (shape=polynomial "
+              "selects the memo's)";
+    else if (p->frame == BR_FRAME_FREE && !strncmp(name, "gravity", 7))
+        why = "gravity; in free flight the beam's acceleration takes its place (frame=levitation "
+              "selects gravity)";
+    else if (br_params_integrator(p)->adaptive && !strcmp(name, "step"))
+        why = "RK4's fixed step; this run uses the adaptive integrator (max_step, tolerance; "
+              "integrator=rk4, as in the memo's numerics, selects RK4)";
+    else if (!br_params_integrator(p)->adaptive &&
+             (!strcmp(name, "max_step") || !strcmp(name, "tolerance")))
+        why = "the adaptive integrator's; this run uses fixed-step RK4 (step; integrator=rk8pd "
+              "selects the adaptive one)";
+    return why;
+}
+

@@ -24,6 +24,18 @@ def test_table_matches_the_command_line(cli):
     assert sum(i.component for i in table) == 34
 
 
+def test_parameters_that_do_nothing():
+    # the default numerics' polar Gauss elements: the memo grid's count does nothing, and the
+    # memo's numerics turn it round; a collimated beam has no point source
+    p = br.Params.case("fig18")
+    assert "polar Gauss" in p.no_effect("elements") and p.no_effect("span") is None
+    assert "adaptive" in p.no_effect("step") and p.no_effect("tolerance") is None
+    p.update(quadrature="memo", integrator="rk4")
+    assert p.no_effect("elements") is None and "memo grid" in p.no_effect("gauss_radial")
+    assert "fixed-step" in p.no_effect("tolerance")
+    assert "collimated" in br.Params.case("laser-gaussian").no_effect("distance")
+
+
 def test_values_read_back_exactly():
     # the library writes the shortest text that reads back as the same double
     p = br.Params()
