@@ -16,14 +16,6 @@ static const char help[] =
     "margin: the cone height h against tan 30 deg * b = 0.577 b, and the per-element\n"
     "single-bounce check at the null state.\n";
 
-static int is_cone(const struct br_params *p)
-{
-    if (strcmp(p->shape_kind, "polynomial")) return 0;
-    for (int k = 2; k < p->shape_terms; k++)
-        if (p->shape[k] != 0.0) return 0;
-    return p->shape[1] < 0.0;
-}
-
 static void report(const char *name, const struct br_model *m)
 {
     const struct br_params *p = br_model_params(m);
@@ -69,27 +61,18 @@ static void report(const char *name, const struct br_model *m)
                p->power_index[0], p->power_index[1]);
     else
         printf("\n%s: %.4f MW (beam %s)\n", power_kind, br_model_power(m) * 1e-6, p->beam);
-    const int on_axis = p->source[0] == 0 && p->source[1] == 0 && p->beam_offset[0] == 0 &&
-                        p->beam_offset[1] == 0 && p->beam_tilt_deg[0] == 0 &&
-                        p->beam_tilt_deg[1] == 0;
-    if (!memo_beam) {
-        printf("hopping frequency estimate: only for the memo's cos^n beam\n");
-    } else if (p->half_span[0] == p->half_span[1] && p->power_index[0] == p->power_index[1] &&
-               on_axis) {
-        double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1] +
-                        p->gravity[2] * p->gravity[2]);
-        double w = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0], g);
+    double w, h, limit;
+    struct br_error err;
+    if (br_params_hop_estimate(p, &w, &err) == BR_OK)
         printf("hopping frequency estimate: %.4f rad/s (%.4f Hz; nearly flat reflector)\n", w,
                w / (2 * M_PI));
-    } else {
-        printf("hopping frequency estimate: only for a circular reflector in a circular beam\n");
-    }
-    double b = fmin(p->half_span[0], p->half_span[1]), limit = tan(M_PI / 6) * b;
-    if (is_cone(p))
+    else
+        printf("hopping frequency estimate: none: %s\n", err.message);
+    int single = br_params_cone_single_bounce(p, &h, &limit);
+    if (single >= 0)
         printf("multiple reflections: cone height h = %.4g m against 0.577 b = %.4g m: %s "
                "(margin %+.4g m)\n",
-               -p->shape[1], limit, -p->shape[1] < limit ? "single bounce" : "VIOLATED",
-               limit + p->shape[1]);
+               h, limit, single ? "single bounce" : "VIOLATED", limit - h);
     else
         printf("multiple reflections: not a cone, the planar condition h < 0.577 b does not "
                "apply\n");

@@ -1221,6 +1221,17 @@ int br_case_holds(const char *name);
  * fixed step. */
 const char *br_param_no_effect(const struct br_params *p, const char *name);
 
+/* The memo's hopping-frequency estimate (br_hop_estimate) for the case p, rad/s into *w; NaN
+ * and BR_ERR_UNSUPPORTED with the reason unless the beam is the memo's cos^n point source on
+ * the reflector's axis and reflector and beam are circular. */
+enum br_status br_params_hop_estimate(const struct br_params *p, double *w, struct br_error *err);
+
+/* The memo's single-bounce condition for a cone z = c0 + c1 r (c1 < 0): its height h = -c1
+ * below tan 30 deg b = 0.577 b (b the smaller half-span), when no ray reflected off a flat
+ * facet meets the cone again. 1 when it holds, 0 when it is violated, -1 (NaNs) when the shape
+ * is not a cone; *height and *limit in m. */
+int br_params_cone_single_bounce(const struct br_params *p, double *height, double *limit);
+
 /* The rays of a map over the grid `axes` (the first its x0): out to the farther end of the
  * first axis, bracketed at its step, bisected to a 64th of the step (br_domain_rays' rmax, dr
  * and tol). */

@@ -143,6 +143,8 @@ const struct br_param_info *br_param_find(const char *name);
 int br_param_is_component(const char *name);
 int br_case_holds(const char *name);
 const char *br_param_no_effect(const struct br_params *p, const char *name);
+enum br_status br_params_hop_estimate(const struct br_params *p, double *w, struct br_error *err);
+int br_params_cone_single_bounce(const struct br_params *p, double *height, double *limit);
 enum br_status br_params_set(struct br_params *p, const char *name, const char *value,
                              struct br_error *err);
 enum br_status br_params_set_value(struct br_params *p, const char *name, double value,

@@ -153,6 +153,20 @@ class Params(collections.abc.MutableMapping):
         why = lib.br_param_no_effect(self._p, name.encode())
         return _text(why)
 
+    def hop_estimate(self):
+        """The memo's hopping-frequency estimate for a nearly flat reflector, rad/s; None (the
+        reason in `beamrider info`) unless the beam is the memo's cos^n point source on the axis
+        of a circular reflector in a circular beam."""
+        w = ffi.new("double *")
+        return w[0] if lib.br_params_hop_estimate(self._p, w, ffi.NULL) == lib.BR_OK else None
+
+    def cone_single_bounce(self):
+        """The memo's single-bounce condition for a cone: (height h, limit 0.577 b, holds), m;
+        None when the shape is not a cone."""
+        h, limit = ffi.new("double *"), ffi.new("double *")
+        holds = lib.br_params_cone_single_bounce(self._p, h, limit)
+        return None if holds < 0 else (h[0], limit[0], bool(holds))
+
     def __delitem__(self, name):
         raise TypeError("parameters cannot be removed; set a value instead")
 

@@ -195,3 +195,35 @@ const char *br_param_no_effect(const struct br_params *p, const char *name)
     return why;
 }
 
+/* ---- the memo's estimates -------------------------------------------------------------------- */
+
+enum br_status br_params_hop_estimate(const struct br_params *p, double *w, struct br_error *err)
+{
+    *w = NAN;
+    if (strcmp(p->beam, "cosn"))
+        return br_fail(err, BR_ERR_UNSUPPORTED, "beam",
+                       "the hopping estimate is only for the memo's cos^n beam, not the %s beam",
+                       p->beam);
+    const int on_axis = p->source[0] == 0 && p->source[1] == 0 && p->beam_offset[0] == 0 &&
+                        p->beam_offset[1] == 0 && p->beam_tilt_deg[0] == 0 &&
+                        p->beam_tilt_deg[1] == 0;
+    if (p->half_span[0] != p->half_span[1] || p->power_index[0] != p->power_index[1] || !on_axis)
+        return br_fail(err, BR_ERR_UNSUPPORTED, "span",
+                       "the hopping estimate is only for a circular reflector in a circular beam "
+                       "on its axis");
+    const double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1] +
+                          p->gravity[2] * p->gravity[2]);
+    *w = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0], g);
+    return BR_OK;
+}
+
+int br_params_cone_single_bounce(const struct br_params *p, double *height, double *limit)
+{
+    *height = *limit = NAN;
+    if (strcmp(p->shape_kind, "polynomial") || !(p->shape[1] < 0.0)) return -1;
+    for (int k = 2; k < p->shape_terms; k++)
+        if (p->shape[k] != 0.0) return -1;
+    *height = -p->shape[1];
+    *limit = tan(M_PI / 6) * fmin(p->half_span[0], p->half_span[1]);
+    return *height < *limit;
+}

@@ -121,10 +121,10 @@ check "[ $? -eq 2 ] && nothing_written &&
 # info: the memo's hopping estimate and source line only for the memo's beam on the axis
 "$br" info --set beam=gaussian --set beam_waist=0.2 > info.txt 2>&1
 check "grep -q '^levitation power: .* MW (beam gaussian)' info.txt &&
-       grep -q '^hopping frequency estimate: only for the memo' info.txt" \
+       grep -q '^hopping frequency estimate: none: .* only for the memo' info.txt" \
   "info: a collimated beam gets no source line and no hopping estimate"
 "$br" info --set beam_x=0.01 > info.txt 2>&1
-check "grep -q '^hopping frequency estimate: only for a circular' info.txt" \
+check "grep -q '^hopping frequency estimate: none: .* only for a circular' info.txt" \
   "info: no hopping estimate for a source moved off the axis"
 "$br" info > info.txt 2>&1
 check "grep -q '^hopping frequency estimate: 6.6092 rad/s' info.txt" "info: the memo's estimate"

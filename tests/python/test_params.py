@@ -24,6 +24,16 @@ def test_table_matches_the_command_line(cli):
     assert sum(i.component for i in table) == 34
 
 
+def test_the_memos_estimates_as_info_gives_them(cli):
+    text = cli("info", "--case", "fig18").stdout
+    p = br.Params.case("fig18")
+    assert f"hopping frequency estimate: {p.hop_estimate():.4f} rad/s" in text
+    h, limit, holds = p.cone_single_bounce()
+    assert holds and f"cone height h = {h:.4g} m against 0.577 b = {limit:.4g} m" in text
+    assert br.Params.case("laser-gaussian").hop_estimate() is None
+    assert br.Params.case("fig18", shape_c2=-1).cone_single_bounce() is None
+
+
 def test_parameters_that_do_nothing():
     # the default numerics' polar Gauss elements: the memo grid's count does nothing, and the
     # memo's numerics turn it round; a collimated beam has no point source
