@@ -477,8 +477,9 @@ struct br_hooks cli_hooks(struct cli_progress *pg, const volatile sig_atomic_t *
 
 void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces)
 {
-    if (r->bounce_checks == 0) return;
-    if (r->bounce_checks_hit == 0) {
+    const char *verdict = br_sim_bounce_verdict(r, bounces);
+    if (!verdict) return;
+    if (!strcmp(verdict, "none")) {
         fprintf(fp, "multiple reflections: none - every reflected ray escapes (%ld checks)\n",
                 r->bounce_checks);
         return;
@@ -490,14 +491,14 @@ void cli_bounce_report(FILE *fp, const struct br_sim_report *r, int bounces)
             "at t = %.6g s, element %d)\n",
             most, r->bounce_elements_max, mean, r->bounce_checks, r->bounce_checks_hit,
             r->first_violation_t, r->first_violation_element);
-    if (bounces > 1)
+    if (!strcmp(verdict, "traced"))
         fprintf(fp, "multiple reflections: traced - the force includes up to %d hits of every "
                     "ray that strikes again (bounces = %d)\n",
                 bounces, bounces);
-    else if (most < 0.1)
+    else if (!strcmp(verdict, "negligible"))
         fprintf(fp, "multiple reflections: negligible - the single-bounce model treats that power "
                     "as escaping, so the radiation force is off by less than 0.1%%\n");
-    else if (most < 1.0)
+    else if (!strcmp(verdict, "small"))
         fprintf(fp, "multiple reflections: small - the single-bounce model treats that power as "
                     "escaping, so the radiation force is off by up to about that share (--set "
                     "bounces=2 traces it)\n");

@@ -520,6 +520,13 @@ struct br_sim_report {
     int first_violation_element; /* -1 when none */
 };
 
+/* What a run's single-bounce measurement means for its force: NULL when nothing was measured;
+ * "none" (every reflected ray escaped), "traced" (bounces > 1: the force includes the rays
+ * that strike again), or, for the single-bounce model, which treats that power as escaping,
+ * "negligible" (the largest share striking again below 0.1 %: the force off by less than
+ * that), "small" (below 1 %) or "significant". */
+const char *br_sim_bounce_verdict(const struct br_sim_report *r, int bounces);
+
 /* A start the run can compute with: every quantity of its row and its derivative finite;
  * otherwise BR_ERR_INPUT naming "Reflector Initial State" (br_simulate checks it too). */
 enum br_status br_state_check(const struct br_model *m, const struct br_state *s,

@@ -100,7 +100,7 @@ class Simulation:
 
     columns = COLUMNS
 
-    def __init__(self, table, state, report):
+    def __init__(self, table, state, report, bounces=1):
         self.table = table
         self.state = state
         self.t = table["time_s"]
@@ -117,7 +117,10 @@ class Simulation:
             "fraction_max": report.bounce_fraction_max,
             "fraction_mean": report.bounce_fraction_mean,
             "first_violation_t": report.first_violation_t,
-            "first_violation_element": report.first_violation_element}
+            "first_violation_element": report.first_violation_element,
+            # what it means for the force: "none", "traced", "negligible", "small",
+            # "significant" (None: not measured)
+            "verdict": _string(lib.br_sim_bounce_verdict(report, bounces))}
 
     @property
     def ok(self):
@@ -174,7 +177,7 @@ def simulate(params, progress=None):
                         dtype=_ROW).view(np.recarray)
     state = np.frombuffer(_owned(states[0], record, count * BR_STATE_MAX),
                           dtype=np.float64).reshape(count, BR_STATE_MAX)[:, :s.n]
-    result = Simulation(rec, state, report)
+    result = Simulation(rec, state, report, p.bounces)
     if control.keyboard:
         raise Interrupted(result)
     return result

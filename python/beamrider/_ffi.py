@@ -209,6 +209,7 @@ struct br_sim_report {
     double first_violation_t;
     int first_violation_element;
 };
+const char *br_sim_bounce_verdict(const struct br_sim_report *r, int bounces);
 enum br_status br_state_check(const struct br_model *m, const struct br_state *s,
                               struct br_error *err);
 enum br_status br_simulate(const struct br_model *m, struct br_state *s,

@@ -260,6 +260,15 @@ static enum br_status adaptive_steps(const struct br_model *m, struct br_integra
     return status;
 }
 
+const char *br_sim_bounce_verdict(const struct br_sim_report *r, int bounces)
+{
+    if (r->bounce_checks == 0) return NULL;
+    if (r->bounce_checks_hit == 0) return "none";
+    if (bounces > 1) return "traced";
+    if (r->bounce_fraction_max < 1e-3) return "negligible";
+    return r->bounce_fraction_max < 1e-2 ? "small" : "significant";
+}
+
 enum br_status br_state_check(const struct br_model *m, const struct br_state *s,
                               struct br_error *err)
 {

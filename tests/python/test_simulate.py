@@ -91,6 +91,20 @@ def test_progress_can_stop_the_run():
     assert calls and all(tf == 50 for _, tf in calls)
 
 
+@pytest.mark.parametrize("height,bounces", [(0.05, 1), (0.065, 1), (0.09, 1), (0.09, 2)])
+def test_multiple_reflections_judged_as_the_cli(cli, height, bounces):
+    sets = [f"height={height}", f"bounces={bounces}", "final_time=1"]
+    r = cli("simulate", "--case", "fig18", "--no-plot", "--out", "run",
+            *[a for s in sets for a in ("--set", s)], check=False)
+    text = r.stdout + r.stderr
+    said = [ln.split(":", 1)[1].split()[0] for ln in text.splitlines()
+            if ln.startswith("multiple reflections: ")
+            and not ln.startswith("multiple reflections: up to ")]
+    sim = br.simulate(br.Params.case("fig18", height=height, bounces=bounces, final_time=1))
+    # the CLI's words: none, traced, negligible, small, SIGNIFICANT
+    assert said and said[0].lower() == sim.bounce["verdict"]
+
+
 def test_the_library_warns_of_rows_that_alias_the_fastest_mode():
     # the Figure-18 vehicle's hop is near 1.1 Hz: rows a second apart cannot show it
     with pytest.warns(br.BeamriderWarning, match="alias.*output_dt=0.05"):
