@@ -445,7 +445,11 @@ def boundary_quadrants(params, x, y):
 class DomainMap:
     """A basin map: `axes` (names), `values` (one array per axis over the grid), `status`
     (words), `status_code`, `t_end` (s) and `bounded` (bool), each of the grid's shape
-    ([i1, i0] for two axes: rows along the second)."""
+    ([i1, i0] for two axes: rows along the second). With rays, `ray_angle` (rad, 2 pi k / K)
+    and `ray_radius` (m, the boundary bisected along each ray of the (x0, y0) plane; NaN where
+    none was crossed); else both None."""
+
+    ray_angle = ray_radius = None
 
     def __init__(self, names, counts, pts, total):
         shape = tuple(reversed(counts))
@@ -464,11 +468,14 @@ class DomainMap:
                 f"{self.bounded.size} bounded)")
 
 
-def domain(params, axes=None, fast=False, progress=None, threads=None):
+def domain(params, axes=None, fast=False, rays=0, ray_tol=None, progress=None, threads=None):
     """A complete basin map over one to three initial-state parameters
     (`axes` = {"x0": (-0.1, 0.1, 0.01), "y0": (...)}; default x0, y0 over +-bound_radius in
     tenths, as the command line). `fast`: the command line's --fast numerics (polar Gauss 6 x
-    24, rk8pd at 1e-8). `progress(done, total)`; True stops it."""
+    24, rk8pd at 1e-8). `rays` = K: the boundary bisected along K rays from the origin of the
+    (x0, y0) plane too, out to the first axis's farther end in its steps, to `ray_tol` m
+    (default a 64th of the step), as --rays and --ray-tol. `progress(done, total)` for the
+    points, then the rays; True stops it."""
     if fast:
         params = params.copy()
         lib.br_params_use_fast_numerics(params._p)
@@ -485,6 +492,12 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     check(lib.br_domain_check_axes(c, len(items), err), err)
     check(lib.br_grid_count(c, len(items), ffi.sizeof("struct br_domain_point"), total, err),
           err)
+    reach = ffi.new("double[3]")  # the rays' rmax, dr, tol
+    lib.br_domain_rays_default(c, reach, reach + 1, reach + 2)
+    if ray_tol is not None:
+        reach[2] = float(ray_tol)
+    if rays:
+        check(lib.br_domain_rays_check(int(rays), reach[0], reach[1], reach[2], err), err)
     counts = [lib.br_sweep_axis_count(ffi.addressof(c, i)) for i in range(len(items))]
     pts = ffi.new("struct br_domain_point[]", total[0])
     cache = made("struct br_domain_cache", lib.br_domain_cache_create, lib.br_domain_cache_free,
@@ -493,12 +506,21 @@ def domain(params, axes=None, fast=False, progress=None, threads=None):
     hooks = _hooks(control)
     _threads(threads)
     st = control.run(lambda: lib.br_domain_map(model._m, c, len(items), pts, cache, hooks, err))
+    radius = np.full(int(rays), np.nan)
+    if rays and not st:
+        st = control.run(lambda: lib.br_domain_rays(
+            model._m, int(rays), reach[0], reach[1], reach[2], ffi.from_buffer("double[]", radius),
+            cache, hooks, err))
     control.raise_pending()
     if control.keyboard:
         raise Interrupted(None)
     if st:
         raise model._error(st, err)
-    return DomainMap([k for k, _ in items], counts, pts, total[0])
+    result = DomainMap([k for k, _ in items], counts, pts, total[0])
+    if rays:
+        result.ray_angle = 2 * np.pi * np.arange(int(rays)) / int(rays)
+        result.ray_radius = radius
+    return result
 
 
 _OBJECTIVES = {"decay": lib.BR_OBJECTIVE_DECAY, "domain": lib.BR_OBJECTIVE_DOMAIN,

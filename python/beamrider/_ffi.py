@@ -435,6 +435,13 @@ long br_sim_record_rows(const struct br_sim_record *r, const double **columns,
 
 void br_params_use_fast_numerics(struct br_params *p);
 int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2]);
+void br_domain_rays_default(const struct br_sweep_axis *axes, double *rmax, double *dr,
+                            double *tol);
+enum br_status br_domain_rays_check(int nrays, double rmax, double dr, double tol,
+                                    struct br_error *err);
+enum br_status br_domain_rays(const struct br_model *m, int nrays, double rmax, double dr,
+                              double tol, double *r, struct br_domain_cache *cache,
+                              const struct br_domain_hooks *hooks, struct br_error *err);
 int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
                            double (*ranges)[2], int max);
 const struct br_integrator_type *br_integrator_of(enum br_integrator_kind kind);

@@ -133,6 +133,23 @@ def test_domain_as_the_cli(cli):
     assert d.bounded[2, 2] and not d.bounded.all()
 
 
+def test_domain_rays_as_the_cli(cli):
+    args = ["--case", "p-star", "--set", "final_time=5", "--fast", "--axis", "x0=-0.1:0.1:0.05",
+            "--axis", "y0=-0.1:0.1:0.05", "--rays", "4", "--ray-tol", "0.002"]
+    cli("domain", *args, "--quiet", "--no-plot", "--no-page", "--out", "dr")
+    d = br.domain(br.Params.case("p-star", final_time=5),
+                  {"x0": (-0.1, 0.1, 0.05), "y0": (-0.1, 0.1, 0.05)}, fast=True, rays=4,
+                  ray_tol=0.002)
+    header, rows = read_csv(cli.dir / "dr" / "rays.csv")
+    assert len(rows) == 5  # closed: the first ray again
+    for r, a, rr in zip(rows, d.ray_angle, d.ray_radius):
+        assert float(r[0]) == pytest.approx(np.degrees(a), abs=1e-9)
+        assert float(r[1]) == pytest.approx(rr, rel=1e-9)
+    # P* is symmetric: its four axis rays end alike, inside the map's reach
+    assert np.allclose(d.ray_radius, d.ray_radius[0], rtol=0, atol=0.002)
+    assert 0 < d.ray_radius[0] < 0.1
+
+
 def test_bad_axes_are_input_errors():
     with pytest.raises(br.InputError):
         br.domain(br.Params.case("p-star"), {"span": (0.2, 0.3, 0.05)})
