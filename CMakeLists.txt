@@ -54,7 +54,8 @@ set(BR_SOURCES
   src/io/atomic.c src/io/format.c src/io/run_record.c src/io/case.c src/io/output.c src/io/plot.c src/io/stability_out.c src/io/domain_out.c
   src/physics/drawing.c src/io/animation.c src/io/movie.c src/io/domain_page.c
   src/io/record.c src/io/optimize_out.c src/analysis/studies.c
-  src/physics/spinup.c src/analysis/spinup.c src/io/spinup_out.c)
+  src/physics/spinup.c src/analysis/spinup.c src/io/spinup_out.c
+  src/analysis/series.c src/analysis/searches.c src/analysis/memo_check.c src/io/csv_read.c)
 
 # the pages' templates (HTML and JavaScript kept as such) compiled in as strings
 set(BR_PAGES animation domain viewer)

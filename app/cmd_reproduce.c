@@ -329,52 +329,50 @@ struct sweep_spec {
     const char *memo; /* the memo's ranges, as it gives them */
 };
 
-/* the stable windows of a sweep.csv: the ranges printed and, for the memo table, the first
- * two windows; failed points are counted with their status */
+/* ranges as the report prints them: "from to to, ..." or "none" */
+static void ranges_text(const double (*r)[2], int n, char *buf, size_t size)
+{
+    size_t used = 0;
+    snprintf(buf, size, "none");
+    for (int i = 0; i < n; i++)
+        used += (size_t)snprintf(buf + used, used < size ? size - used : 0, "%s%.6g to %.6g",
+                                 used ? ", " : "", r[i][0], r[i][1]);
+}
+
+/* the stable windows of a sweep's results: the ranges printed and, for the memo table, the
+ * first two windows; failed points are counted with their status */
 static void read_sweep(const char *dir, char *ranges, size_t rsize, char *franges, size_t fsize,
                        double win[2][2], int *nwin, int *failed, char *why, size_t wsize)
 {
-    char path[1300];
-    snprintf(path, sizeof path, "%s/sweep.csv", dir);
-    struct csv c;
     snprintf(ranges, rsize, "none");
     snprintf(franges, fsize, "none");
     *nwin = 0;
     *failed = 0;
     why[0] = '\0';
-    if (csv_open(&c, path)) return;
-    int floquet = strstr(c.line, "floquet_verdict") != NULL;
-    size_t used[2] = {0, 0};
-    double start[2] = {NAN, NAN}, last[2] = {NAN, NAN};
-    char *field[8] = {0};
-    for (;;) {
-        int n = csv_next(&c, field, 8);
-        double x = n ? strtod(field[0], NULL) : NAN;
-        int ok = n > 3 && !strcmp(field[1], "ok");
-        if (n && !ok) {
-            (*failed)++;
-            if (!why[0]) snprintf(why, wsize, "%s at %g", n > 1 ? field[1] : "no result", x);
-        }
-        for (int t = 0; t < (floquet ? 2 : 1); t++) {
-            const char *verdict = ok ? (t && n > 5 && field[5][0] ? field[5] : field[3]) : "";
-            int stable = ok && strcmp(verdict, "unstable") != 0;
-            if (stable) {
-                if (isnan(start[t])) start[t] = x;
-                last[t] = x;
-            }
-            if ((!stable || !n) && !isnan(start[t])) {
-                char *buf = t ? franges : ranges;
-                size_t size = t ? fsize : rsize;
-                used[t] += (size_t)snprintf(buf + used[t], used[t] < size ? size - used[t] : 0,
-                                            "%s%.6g to %.6g", used[t] ? ", " : "", start[t],
-                                            last[t]);
-                if (t == 0 && *nwin < 2) win[*nwin][0] = start[t], win[*nwin][1] = last[t], (*nwin)++;
-                start[t] = NAN;
-            }
-        }
-        if (!n) break;
+    struct br_sweep_point *pts;
+    int n;
+    struct br_error err;
+    if (br_sweep_read_csv(dir, &pts, &n, &err)) {
+        fprintf(stderr, "reproduce: %s\n", err.message);
+        return;
     }
-    fclose(c.fp);
+    enum { MAX_RANGES = 64 };
+    double r[MAX_RANGES][2];
+    int count = br_sweep_stable_ranges(pts, n, 0, r, MAX_RANGES);
+    ranges_text((const double(*)[2])r, count < MAX_RANGES ? count : MAX_RANGES, ranges, rsize);
+    for (*nwin = 0; *nwin < 2 && *nwin < count; (*nwin)++)
+        win[*nwin][0] = r[*nwin][0], win[*nwin][1] = r[*nwin][1];
+    int floquet = 0;
+    for (int i = 0; i < n; i++) floquet |= pts[i].has_floquet;
+    if (floquet) {
+        count = br_sweep_stable_ranges(pts, n, 1, r, MAX_RANGES);
+        ranges_text((const double(*)[2])r, count < MAX_RANGES ? count : MAX_RANGES, franges, fsize);
+    }
+    int first;
+    *failed = br_sweep_failures(pts, n, &first);
+    if (*failed)
+        snprintf(why, wsize, "%s at %g", br_status_string(pts[first].status), pts[first].value[0]);
+    br_sweep_points_free(pts);
 }
 
 static void sweep(struct study *s, const struct sweep_spec *w)
@@ -614,56 +612,43 @@ static void boundaries(struct study *s)
 
 /* ---- time simulations ---------------------------------------------------------------------- */
 
-/* the envelope of the Figure-18 run: largest |x|, |y| of the reflector CM, z range, tilt */
-static void envelope(struct study *s, const char *dir)
+/* columns of a run's simulation.csv (their messages on standard error when it cannot be read) */
+static int read_run(const char *dir, const char *const *names, int n, struct br_columns *c)
 {
     char path[1300];
     snprintf(path, sizeof path, "%s/simulation.csv", dir);
-    struct csv c;
+    struct br_error err;
+    if (!br_columns_read_csv(path, names, n, c, &err)) return 0;
+    fprintf(stderr, "reproduce: %s\n", err.message);
+    return -1;
+}
+
+/* the envelope of the Figure-18 run: largest |x|, |y| of the reflector CM, z range, tilt */
+static void envelope(struct study *s, const char *dir)
+{
+    static const char *const names[] = {"refl_x_m", "refl_y_m", "refl_z_m", "tilt_deg"};
     struct findings *f = &s->f;
     f->envelope_x = f->envelope_y = f->envelope_tilt = NAN;
-    if (csv_open(&c, path)) return;
-    double x = 0, y = 0, zlo = INFINITY, zhi = -INFINITY, tilt = 0;
-    char *field[16];
-    int rows = 0;
-    while (csv_next(&c, field, 16) >= 12) {
-        x = fmax(x, fabs(strtod(field[1], NULL)));
-        y = fmax(y, fabs(strtod(field[2], NULL)));
-        double z = strtod(field[3], NULL);
-        zlo = fmin(zlo, z), zhi = fmax(zhi, z);
-        tilt = fmax(tilt, strtod(field[11], NULL));
-        rows++;
-    }
-    fclose(c.fp);
-    if (!rows) return;
-    f->envelope_x = x, f->envelope_y = y, f->envelope_z[0] = zlo, f->envelope_z[1] = zhi;
-    f->envelope_tilt = tilt;
+    struct br_columns c;
+    if (read_run(dir, names, 4, &c)) return;
+    const double *v = c.value;
+    long n = c.nrows;
+    struct br_envelope e;
+    br_series_envelope(v, v + n, v + 2 * n, v + 3 * n, n, &e);
+    br_columns_free(&c);
+    f->envelope_x = e.x_max, f->envelope_y = e.y_max, f->envelope_z[0] = e.z_min;
+    f->envelope_z[1] = e.z_max, f->envelope_tilt = e.tilt_max;
 }
 
 /* the slider run's vertical decay: least squares on log(peak of z - z0) after the first 2 s */
 static double decay_time(const char *dir, double cz0)
 {
-    char path[1300];
-    snprintf(path, sizeof path, "%s/simulation.csv", dir);
-    struct csv c;
-    if (csv_open(&c, path)) return NAN;
-    double z1 = 0, z2 = 0, t1 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int rows = 0, used = 0;
-    char *field[8];
-    while (csv_next(&c, field, 8) >= 7) {
-        double t = strtod(field[0], NULL), z = strtod(field[6], NULL) - cz0;
-        if (rows > 2 && z1 > z && z1 > z2 && z1 > 0 && t1 >= 2.0) {
-            double ly = log(z1);
-            sx += t1, sy += ly, sxx += t1 * t1, sxy += t1 * ly;
-            used++;
-        }
-        z2 = z1, z1 = z, t1 = t;
-        rows++;
-    }
-    fclose(c.fp);
-    if (used < 3) return NAN;
-    double slope = (used * sxy - sx * sy) / (used * sxx - sx * sx);
-    return -1 / slope;
+    static const char *const names[] = {"time_s", "cm_z_m"};
+    struct br_columns c;
+    if (read_run(dir, names, 2, &c)) return NAN;
+    double tau = br_series_decay_time(c.value, c.value + c.nrows, c.nrows, cz0, 2.0);
+    br_columns_free(&c);
+    return tau;
 }
 
 static void simulation_result(struct study *s, int rc, const char *reason)
@@ -736,10 +721,7 @@ static void simulations(struct study *s)
         snprintf(dir, sizeof dir, "%s/slider", s->out);
         s->f.slider_tau = rc == EXIT_OK ? decay_time(dir, v.cm[2]) : NAN;
         if (!br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err)) {
-            double slow = -INFINITY;
-            for (int i = 0; i < st.n; i++)
-                if (st.mode[i].kind == BR_MODE_SLIDER || st.mode[i].kind == BR_MODE_HOPPING)
-                    slow = fmax(slow, st.mode[i].re);
+            double slow = br_stability_slowest_vertical(&st);
             md(s, "The slowest vertical mode of the linearisation decays at %.3f 1/s: time "
                   "constant %.3f s. The simulation's envelope (least squares on the logarithm of "
                   "the vehicle CM's upward peaks after the first 2 s) gives %.3f s, %+.2f %% from "
@@ -811,55 +793,21 @@ static void convergence(struct study *s)
 
 /* ---- the memo's numbers beside beamrider's --------------------------------------------------- */
 
-/* the memo's printed numbers: the reference this report compares against */
-static const struct memo_number {
-    const char *quantity;
-    double value;
-    const char *text; /* as the memo prints it */
-    double half_digit; /* half a unit of the memo's last printed digit */
-} memo_numbers[] = {
-    {"Figure-18 case: levitation power (MW)", 663, "663", 0.5},
-    {"Figure-18 case: vehicle mass (g)", 7.07, "7.07", 0.005},
-    {"Figure-18 case: reflector mass (g)", 0.22, "0.22", 0.005},
-    {"Figure-18 case: reflector area (cm^2)", 434, "~434", 0.5},
-    {"Figure-18 case: vehicle CM z at the null state (m)", -0.3, "~-0.3", 0.05},
-    {"34 cm released: hinge stiffness k (N m/rad)", 2.368e-7, "2.368e-7", 0.0005e-7},
-    {"34 cm released: hinge damping c (N m s/rad)", 5.654e-8, "5.654e-8", 0.0005e-8},
-    {"34 cm locked: zero eigenvalues (raw 17-state form)", 7, "7", 0.5},
-    {"34 cm locked: eigenvalue pair 1, +-i (rad/s), x2", 1.1646, "1.1646", 0.00005},
-    {"34 cm locked: eigenvalue pair 2, +-i (rad/s), x2", 3.1848, "3.1848", 0.00005},
-    {"34 cm locked: hop eigenvalue, +-i (rad/s)", 6.4547, "6.4547", 0.00005},
-    {"P* hopping estimate (rad/s)", 6.6, "6.6", 0.05},
-    {"P* NS span range 1, lower end (m)", 0.211, "0.211", 0.0005},
-    {"P* NS span range 1, upper end (m)", 0.227, "0.227", 0.0005},
-    {"P* NS span range 2, lower end (m)", 0.283, "0.283", 0.0005},
-    {"P* NS span range 2, upper end (m)", 0.285, "0.285", 0.0005},
-};
-
-enum {
-    MN_POWER, MN_MASS, MN_REFL_MASS, MN_AREA, MN_CMZ, MN_K, MN_C, MN_ZEROS, MN_P1, MN_P2, MN_HOP,
-    MN_HOP_EST, MN_NS1_LO, MN_NS1_HI, MN_NS2_LO, MN_NS2_HI, MN_COUNT
-};
-
-static void memo_row(struct study *s, int i, double ours, const char *ours_text, double tol,
+static void memo_row(struct study *s, enum br_memo_quantity i, double ours, double tol,
                      const char *why)
 {
-    const struct memo_number *q = &memo_numbers[i];
+    const struct br_memo_number *q = br_memo_number(i);
     char val[64], diff[64];
-    if (ours_text) snprintf(val, sizeof val, "%s", ours_text);
-    else if (isnan(ours)) snprintf(val, sizeof val, "not computed");
+    if (isnan(ours)) snprintf(val, sizeof val, "not computed");
     else snprintf(val, sizeof val, "%.6g", ours);
     if (isnan(ours)) snprintf(diff, sizeof diff, "-");
     else if (q->value != 0)
         snprintf(diff, sizeof diff, "%+.3g (%+.2f %%)", ours - q->value,
                  100 * (ours - q->value) / fabs(q->value));
     else snprintf(diff, sizeof diff, "%+.3g", ours - q->value);
-    /* agreement: within the memo's printed digits, or within `tol` (a sweep step; the 1e-9
-     * keeps a difference of exactly one step, 0.212 - 0.211, from failing on its rounding) */
-    double allow = fmax(q->half_digit, tol) * (1 + 1e-9);
     const char *word = isnan(ours) ? "FAILED: not computed"
-                       : fabs(ours - q->value) <= allow ? "agrees"
-                                                        : why;
+                       : br_memo_agrees(i, ours, tol) ? "agrees"
+                                                      : why;
     md(s, "| %s | %s | %s | %s | %s |\n", q->quantity, q->text, val, diff, word);
 }
 
@@ -871,106 +819,42 @@ static void memo_table(struct study *s)
           "5 ms). \"agrees\" means within half a unit of the memo's last printed digit (for the "
           "stable ranges, which the memo read off plots: within one sweep step of this run).\n\n"
           "| quantity | the memo | beamrider | difference | |\n|---|---|---|---|---|\n");
-    double v[MN_COUNT];
-    for (int i = 0; i < MN_COUNT; i++) v[i] = NAN;
-    struct cli_case cc;
-    struct br_model *m = NULL;
-    struct br_error err = {0};
-    double exact_area = NAN;
-    const char *f18[] = {"--case", "fig18", "--memo-numerics"};
-    if (load_case(f18, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
-        struct br_mass_props b;
-        v[MN_POWER] = br_model_power(m) * 1e-6;
-        br_model_mass_props(m, BR_BODY_VEHICLE, &b);
-        v[MN_MASS] = b.mass * 1e3;
-        v[MN_CMZ] = b.cm[2];
-        br_model_mass_props(m, BR_BODY_REFLECTOR, &b);
-        v[MN_REFL_MASS] = b.mass * 1e3;
-        v[MN_AREA] = br_model_area(m) * 1e4;
-        struct br_params g = cc.p; /* the exact cone: polar Gauss is exact to the digits here */
-        g.quadrature = BR_QUAD_POLAR_GAUSS;
-        struct br_model *mg;
-        if (!br_model_create(&g, &mg, &err)) {
-            exact_area = br_model_area(mg) * 1e4;
-            br_model_free(mg);
-        }
-    }
-    br_model_free(m), m = NULL;
-    cli_case_free(&cc);
-    const char *rel[] = {"--case", "damped34-released", "--memo-numerics"};
-    if (load_case(rel, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err))
-        br_model_joint_constants(m, 0, &v[MN_K], &v[MN_C]);
-    br_model_free(m), m = NULL;
-    cli_case_free(&cc);
-    const char *lk[] = {"--case", "damped34", "--memo-numerics"};
-    if (load_case(lk, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
-        struct br_state at;
-        br_state_from_initial(m, &cc.p.linearization, &at);
-        struct br_stability st;
-        if (!br_stability_eigen(m, &at, BR_JACOBIAN_RAW, NULL, &st, &err)) {
-            int zeros = 0, pend = 0;
-            double w[2] = {INFINITY, 0};
-            for (int k = 0; k < st.n; k++) {
-                /* 1e-4 rad/s: the finite-difference noise on structural zeros is ~1e-5 */
-                if (hypot(st.mode[k].re, st.mode[k].im) < 1e-4) zeros++;
-                else if (st.mode[k].im > 0 && st.mode[k].kind == BR_MODE_HOPPING)
-                    v[MN_HOP] = st.mode[k].im;
-                else if (st.mode[k].im > 0 && st.mode[k].kind == BR_MODE_PENDULUM)
-                    w[0] = fmin(w[0], st.mode[k].im), w[1] = fmax(w[1], st.mode[k].im), pend++;
-            }
-            v[MN_ZEROS] = zeros;
-            if (pend) v[MN_P1] = w[0], v[MN_P2] = w[1];
-        }
-    }
-    br_model_free(m), m = NULL;
-    cli_case_free(&cc);
-    const char *ps[] = {"--case", "p-star", "--memo-numerics"};
-    double hop_numerical = NAN;
-    if (load_case(ps, 3, &cc) == EXIT_OK && !br_model_create(&cc.p, &m, &err)) {
-        const struct br_params *p = br_model_params(m);
-        v[MN_HOP_EST] = br_hop_estimate(2 * p->half_span[0], -p->source[2], p->power_index[0],
-                                        -p->gravity[2]);
-        struct br_state at;
-        br_state_from_initial(m, &p->linearization, &at);
-        struct br_stability st;
-        if (!br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err))
-            for (int k = 0; k < st.n; k++)
-                if (st.mode[k].kind == BR_MODE_HOPPING && st.mode[k].im > 0)
-                    hop_numerical = st.mode[k].im;
-    }
-    br_model_free(m), m = NULL;
-    cli_case_free(&cc);
-    if (s->f.span_a_n >= 1) v[MN_NS1_LO] = s->f.span_a[0], v[MN_NS1_HI] = s->f.span_a[1];
-    if (s->f.span_b_n >= 2) v[MN_NS2_LO] = s->f.span_b[0], v[MN_NS2_HI] = s->f.span_b[1];
+    struct br_memo_values mv;
+    struct br_error err;
+    if (br_memo_values(&mv, &err)) fprintf(stderr, "reproduce: memo numbers: %s\n", err.message);
+    double *v = mv.value;
+    const double exact_area = mv.exact_area, hop_numerical = mv.hop_linearized;
+    if (s->f.span_a_n >= 1) v[BR_MEMO_SPAN1_LO] = s->f.span_a[0], v[BR_MEMO_SPAN1_HI] = s->f.span_a[1];
+    if (s->f.span_b_n >= 2) v[BR_MEMO_SPAN2_LO] = s->f.span_b[0], v[BR_MEMO_SPAN2_HI] = s->f.span_b[1];
 
     char why_area[200];
     snprintf(why_area, sizeof why_area,
              "differs: the memo grid's rim elements (first order) lose area; the exact cone "
              "has %.2f cm^2 (polar Gauss)", exact_area);
-    memo_row(s, MN_POWER, v[MN_POWER], NULL, 0, "differs");
-    memo_row(s, MN_MASS, v[MN_MASS], NULL, 0, "differs");
-    memo_row(s, MN_REFL_MASS, v[MN_REFL_MASS], NULL, 0, "differs");
-    memo_row(s, MN_AREA, v[MN_AREA], NULL, 0, why_area);
-    memo_row(s, MN_CMZ, v[MN_CMZ], NULL, 0, "differs");
-    memo_row(s, MN_K, v[MN_K], NULL, 0, "differs");
-    memo_row(s, MN_C, v[MN_C], NULL, 0, "differs");
-    memo_row(s, MN_ZEROS, v[MN_ZEROS], NULL, 0, "differs");
-    memo_row(s, MN_P1, v[MN_P1], NULL, 0, "differs");
-    memo_row(s, MN_P2, v[MN_P2], NULL, 0, "differs");
+    memo_row(s, BR_MEMO_POWER, v[BR_MEMO_POWER], 0, "differs");
+    memo_row(s, BR_MEMO_VEHICLE_MASS, v[BR_MEMO_VEHICLE_MASS], 0, "differs");
+    memo_row(s, BR_MEMO_REFLECTOR_MASS, v[BR_MEMO_REFLECTOR_MASS], 0, "differs");
+    memo_row(s, BR_MEMO_AREA, v[BR_MEMO_AREA], 0, why_area);
+    memo_row(s, BR_MEMO_CM_Z, v[BR_MEMO_CM_Z], 0, "differs");
+    memo_row(s, BR_MEMO_HINGE_K, v[BR_MEMO_HINGE_K], 0, "differs");
+    memo_row(s, BR_MEMO_HINGE_C, v[BR_MEMO_HINGE_C], 0, "differs");
+    memo_row(s, BR_MEMO_ZEROS, v[BR_MEMO_ZEROS], 0, "differs");
+    memo_row(s, BR_MEMO_PENDULUM_1, v[BR_MEMO_PENDULUM_1], 0, "differs");
+    memo_row(s, BR_MEMO_PENDULUM_2, v[BR_MEMO_PENDULUM_2], 0, "differs");
     char why_last[200];
     snprintf(why_last, sizeof why_last, "differs in the memo's last digit: beamrider's %.6f "
              "rounds to %.4f",
-             v[MN_HOP], v[MN_HOP]);
-    memo_row(s, MN_HOP, v[MN_HOP], NULL, 0, why_last);
+             v[BR_MEMO_HOP], v[BR_MEMO_HOP]);
+    memo_row(s, BR_MEMO_HOP, v[BR_MEMO_HOP], 0, why_last);
     char why_hop[200];
     snprintf(why_hop, sizeof why_hop, "differs; the estimate is for a flat reflector: the "
              "hopping mode of the linearisation is at %.3f rad/s", hop_numerical);
-    memo_row(s, MN_HOP_EST, v[MN_HOP_EST], NULL, 0, why_hop);
+    memo_row(s, BR_MEMO_HOP_ESTIMATE, v[BR_MEMO_HOP_ESTIMATE], 0, why_hop);
     const char *plot_why = "differs by more than a sweep step";
-    memo_row(s, MN_NS1_LO, v[MN_NS1_LO], NULL, s->f.span_step_a, plot_why);
-    memo_row(s, MN_NS1_HI, v[MN_NS1_HI], NULL, s->f.span_step_a, plot_why);
-    memo_row(s, MN_NS2_LO, v[MN_NS2_LO], NULL, s->f.span_step_b, plot_why);
-    memo_row(s, MN_NS2_HI, v[MN_NS2_HI], NULL, s->f.span_step_b, plot_why);
+    memo_row(s, BR_MEMO_SPAN1_LO, v[BR_MEMO_SPAN1_LO], s->f.span_step_a, plot_why);
+    memo_row(s, BR_MEMO_SPAN1_HI, v[BR_MEMO_SPAN1_HI], s->f.span_step_a, plot_why);
+    memo_row(s, BR_MEMO_SPAN2_LO, v[BR_MEMO_SPAN2_LO], s->f.span_step_b, plot_why);
+    memo_row(s, BR_MEMO_SPAN2_HI, v[BR_MEMO_SPAN2_HI], s->f.span_step_b, plot_why);
     char env[200];
     snprintf(env, sizeof env, "|x| <= %.4f m, |y| <= %.4f m, tilt <= %.2f deg",
              s->f.envelope_x, s->f.envelope_y, s->f.envelope_tilt);
@@ -991,42 +875,6 @@ static void memo_table(struct study *s)
 }
 
 /* ---- beyond the memo: a light sail on a Gaussian beam ---------------------------------------- */
-
-/* whether a run from (r, 0) on the x axis stays bounded to the final time */
-static int bounded_from(const struct br_model *m, const struct br_params *p, double r)
-{
-    struct br_initial at = p->initial;
-    at.position[0] = r;
-    at.position[1] = 0.0;
-    struct br_state st;
-    br_state_from_initial(m, &at, &st);
-    struct br_sim_report rep;
-    struct br_error err = {0};
-    return br_simulate(m, &st, NULL, &rep, &err) == BR_OK && rep.status == BR_OK;
-}
-
-/* the basin's edge on the x axis: stepped out in w / 4 to the first start that does not stay
- * bounded, then bisected `halvings` times; NAN when even the axis is not bounded */
-static double basin_edge(const struct br_model *m, const struct br_params *p, int halvings)
-{
-    const double step = 0.25 * p->beam_waist, limit = br_model_params(m)->bound_radius;
-    if (!bounded_from(m, p, 0.0)) return NAN;
-    double lo = 0.0, hi = limit;
-    for (double r = step; r < limit; r += step) {
-        if (stop_requested) return NAN;
-        if (!bounded_from(m, p, r)) {
-            hi = r;
-            break;
-        }
-        lo = r;
-    }
-    for (int k = 0; k < halvings && !stop_requested; k++) {
-        double mid = 0.5 * (lo + hi);
-        if (bounded_from(m, p, mid)) lo = mid;
-        else hi = mid;
-    }
-    return 0.5 * (lo + hi);
-}
 
 static void laser(struct study *s)
 {
@@ -1081,14 +929,13 @@ static void laser(struct study *s)
             br_model_free(fast);
             continue;
         }
-        double w[2] = {0, 0};
-        for (int k = 0; k < st.n; k++) {
-            double f = st.mode[k].im;
-            if (f <= 0 || st.mode[k].kind != BR_MODE_PENDULUM) continue;
-            if (w[0] == 0 || f < w[0]) w[0] = f;
-            if (f > w[1]) w[1] = f;
-        }
-        double edge = basin_edge(fast, &pf, halvings);
+        double w[3]; /* the pendulum pair (the hop unused) */
+        br_stability_frequencies(&st, &w[0], &w[1], &w[2]);
+        /* the basin's edge along x: stepped out in w / 4, then bisected */
+        double edge;
+        if (br_basin_edge_x(fast, &pf.initial, 0.25 * pf.beam_waist, halvings, &stop_requested,
+                            &edge, &err) && err.status != BR_INTERRUPTED)
+            fprintf(stderr, "reproduce: basin at w/a = %.2f: %s\n", ratios[i], err.message);
         md(s, "| %.2f | %.4f | %.4f | %s | %.2e | %.4f | %.4f | %.4f | %.2f |\n", ratios[i],
            p.beam_waist, br_model_acceleration(m), br_verdict_name(st.verdict), st.max_growth,
            w[0], w[1], edge, edge / a);
@@ -1116,16 +963,9 @@ static void figure(struct study *s, const char *id, const char *const *args, int
 /* the linearisation's verdict and largest growth for params p (-1 when it cannot be made) */
 static int verdict_of(const struct br_params *p, double *growth)
 {
-    struct br_model *m = NULL;
-    struct br_error err = {0};
-    if (br_model_create(p, &m, &err)) return -1;
-    struct br_state at;
-    br_state_from_initial(m, &p->linearization, &at);
-    struct br_stability st;
-    int v = br_stability_eigen(m, &at, BR_JACOBIAN_TANGENT, NULL, &st, &err) ? -1 : (int)st.verdict;
-    *growth = st.max_growth;
-    br_model_free(m);
-    return v;
+    enum br_verdict v;
+    struct br_error err;
+    return br_params_verdict(p, &v, growth, &err) ? -1 : (int)v;
 }
 
 static struct br_params cap_sail(double R, double mast, double waist)
@@ -1160,18 +1000,16 @@ static void popova(struct study *s)
           "|---|---|---|\n");
     const double radii[] = {0.30, 0.25};
     for (int k = 0; k < 2 && !stopping(s); k++) {
-        double lo = 0.15, hi = 0.6, g;
-        for (int it = 0; it < (s->quick ? 20 : 30); it++) {
-            double mid = 0.5 * (lo + hi);
-            struct br_params p = cap_sail(radii[k], mid, 0.05);
-            if (verdict_of(&p, &g) == BR_UNSTABLE) lo = mid;
-            else hi = mid;
-        }
-        struct br_params p = cap_sail(radii[k], 0.5 * (lo + hi), 0.05);
-        struct br_model *m = NULL;
+        /* the mast length where the verdict turns, bisected */
+        double edge = NAN;
         struct br_error err = {0};
+        struct br_params p = cap_sail(radii[k], 0.15, 0.05);
+        enum br_status bad = br_verdict_edge(&p, "mast_length", 0.15, 0.6, s->quick ? 20 : 30,
+                                             &stop_requested, &edge, &err);
+        if (!bad) p = cap_sail(radii[k], edge, 0.05);
+        struct br_model *m = NULL;
         struct br_mass_props v, r;
-        if (br_model_create(&p, &m, &err)) {
+        if (bad || br_model_create(&p, &m, &err)) {
             md(s, "| %.2f | FAILED: %s | |\n", radii[k], err.message);
             s->failures++;
             continue;
@@ -1181,7 +1019,7 @@ static void popova(struct study *s)
         /* the apex is h_cap / 2 above the reflector's centre; the centre of curvature R below */
         double h = radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11);
         double centre = -radii[k] + 0.5 * h;
-        md(s, "| %.2f | %.6f | %.2e |\n", radii[k], 0.5 * (lo + hi), centre - v.cm[2]);
+        md(s, "| %.2f | %.6f | %.2e |\n", radii[k], edge, centre - v.cm[2]);
         br_model_free(m);
     }
     md(s, "\nThe boundary, bisected on the mast length, lies where the vehicle's centre of mass "
@@ -1454,20 +1292,9 @@ static void spinup(struct study *s)
  * spin the eigenvalues' (-1 when it cannot be made) */
 static int floquet_of(struct br_params p, double spin_deg, double *growth)
 {
-    p.linearization.rate_deg_s[2] = p.initial.rate_deg_s[2] = spin_deg;
-    if (spin_deg == 0) return verdict_of(&p, growth);
-    struct br_model *m = NULL;
-    struct br_error err = {0};
-    if (br_model_create(&p, &m, &err)) return -1;
-    struct br_state at;
-    br_state_from_initial(m, &p.linearization, &at);
-    struct br_stability st;
-    int v = br_stability_floquet(m, &at, br_floquet_period(spin_deg * M_PI / 180, 1.0), &st, &err)
-                ? -1
-                : (int)st.verdict;
-    *growth = st.max_growth;
-    br_model_free(m);
-    return v;
+    enum br_verdict v;
+    struct br_error err;
+    return br_params_spin_verdict(&p, spin_deg, &v, growth, &err) ? -1 : (int)v;
 }
 
 /* P*'s reflector alone: no mast; on the memo's point source, or on a collimated Gaussian beam
@@ -1491,18 +1318,10 @@ static struct br_params bare_sail(int gaussian, double height, double rim, doubl
  * (unstable) and hi; -1 when hi is not stable either, -2 when a point fails */
 static double spin_threshold(struct br_params p, double lo, double hi, int halvings)
 {
-    double g;
-    int v = floquet_of(p, hi, &g);
-    if (v < 0) return -2;
-    if (v == BR_UNSTABLE) return -1;
-    for (int it = 0; it < halvings; it++) {
-        double mid = 0.5 * (lo + hi);
-        v = floquet_of(p, mid, &g);
-        if (v < 0) return -2;
-        if (v == BR_UNSTABLE) lo = mid;
-        else hi = mid;
-    }
-    return hi;
+    double spin;
+    struct br_error err;
+    if (br_spin_threshold(&p, lo, hi, halvings, &stop_requested, &spin, &err)) return -2;
+    return isnan(spin) ? -1 : spin;
 }
 
 static void threshold_cell(struct study *s, double t, double top)

@@ -1296,6 +1296,141 @@ enum br_status br_write_spinup(const char *dir, const struct br_spinup_options *
  * without them. 0 for every other name. */
 int br_param_is_component(const char *name);
 
+/* ---- the studies' numbers: series, searches and the memo's reference ----------------------- */
+
+/* The least-squares slope of log y against t over the points with y > 0 (1/s for t in s): the
+ * rate of an exponential through them. NaN with fewer than three such points. */
+double br_log_slope(const double *t, const double *y, long n);
+
+/* The time constant (s) of a decaying oscillation z(t) about z0: -1 / br_log_slope of its
+ * upward peaks above z0 (samples above both neighbours) from t_from on. NaN with fewer than
+ * three such peaks; negative when they grow. */
+double br_series_decay_time(const double *t, const double *z, long n, double z0, double t_from);
+
+/* The envelope of a run: the largest |x| and |y|, the range of z and the largest tilt over n
+ * samples (all NaN when n is 0). */
+struct br_envelope {
+    double x_max, y_max, z_min, z_max, tilt_max;
+};
+void br_series_envelope(const double *x, const double *y, const double *z, const double *tilt,
+                        long n, struct br_envelope *out);
+
+/* The numeric columns `names` of a CSV file with a header row (simulation.csv, ...), column by
+ * column: column k is value + k * nrows. Refused (BR_ERR_INPUT) when a column is missing or a
+ * row holds no number under one of them; br_columns_free releases it. */
+struct br_columns {
+    int ncols;
+    long nrows;
+    double *value;
+};
+enum br_status br_columns_read_csv(const char *path, const char *const *names, int ncols,
+                                   struct br_columns *out, struct br_error *err);
+void br_columns_free(struct br_columns *c);
+
+/* The points of a one- or two-axis sweep.csv that br_write_sweep wrote in `dir`: their values,
+ * status, power, verdicts and growth, Floquet's where the point has one, and the eigenvalues'
+ * real and imaginary parts (their kinds are not in the file and are left zero).
+ * *count points into *pts, released by br_sweep_points_free. */
+enum br_status br_sweep_read_csv(const char *dir, struct br_sweep_point **pts, int *count,
+                                 struct br_error *err);
+void br_sweep_points_free(struct br_sweep_point *pts);
+
+/* The points of a sweep without a result: how many, and the index of the first (-1: none). */
+int br_sweep_failures(const struct br_sweep_point *pts, int n, int *first);
+
+/* The largest real part (1/s) of a linearisation's vertical modes (hopping and slider): the
+ * slowest one's decay rate with its sign turned; -infinity when it has none. */
+double br_stability_slowest_vertical(const struct br_stability *st);
+
+/* The linearisation's verdict and largest growth (1/s) for parameters p, at p's linearisation
+ * state in the tangent form. */
+enum br_status br_params_verdict(const struct br_params *p, enum br_verdict *verdict,
+                                 double *growth, struct br_error *err);
+
+/* The verdict of p spun at spin_deg_s about z (the linearisation state and the start both):
+ * Floquet's over br_floquet_period of the spin, the eigenvalues' at no spin. */
+enum br_status br_params_spin_verdict(const struct br_params *p, double spin_deg_s,
+                                      enum br_verdict *verdict, double *growth,
+                                      struct br_error *err);
+
+/* The value of parameter `name` of p where the eigenvalues' verdict stops being unstable,
+ * bisected `halvings` times between lo (unstable) and hi (not): the middle of the last
+ * bracket into *edge. */
+enum br_status br_verdict_edge(const struct br_params *p, const char *name, double lo,
+                               double hi, int halvings, const volatile sig_atomic_t *cancel,
+                               double *edge, struct br_error *err);
+
+/* The lowest spin (deg/s) from which br_params_spin_verdict finds p not unstable: bisected
+ * `halvings` times between lo (taken as unstable) and hi, the stable end into *spin; NaN when
+ * hi is unstable too. */
+enum br_status br_spin_threshold(const struct br_params *p, double lo, double hi, int halvings,
+                                 const volatile sig_atomic_t *cancel, double *spin,
+                                 struct br_error *err);
+
+/* Whether a run of m from `start` (NULL: the model's initial state) moved to (x, 0) in its
+ * lateral position stays bounded to the final time: *bounded 1 or 0. */
+enum br_status br_bounded_from_x(const struct br_model *m, const struct br_initial *start,
+                                 double x, int *bounded, struct br_error *err);
+
+/* The basin's edge along x: from the axis stepped out by `step` to the first start that is
+ * not bounded (at most the model's bound_radius), then bisected `halvings` times; the middle
+ * of the last bracket into *edge, NaN when a run from the axis is not bounded. */
+enum br_status br_basin_edge_x(const struct br_model *m, const struct br_initial *start,
+                               double step, int halvings, const volatile sig_atomic_t *cancel,
+                               double *edge, struct br_error *err);
+
+/* The numbers the memo prints, the reproduce report's reference: each beside the value
+ * beamrider computes (a validation table; the model never uses them). */
+enum br_memo_quantity {
+    BR_MEMO_POWER,          /* Figure-18 case: levitation power, MW */
+    BR_MEMO_VEHICLE_MASS,   /* g */
+    BR_MEMO_REFLECTOR_MASS, /* g */
+    BR_MEMO_AREA,           /* the reflector's area, cm^2 */
+    BR_MEMO_CM_Z,           /* the vehicle CM's z at the null state, m */
+    BR_MEMO_HINGE_K,        /* 34 cm released: hinge stiffness, N m/rad */
+    BR_MEMO_HINGE_C,        /* hinge damping, N m s/rad */
+    BR_MEMO_ZEROS,          /* 34 cm locked: zero eigenvalues of the raw form */
+    BR_MEMO_PENDULUM_1,     /* its lower pendulum pair, rad/s */
+    BR_MEMO_PENDULUM_2,     /* its higher pendulum pair, rad/s */
+    BR_MEMO_HOP,            /* its hopping eigenvalue, rad/s */
+    BR_MEMO_HOP_ESTIMATE,   /* P*: the flat-reflector hopping estimate, rad/s */
+    BR_MEMO_SPAN1_LO,       /* P*: the neutrally stable span windows' ends, m */
+    BR_MEMO_SPAN1_HI,
+    BR_MEMO_SPAN2_LO,
+    BR_MEMO_SPAN2_HI,
+    BR_MEMO_COUNT
+};
+
+struct br_memo_number {
+    const char *quantity; /* what it is, with its unit */
+    double value;
+    const char *text;     /* as the memo prints it */
+    double half_digit;    /* half a unit of its last printed digit */
+};
+
+/* The memo's number q (NULL outside 0 .. BR_MEMO_COUNT - 1). */
+const struct br_memo_number *br_memo_number(enum br_memo_quantity q);
+
+/* beamrider's values of the memo's numbers, from the built-in cases with the memo's numerics:
+ * fig18 (power, masses, area, CM), damped34-released (k, c), damped34 (the raw form's
+ * eigenvalues: zeros are those of modulus below 1e-4 rad/s, the finite differences' noise on
+ * a structural zero being about 1e-5) and p-star (the estimate). The span windows come from
+ * sweeps: left NaN for the caller. Beside them the exact cone's area (polar Gauss) and P*'s
+ * hopping frequency of the linearisation. What cannot be computed stays NaN; the first
+ * error is returned, the rest still computed. */
+struct br_memo_values {
+    double value[BR_MEMO_COUNT];
+    double exact_area;      /* cm^2 */
+    double hop_linearized;  /* rad/s */
+};
+enum br_status br_memo_values(struct br_memo_values *out, struct br_error *err);
+
+/* 1 when `ours` agrees with the memo's number q: within half a unit of its last printed digit
+ * or within `tol` (a sweep step for the ranges the memo read off plots), with a margin of 1e-9
+ * of it so that a difference of exactly one step does not fail on its rounding; 0 when not or
+ * when ours is NaN. */
+int br_memo_agrees(enum br_memo_quantity q, double ours, double tol);
+
 #ifdef __cplusplus
 }
 #endif

@@ -459,17 +459,9 @@ enum br_status br_design_decay_run(const struct br_params *base, const struct br
     out->last_peak = pk.peak[WINDOWS - 1];
     if (rep.status != BR_OK) return BR_OK;
     /* least squares of log(peak) on the windows' middles, second half */
-    double sx = 0, sy = 0, sxx = 0, sxy = 0;
-    int n = 0;
-    for (int w = WINDOWS / 2; w < WINDOWS; w++) {
-        if (!(pk.peak[w] > 0)) continue;
-        double t = (w + 0.5) * pk.window, y = log(pk.peak[w]);
-        sx += t;
-        sy += y;
-        sxx += t * t;
-        sxy += t * y;
-        n++;
-    }
-    if (n >= 3) out->rate = -(n * sxy - sx * sy) / (n * sxx - sx * sx);
+    double t[WINDOWS / 2];
+    for (int w = WINDOWS / 2; w < WINDOWS; w++) t[w - WINDOWS / 2] = (w + 0.5) * pk.window;
+    double slope = br_log_slope(t, pk.peak + WINDOWS / 2, WINDOWS - WINDOWS / 2);
+    if (!isnan(slope)) out->rate = -slope;
     return BR_OK;
 }

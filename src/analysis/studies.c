@@ -154,3 +154,17 @@ void br_stability_frequencies(const struct br_stability *st, double *pendulum_lo
     *pendulum_high = high;
     *hopping = hop;
 }
+
+/* ---- a sweep's failed points --------------------------------------------------------------- */
+
+int br_sweep_failures(const struct br_sweep_point *pts, int n, int *first)
+{
+    int count = 0;
+    if (first) *first = -1;
+    for (int i = 0; i < n; i++)
+        if (pts[i].status != BR_OK) {
+            if (first && count == 0) *first = i;
+            count++;
+        }
+    return count;
+}
