@@ -123,3 +123,6 @@ br_test(test_mastless physics/test_mastless.c)
 add_test(NAME cli_mastless
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_mastless.sh $<TARGET_FILE:beamrider-cli>)
 br_test(test_case_schema io/test_case_schema.c)
+# the reproduce report's numbers as library calls: series fits, files read back, searches, the
+# memo's reference table
+br_test(test_report_numbers analysis/test_report_numbers.c)
