@@ -15,6 +15,8 @@ from ._params import Params, ParamInfo, param_table, case_names, case_descriptio
 from ._analysis import (Model, Simulation, Stability, Mode, Sweep, DomainMap, Design, Optimum,
                         COLUMNS, simulate, linearize, floquet, sweep, boundary, domain,
                         boundary_quadrants, optimize, SpinUp, spinup)
+from ._report import (log_slope, decay_time, envelope, memo_numbers, memo_agrees,
+                      spin_threshold, verdict_edge, basin_edge)
 
 __version__ = ffi.string(lib.br_version()).decode()
 
@@ -23,4 +25,5 @@ __all__ = ["Params", "ParamInfo", "param_table", "case_names", "case_description
            "linearize", "floquet", "sweep", "boundary", "domain", "boundary_quadrants",
            "Design", "Optimum", "optimize", "SpinUp", "spinup", "BeamriderError",
            "InputError", "UnknownParameter", "CannotLevitate", "Unsupported", "FileError",
-           "Interrupted", "LIBRARY_PATH"]
+           "Interrupted", "LIBRARY_PATH", "log_slope", "decay_time", "envelope",
+           "memo_numbers", "memo_agrees", "spin_threshold", "verdict_edge", "basin_edge"]

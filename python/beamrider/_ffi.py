@@ -419,6 +419,42 @@ void br_stability_frequencies(const struct br_stability *st, double *pendulum_lo
 int br_boundary_symmetric(const struct br_params *p);
 void br_boundary_mirror(const double *x, const double *y, int n, double *x4, double *y4,
                         int *quadrant);
+double br_log_slope(const double *t, const double *y, long n);
+double br_series_decay_time(const double *t, const double *z, long n, double z0, double t_from);
+struct br_envelope {
+    double x_max, y_max, z_min, z_max, tilt_max;
+};
+void br_series_envelope(const double *x, const double *y, const double *z, const double *tilt,
+                        long n, struct br_envelope *out);
+enum br_status br_spin_threshold(const struct br_params *p, double lo, double hi, int halvings,
+                                 const volatile sig_atomic_t *cancel, double *spin,
+                                 struct br_error *err);
+enum br_status br_verdict_edge(const struct br_params *p, const char *name, double lo,
+                               double hi, int halvings, const volatile sig_atomic_t *cancel,
+                               double *edge, struct br_error *err);
+enum br_status br_basin_edge_x(const struct br_model *m, const struct br_initial *start,
+                               double step, int halvings, const volatile sig_atomic_t *cancel,
+                               double *edge, struct br_error *err);
+enum br_memo_quantity {
+    BR_MEMO_POWER, BR_MEMO_VEHICLE_MASS, BR_MEMO_REFLECTOR_MASS, BR_MEMO_AREA, BR_MEMO_CM_Z,
+    BR_MEMO_HINGE_K, BR_MEMO_HINGE_C, BR_MEMO_ZEROS, BR_MEMO_PENDULUM_1, BR_MEMO_PENDULUM_2,
+    BR_MEMO_HOP, BR_MEMO_HOP_ESTIMATE, BR_MEMO_SPAN1_LO, BR_MEMO_SPAN1_HI, BR_MEMO_SPAN2_LO,
+    BR_MEMO_SPAN2_HI, BR_MEMO_COUNT
+};
+struct br_memo_number {
+    const char *quantity;
+    double value;
+    const char *text;
+    double half_digit;
+};
+const struct br_memo_number *br_memo_number(enum br_memo_quantity q);
+struct br_memo_values {
+    double value[16];
+    double exact_area;
+    double hop_linearized;
+};
+enum br_status br_memo_values(struct br_memo_values *out, struct br_error *err);
+int br_memo_agrees(enum br_memo_quantity q, double ours, double tol);
 """
 
 # the header's macros used here
@@ -432,7 +468,7 @@ STRUCTS = ["br_error", "br_initial", "br_params", "br_param_info", "br_mass_prop
            "br_sweep_axis", "br_sweep_point", "br_domain_point", "br_domain_hooks",
            "br_design_var", "br_design_problem", "br_design_eval", "br_optimize_hooks",
            "br_optimize_result", "br_spinup_options", "br_spinup_run", "br_spinup_floquet",
-           "br_spinup_result"]
+           "br_spinup_result", "br_envelope", "br_memo_number", "br_memo_values"]
 
 ffi = cffi.FFI()
 ffi.cdef(CDEF)

@@ -32,7 +32,7 @@ def test_struct_layout_matches_the_header(tmp_path):
               "BR_BODY_VEHICLE": _ffi.BR_BODY_VEHICLE}
     for e in ("br_status", "br_quadrature", "br_frame", "br_waveform", "br_jitter",
               "br_integrator_kind", "br_jacobian_form", "br_mode_kind", "br_verdict",
-              "br_objective", "br_optimizer", "br_spinup"):
+              "br_objective", "br_optimizer", "br_spinup", "br_memo_quantity"):
         consts.update(br.ffi.typeof(f"enum {e}").relements)
     for k, v in consts.items():
         lines.append(f'printf("%d\\n", (int)({k}));')
