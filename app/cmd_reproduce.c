@@ -544,18 +544,20 @@ static void boundaries(struct study *s)
         /* the first quadrant's rows: (x*, 0) first, (0, y*) last */
         char path[1300];
         snprintf(path, sizeof path, "%s/boundary.csv", dir);
-        struct csv f;
+        static const char *const names[] = {"x_m", "y_m", "quadrant"};
+        struct br_columns bc;
+        struct br_error err;
         double x0 = NAN, ylast = NAN;
         int count = 0;
-        if (!csv_open(&f, path)) {
-            char *field[3];
-            while (csv_next(&f, field, 3) == 3)
-                if (atoi(field[2]) == 1) {
-                    if (!count) x0 = strtod(field[0], NULL);
-                    ylast = strtod(field[1], NULL);
+        if (!br_columns_read_csv(path, names, 3, &bc, &err)) {
+            const double *x = bc.value, *y = x + bc.nrows, *q = y + bc.nrows;
+            for (long i = 0; i < bc.nrows; i++)
+                if (q[i] == 1) {
+                    if (!count) x0 = x[i];
+                    ylast = y[i];
                     count++;
                 }
-            fclose(f.fp);
+            br_columns_free(&bc);
         }
         if (count) md(s, "| %s | %.3f | %.3f | %d |\n", c[k].label, x0, ylast, count);
         else {
@@ -1008,18 +1010,12 @@ static void popova(struct study *s)
                                              &stop_requested, &edge, &err);
         if (!bad) p = cap_sail(radii[k], edge, 0.05);
         struct br_model *m = NULL;
-        struct br_mass_props v, r;
         if (bad || br_model_create(&p, &m, &err)) {
             md(s, "| %.2f | FAILED: %s | |\n", radii[k], err.message);
             s->failures++;
             continue;
         }
-        br_model_mass_props(m, BR_BODY_VEHICLE, &v);
-        br_model_mass_props(m, BR_BODY_REFLECTOR, &r);
-        /* the apex is h_cap / 2 above the reflector's centre; the centre of curvature R below */
-        double h = radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11);
-        double centre = -radii[k] + 0.5 * h;
-        md(s, "| %.2f | %.6f | %.2e |\n", radii[k], edge, centre - v.cm[2]);
+        md(s, "| %.2f | %.6f | %.2e |\n", radii[k], edge, br_model_curvature_margin(m));
         br_model_free(m);
     }
     md(s, "\nThe boundary, bisected on the mast length, lies where the vehicle's centre of mass "

@@ -1379,6 +1379,11 @@ enum br_status br_basin_edge_x(const struct br_model *m, const struct br_initial
                                double step, int halvings, const volatile sig_atomic_t *cancel,
                                double *edge, struct br_error *err);
 
+/* How far the vehicle's centre of mass lies beyond a concave spherical sail's centre of
+ * curvature, m along -z_A (positive where Popova's criterion for a rigid sail holds): the
+ * centre R below the apex. NaN for another shape or a convex sphere. */
+double br_model_curvature_margin(const struct br_model *m);
+
 /* The numbers the memo prints, the reproduce report's reference: each beside the value
  * beamrider computes (a validation table; the model never uses them). */
 enum br_memo_quantity {

@@ -1,6 +1,7 @@
 /* the studies' searches over runs and linearisations: a verdict for a set of parameters, the
  * parameter value or the spin where it changes, and the basin's edge along x */
 #include <math.h>
+#include <string.h>
 
 #include "core/error.h"
 
@@ -139,4 +140,14 @@ enum br_status br_basin_edge_x(const struct br_model *m, const struct br_initial
     }
     *edge = 0.5 * (lo + hi);
     return BR_OK;
+}
+
+double br_model_curvature_margin(const struct br_model *m)
+{
+    const struct br_params *p = br_model_params(m);
+    if (strcmp(p->shape_kind, "sphere") || p->convex) return NAN;
+    struct br_mass_props v;
+    br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+    double centre = br_model_surface_height(m, 0, 0) - p->curvature_radius;
+    return centre - v.cm[2];
 }

@@ -244,10 +244,18 @@ static void verdict_edge(void)
     struct br_model *m = test_model(&a);
     struct br_mass_props v;
     br_model_mass_props(m, BR_BODY_VEHICLE, &v);
+    /* the cap's apex lies half its depth above the frame's origin, the centre R below it */
     double h = 0.3 - sqrt(0.3 * 0.3 - 0.11 * 0.11), centre = -0.3 + 0.5 * h;
-    CHECK_NEAR(v.cm[2], centre, 1e-3, "the edge is where the CM passes the centre of curvature "
-                                      "(within a millimetre: the criterion is for a rigid sail, "
-                                      "here the mast and ball swing)");
+    CHECK_NEAR(br_model_curvature_margin(m), centre - v.cm[2], 1e-15,
+               "the margin is the centre of curvature's height above the CM (rounding only)");
+    CHECK_NEAR(br_model_curvature_margin(m), 0, 1e-3,
+               "the edge is where the CM passes the centre of curvature (within a millimetre: "
+               "the criterion is for a rigid sail, here the mast and ball swing)");
+    br_model_free(m);
+    struct br_params cone;
+    br_params_case("p-star", &cone, NULL);
+    m = test_model(&cone);
+    CHECK(isnan(br_model_curvature_margin(m)), "a cone has no centre of curvature");
     br_model_free(m);
     volatile sig_atomic_t stop = 1;
     CHECK(br_verdict_edge(&p, "mast_length", lo, hi, halvings, &stop, &edge, &err) ==
