@@ -826,8 +826,11 @@ static void memo_table(struct study *s)
     if (br_memo_values(&mv, &err)) fprintf(stderr, "reproduce: memo numbers: %s\n", err.message);
     double *v = mv.value;
     const double exact_area = mv.exact_area, hop_numerical = mv.hop_linearized;
-    if (s->f.span_a_n >= 1) v[BR_MEMO_SPAN1_LO] = s->f.span_a[0], v[BR_MEMO_SPAN1_HI] = s->f.span_a[1];
-    if (s->f.span_b_n >= 2) v[BR_MEMO_SPAN2_LO] = s->f.span_b[0], v[BR_MEMO_SPAN2_HI] = s->f.span_b[1];
+    /* the span windows, from the sweeps above */
+    if (s->f.span_a_n >= 1)
+        v[BR_MEMO_SPAN1_LO] = s->f.span_a[0], v[BR_MEMO_SPAN1_HI] = s->f.span_a[1];
+    if (s->f.span_b_n >= 2)
+        v[BR_MEMO_SPAN2_LO] = s->f.span_b[0], v[BR_MEMO_SPAN2_HI] = s->f.span_b[1];
 
     char why_area[200];
     snprintf(why_area, sizeof why_area,

@@ -1,7 +1,8 @@
 /* what the studies decide beyond running points: when a boundary mirrors into four quadrants,
  * how the shares of a map run on several processes merge, the fast numerics and default axes of
- * a map, a sweep's stable ranges and the distinct frequencies of a linearisation. Every client
- * (the command line, the Python package) takes them from here, so that they agree. */
+ * a map, a sweep's stable ranges and failures and the distinct frequencies of a linearisation
+ * (the report's series, searches and memo numbers: series.c, searches.c, memo_check.c). Every
+ * client (the command line, the Python package) takes them from here, so that they agree. */
 #include <math.h>
 #include <string.h>
 

@@ -102,7 +102,8 @@ static void sweep_round_trip(const char *dir)
         int n = br_sweep_axis_count(&ax);
         struct br_sweep_point *run = calloc((size_t)n, sizeof *run), *back;
         struct br_error err;
-        int ok = br_sweep_run(&p, &ax, 1, BR_JACOBIAN_TANGENT, run, NULL, NULL, NULL, &err) == BR_OK;
+        int ok =
+            br_sweep_run(&p, &ax, 1, BR_JACOBIAN_TANGENT, run, NULL, NULL, NULL, &err) == BR_OK;
         ok = ok && br_write_sweep(dir, &ax, 1, run, n, 0, &err) == BR_OK;
         int count = 0;
         ok = ok && br_sweep_read_csv(dir, &back, &count, &err) == BR_OK;
@@ -125,9 +126,10 @@ static void sweep_round_trip(const char *dir)
             if (run[i].has_floquet) same &= back[i].floquet.verdict == run[i].floquet.verdict;
             worst_growth = fmax(worst_growth, fabs(back[i].eig.max_growth - run[i].eig.max_growth) /
                                                   fmax(fabs(run[i].eig.max_growth), 1e-300));
-            for (int k = 0; k < run[i].eig.n; k++)
-                worst_mode = fmax(worst_mode, fabs(back[i].eig.mode[k].re - run[i].eig.mode[k].re) +
-                                                  fabs(back[i].eig.mode[k].im - run[i].eig.mode[k].im));
+            for (int k = 0; k < run[i].eig.n; k++) {
+                const struct br_mode *a = &back[i].eig.mode[k], *b = &run[i].eig.mode[k];
+                worst_mode = fmax(worst_mode, fabs(a->re - b->re) + fabs(a->im - b->im));
+            }
         }
         CHECK(same, "values to 10 digits, statuses, verdicts and mode counts as run");
         CHECK_NEAR(worst_growth, 0, 1e-6, "growth rates to the file's 7 digits");
