@@ -135,3 +135,7 @@ if(NOT BR_SANITIZE)
             ${PROJECT_SOURCE_DIR}/docs/README.md ${PROJECT_SOURCE_DIR}/include
             $<TARGET_FILE:beamrider_shared> ${CMAKE_C_COMPILER})
 endif()
+
+# the reproduce report's numbers as library calls: series fits, files read back, searches, the
+# memo's reference table
+br_test(test_report_numbers analysis/test_report_numbers.c)

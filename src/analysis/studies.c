@@ -1,8 +1,9 @@
 /* what the studies decide beyond running points: when a boundary mirrors into four quadrants,
  * how the shares of a map run on several processes merge, the fast numerics and default axes of
- * a map, a sweep's stable ranges, the distinct frequencies of a linearisation and which
- * parameters a run does not use. Every client
- * (the command line, the Python package) takes them from here, so that they agree. */
+ * a map, a sweep's stable ranges and failures, the distinct frequencies of a linearisation,
+ * which parameters a run does not use and the memo's estimates for a case (the report's series,
+ * searches and memo numbers: series.c, searches.c, memo_check.c). Every client (the command
+ * line, the Python package) takes them from here, so that they agree. */
 #include <math.h>
 #include <string.h>
 
@@ -226,4 +227,18 @@ int br_params_cone_single_bounce(const struct br_params *p, double *height, doub
     *height = -p->shape[1];
     *limit = tan(M_PI / 6) * fmin(p->half_span[0], p->half_span[1]);
     return *height < *limit;
+}
+
+/* ---- a sweep's failed points --------------------------------------------------------------- */
+
+int br_sweep_failures(const struct br_sweep_point *pts, int n, int *first)
+{
+    int count = 0;
+    if (first) *first = -1;
+    for (int i = 0; i < n; i++)
+        if (pts[i].status != BR_OK) {
+            if (first && count == 0) *first = i;
+            count++;
+        }
+    return count;
 }
