@@ -123,8 +123,7 @@ enum br_status br_memo_values(struct br_memo_values *out, struct br_error *err)
 
     if (!(s = memo_case("p-star", &p, &m, use))) {
         const struct br_params *r = br_model_params(m);
-        v[BR_MEMO_HOP_ESTIMATE] =
-            br_hop_estimate(2 * r->half_span[0], -r->source[2], r->power_index[0], -r->gravity[2]);
+        br_params_hop_estimate(r, &v[BR_MEMO_HOP_ESTIMATE], NULL); /* (NaN if it does not apply) */
         struct br_state at;
         br_state_from_initial(m, &r->linearization, &at);
         struct br_stability st;
