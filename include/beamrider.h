@@ -82,6 +82,14 @@ struct br_hooks {
     const volatile sig_atomic_t *cancel;
 };
 
+/* For a caller whose own SIGINT handler cannot run while the library computes (an interpreter
+ * that handles signals between its own steps, a binding's call holding its main thread): until
+ * br_cancel_on_sigint_end, SIGINT sets *flag to SIGINT and does nothing else; then the handler
+ * it replaced is back. One catch at a time (the process has one SIGINT): -1 when one is active
+ * or the handler cannot be set, else 0. */
+int br_cancel_on_sigint(volatile sig_atomic_t *flag);
+void br_cancel_on_sigint_end(void);
+
 /* ---- inputs --------------------------------------------------------------------------------- */
 
 enum br_quadrature {

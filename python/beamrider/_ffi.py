@@ -33,6 +33,8 @@ struct br_hooks {
     void (*warning)(void *ctx, const char *message);
     const volatile sig_atomic_t *cancel;
 };
+int br_cancel_on_sigint(volatile sig_atomic_t *flag);
+void br_cancel_on_sigint_end(void);
 
 enum br_quadrature { BR_QUAD_MEMO_GRID, BR_QUAD_POLAR_GAUSS };
 enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };

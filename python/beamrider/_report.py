@@ -83,8 +83,8 @@ def memo_agrees(index, ours, tol=0.0):
 
 
 def _search(params, call, progress):
-    """run call(hooks, out, err) in a worker thread with Ctrl-C wired to the hooks' cancel
-    flag and `progress(done, total)` to their progress"""
+    """run call(hooks, out, err) with Ctrl-C wired to the hooks' cancel flag and
+    `progress(done, total)` to their progress"""
     if not isinstance(params, Params):
         raise TypeError("a beamrider.Params")
     control = Control(progress)

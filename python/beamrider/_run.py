@@ -1,12 +1,14 @@
-"""Long calls: in a worker thread (the GIL is released while C runs, as cffi does for every
-call), so that Ctrl-C in the main thread raises the C loop's cancel flag; callbacks that may
-stop the loop."""
-import queue
+"""Long calls: in the caller's thread (the GIL is released while C runs, as cffi does for every
+call), Ctrl-C meanwhile raising the C loop's cancel flag; callbacks that may stop the loop."""
+import signal
 import threading
 import warnings
 
 from ._errors import BeamriderWarning
-from ._ffi import ffi
+from ._ffi import ffi, lib
+
+# the value of the cancel flag when a callback stopped the loop (Ctrl-C writes SIGINT's number)
+_STOPPED = -1
 
 
 class Control:
@@ -45,32 +47,29 @@ class Control:
             return
         try:
             if self.progress(*args):
-                self.cancel[0] = 1
+                self.cancel[0] = _STOPPED
         except KeyboardInterrupt:
             self.keyboard = True
-            self.cancel[0] = 1
+            self.cancel[0] = _STOPPED
         except BaseException as e:  # noqa: B902 - handed back to the caller after the call
             self.error = e
-            self.cancel[0] = 1
+            self.cancel[0] = _STOPPED
 
     def run(self, call):
-        """call() in the worker thread; Ctrl-C meanwhile raises the cancel flag and waits for
-        the C loop to stop. From a thread other than the main one, call() runs directly."""
-        if threading.current_thread() is not threading.main_thread():
+        """call() here and now. From the main thread with Python's own Ctrl-C handler in
+        place, Ctrl-C meanwhile raises the cancel flag instead (Python's handler could not run
+        before the C loop returned), the loop stops and the call ends as interrupted. Another
+        handler, or another thread, is left as it is: it sees Ctrl-C once the call returns."""
+        catch = (threading.current_thread() is threading.main_thread()
+                 and signal.getsignal(signal.SIGINT) is signal.default_int_handler
+                 and lib.br_cancel_on_sigint(self.cancel) == 0)
+        try:
             return call()
-        job = _Job(call)
-        _worker().put(job)
-        # an Event's wait may be resumed after Ctrl-C (an interrupted Thread.join may not)
-        while True:
-            try:
-                job.done.wait()
-                break
-            except KeyboardInterrupt:
-                self.keyboard = True
-                self.cancel[0] = 1
-        if job.error is not None:
-            raise job.error
-        return job.value
+        finally:
+            if catch:
+                lib.br_cancel_on_sigint_end()
+                if self.cancel[0] == signal.SIGINT:
+                    self.keyboard = True
 
     def raise_pending(self):
         """The warnings the call gave, then the callback's exception, if any."""
@@ -85,36 +84,3 @@ def _counts(unit, done, total):
     if unit == "s":
         return done, total
     return int(done), int(total)
-
-
-class _Job:
-    def __init__(self, call):
-        self.call = call
-        self.done = threading.Event()
-        self.value = self.error = None
-
-
-def _serve(jobs):
-    while True:
-        job = jobs.get()
-        try:
-            job.value = job.call()
-        except BaseException as e:  # noqa: B902 - raised again in the caller's thread
-            job.error = e
-        finally:
-            job.done.set()
-
-
-_jobs = None
-_lock = threading.Lock()
-
-
-def _worker():
-    """The one worker thread, started on first use and kept: a thread of its own for every
-    call would cost a fresh stack and malloc arena each time (a millisecond a call)."""
-    global _jobs
-    with _lock:
-        if _jobs is None:
-            _jobs = queue.SimpleQueue()
-            threading.Thread(target=_serve, args=(_jobs,), name="beamrider", daemon=True).start()
-    return _jobs

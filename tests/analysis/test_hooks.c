@@ -28,6 +28,12 @@ static void warning(void *ctx, const char *message)
     snprintf(s->warning, sizeof s->warning, "%s", message);
 }
 
+static volatile sig_atomic_t own_handler_ran;
+static void own_handler(int sig)
+{
+    own_handler_ran = sig;
+}
+
 static int no_rows(void *ctx, const struct br_model *m, const struct br_sample *s)
 {
     (void)ctx, (void)m, (void)s;
@@ -136,5 +142,17 @@ int main(void)
         CHECK(!strcmp(op.unit, "starts") && op.done == 1 && op.total == 1,
               "progress in starts: 1 of 1 at the end");
     }
+
+    /* SIGINT as a cancel flag for the length of a call, and the caller's handler back after */
+    signal(SIGINT, own_handler);
+    volatile sig_atomic_t flag = 0, other = 0;
+    CHECK(br_cancel_on_sigint(&flag) == 0, "the catch is set");
+    CHECK(br_cancel_on_sigint(&other) == -1, "one catch at a time");
+    raise(SIGINT);
+    CHECK(flag == SIGINT && !own_handler_ran, "SIGINT raises the flag, and only that");
+    br_cancel_on_sigint_end();
+    raise(SIGINT);
+    CHECK(own_handler_ran == SIGINT && other == 0, "the handler it replaced is back");
+    signal(SIGINT, SIG_DFL);
     return check_summary();
 }

@@ -147,6 +147,28 @@ def test_ctrl_c_stops_the_c_loop():
     assert wall < 0.2 + 0.5, wall
 
 
+def test_ctrl_c_leaves_python_as_it_was():
+    # after a call Python's own handler takes Ctrl-C again
+    br.simulate(br.Params.case("fig18", final_time=1))
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    with pytest.raises(KeyboardInterrupt):
+        os.kill(os.getpid(), signal.SIGINT)
+        time.sleep(1)
+    # a handler of the caller's own is not taken over: it sees Ctrl-C when the call returns,
+    # and the run goes to its end
+    seen = []
+    old = signal.signal(signal.SIGINT, lambda sig, frame: seen.append(sig))
+    try:
+        timer = threading.Timer(0.2, os.kill, (os.getpid(), signal.SIGINT))
+        timer.start()
+        sim = br.simulate(br.Params.case("fig18").use_memo_numerics())
+        timer.join()
+        time.sleep(0.05)
+    finally:
+        signal.signal(signal.SIGINT, old)
+    assert sim.status == "ok" and seen == [signal.SIGINT]
+
+
 def test_bad_start_is_an_input_error():
     p = br.Params.case("fig18")
     with pytest.raises(br.InputError) as e:
