@@ -76,7 +76,6 @@ static int count_names(const char *const *names)
     return n;
 }
 
-/* parameters that do nothing under the numerics in use: refused, not silently ignored */
 int cli_common_option(struct cli_case *c, int opt, const char *arg)
 {
     switch (opt) {
@@ -199,6 +198,7 @@ int cli_load(struct cli_case *c)
         char name[128];
         size_t n = strcspn(c->sets[i], "=");
         snprintf(name, sizeof name, "%.*s", (int)n, c->sets[i]);
+        /* a parameter that does nothing in this run: refused, not silently ignored */
         const char *why = br_param_no_effect(&c->p, name);
         if (why) {
             fprintf(stderr, "beamrider: --set %s has no effect: it sets %s\n", name, why);
