@@ -1426,13 +1426,22 @@ static void mastless(struct study *s)
           "from | point source: spin from |\n|---|---|---|---|\n");
     const double radii[] = {0.12, 0.16, 0.20, 0.30};
     for (int k = 0; k < 4 && !stopping(s); k++) {
-        md(s, "| %.2f | %.4f |", radii[k], radii[k] - sqrt(radii[k] * radii[k] - 0.11 * 0.11));
+        struct br_params cap[2];
         for (int beam = 1; beam >= 0; beam--) {
-            struct br_params p = bare_sail(beam, 0.06, 0, 0);
-            br_params_set(&p, "shape", "sphere", NULL);
-            p.curvature_radius = radii[k];
-            threshold_cell(s, spin_threshold(p, 0, top, halvings), top);
+            cap[beam] = bare_sail(beam, 0.06, 0, 0);
+            br_params_set(&cap[beam], "shape", "sphere", NULL);
+            cap[beam].curvature_radius = radii[k];
         }
+        /* the depth: the apex above the rim */
+        struct br_model *m = NULL;
+        double depth = NAN;
+        if (!br_model_create(&cap[1], &m, NULL))
+            depth = br_model_surface_height(m, 0, 0) -
+                    br_model_surface_height(m, cap[1].half_span[0], 0);
+        br_model_free(m);
+        md(s, "| %.2f | %.4f |", radii[k], depth);
+        for (int beam = 1; beam >= 0; beam--)
+            threshold_cell(s, spin_threshold(cap[beam], 0, top, halvings), top);
         md(s, "\n");
     }
 
