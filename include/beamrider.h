@@ -211,8 +211,8 @@ struct br_params {
     enum br_integrator_kind integrator;
     /* NULL: the integrator `integrator` names; else this type (a caller's own, or br_rk4,
      * br_rk8pd) integrates every run made from these parameters - time runs, maps and searches,
-     * the optimiser's and spin-up's runs. The case files and the parameter table hold the
-     * enum only. */
+     * the optimiser's and spin-up's runs, and the Floquet tests' flows. The case files and the
+     * parameter table hold the enum only. */
     const struct br_integrator_type *integrator_type;
     double tolerance;                   /* adaptive integrator: absolute error per step */
     double max_step;                    /* adaptive integrator: largest step, s */
@@ -620,7 +620,9 @@ enum br_status br_stability_eigen(const struct br_model *m, const struct br_stat
 
 /* Floquet multipliers of the monodromy matrix over `period` s (two spin periods when spinning),
  * from central differences of the nonlinear flow in tangent coordinates along the reference
- * motion from `at`; |mu| > 1 + tolerance is unstable. */
+ * motion from `at`; |mu| > 1 + tolerance is unstable. The flows are integrated by RK4, or by
+ * the parameters' integrator_type when they name one (so every Floquet test of a sweep, a
+ * search or a spin-up study takes it). */
 enum br_status br_stability_floquet(const struct br_model *m, const struct br_state *at,
                                     double period, struct br_stability *out,
                                     struct br_error *err);
@@ -1206,8 +1208,8 @@ int br_domain_default_axes(const struct br_model *m, struct br_sweep_axis axes[2
 int br_sweep_stable_ranges(const struct br_sweep_point *pts, int n, int floquet,
                            double (*ranges)[2], int max);
 
-/* br_stability_floquet with the flow integrated by `type` (NULL: br_rk4, which
- * br_stability_floquet uses): a fixed-step type at steps of at most the case's step (and 1/400
+/* br_stability_floquet with the flow integrated by `type` (NULL: br_rk4, br_stability_floquet's
+ * unless the parameters name a type): a fixed-step type at steps of at most the case's step (and 1/400
  * of the period), an adaptive one with steps of at most max_step to the case's tolerance
  * relative to the perturbations (tolerance x 5e-6, not below 1e-14: the multipliers are
  * differences of flows started that far apart). br_params_integrator(params) gives the case's

@@ -387,7 +387,9 @@ enum br_status br_stability_floquet(const struct br_model *m, const struct br_st
                                     double period, struct br_stability *out,
                                     struct br_error *err)
 {
-    return br_stability_floquet_with(m, at, period, &br_rk4, out, err);
+    /* RK4, the command line's; a caller's own integrator type when the parameters name one */
+    const struct br_integrator_type *type = m->p.integrator_type ? m->p.integrator_type : &br_rk4;
+    return br_stability_floquet_with(m, at, period, type, out, err);
 }
 
 enum br_status br_stability_floquet_with(const struct br_model *m, const struct br_state *at,

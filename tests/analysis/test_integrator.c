@@ -78,6 +78,17 @@ static void own_integrator(void)
     own_steps = 0;
     CHECK(br_domain_map(m, &ax, 1, pts, NULL, NULL, &err) == BR_OK, "a map of 2 points");
     CHECK(own_steps == 800, "both points' runs take the parameters' integrator");
+    /* and the Floquet test's flows: the same multipliers as RK4's, by its own steps */
+    struct br_state at;
+    br_state_from_initial(m, &p.linearization, &at);
+    struct br_stability own, rk4;
+    own_steps = 0;
+    CHECK(br_stability_floquet(m, &at, 1.0, &own, &err) == BR_OK && own_steps > 0,
+          "Floquet integrates with the parameters' type");
+    CHECK(br_stability_floquet_with(m, &at, 1.0, &br_rk4, &rk4, &err) == BR_OK &&
+              own.n == rk4.n && own.mode[0].re == rk4.mode[0].re &&
+              own.max_growth == rk4.max_growth,
+          "its multipliers are RK4's, bit for bit");
     br_model_free(m);
 }
 
