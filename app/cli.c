@@ -198,6 +198,8 @@ static int design_change(const char *set)
     return br_case_holds(name) && strcmp(name, "name");
 }
 
+static void make_label(struct cli_case *c);
+
 static void make_title(struct cli_case *c)
 {
     c->slug[0] = '\0';
@@ -309,6 +311,7 @@ int cli_load(struct cli_case *c)
             return EXIT_BAD_INPUT;
         }
     }
+    make_label(c);
     make_title(c);
     /* a value the parameter cannot take says so first; then one that does nothing in this run
      * is refused, not silently ignored */
@@ -353,7 +356,27 @@ int cli_model(struct cli_case *c, struct br_model **m)
 
 const char *cli_case_name(const struct cli_case *c)
 {
+    if (c->label[0]) return c->label;
     return c->dir ? c->dir : (c->builtin ? c->builtin : br_default_case());
+}
+
+/* a directory typed as ".", "..", or ending in one of them, is titled by its folder's own name */
+static void make_label(struct cli_case *c)
+{
+    c->label[0] = '\0';
+    if (!c->dir) return;
+    char copy[1024];
+    snprintf(copy, sizeof copy, "%s", c->dir);
+    size_t n = strlen(copy);
+    while (n > 1 && copy[n - 1] == '/') copy[--n] = '\0';
+    const char *base = strrchr(copy, '/');
+    base = base ? base + 1 : copy;
+    if (strcmp(base, ".") && strcmp(base, "..")) return;
+    char *real = realpath(c->dir, NULL);
+    if (!real) return;
+    const char *b = strrchr(real, '/');
+    snprintf(c->label, sizeof c->label, "%s", b && b[1] ? b + 1 : real);
+    free(real);
 }
 
 void cli_case_free(struct cli_case *c)

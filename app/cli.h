@@ -48,6 +48,7 @@ struct cli_case {
     const char *name;      /* --name: the design's name (NULL: the case files', or none) */
     char title[300];       /* what every output is titled (cli_title) */
     char slug[120];        /* the default output directory's part for a design ("" none) */
+    char label[256];       /* the case as titles name it: dir as typed, "." as its folder's name */
     struct br_params p;
     struct br_provenance *pv;
 };

@@ -103,6 +103,7 @@ before=$(ls -A ex/fig18 | tr '\n' ' ')
 check '[ $? -eq 0 ] && [ "$(ls -A ex/fig18 | tr "\n" " ")" = "$before" ] && [ -s beamrider-out/simulate-fig18/pos_data ]' "simulate examples/fig18 leaves the example as it was and writes beamrider-out/simulate-fig18"
 (cd ex/fig18 && "$br" linearize . > ../../out.txt 2> ../../err.txt)
 check '[ -s ex/fig18/beamrider-out/linearize-fig18/eig_data.m ] && [ ! -e ex/fig18/eig_data.m ]' "run from its folder, an example writes into a fresh folder there"
+check 'grep -q "^beamrider linearize: \(case \)\?fig18\$" out.txt' "run as '.', a case is titled by its folder's name"
 "$br" simulate ex/mycase --set final_time=1 --no-plot > out.txt 2> err.txt
 check '[ -s ex/mycase/pos_data ]' "a copy under another name is a case directory as any: its results beside its files"
 check '! ls "$examples"/*/run.json > /dev/null 2>&1' "the repository's examples hold no results"
