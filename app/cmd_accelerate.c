@@ -12,7 +12,7 @@
 static const char help[] =
     "usage: beamrider accelerate [CASE_DIR] [--to-beta B] [--to-distance M] [--to-time S]\n"
     "                            [--every S] [--axial [--array-size D] [--array-shape S]]\n"
-    "                            [--no-plot] [--out DIR]\n"
+    "                            [--no-plot] [--format LIST] [--out DIR]\n"
     "                            [--set NAME=VALUE]... [--case NAME] [--memo-numerics] [--quiet]\n"
     "\n"
     "The acceleration phase of a light sail: the vehicle in free flight (frame=free; the case's\n"

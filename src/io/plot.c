@@ -144,6 +144,7 @@ static void range_helpers(FILE *fp, const char *flux_scale)
             "stats 'simulation.csv' using ($3-$36) nooutput name 'AY'\n",
             flux_scale);
     fprintf(fp,
+            "stats 'simulation.csv' using 1 nooutput name 'T'\n"
             "stats 'simulation.csv' using 2 nooutput name 'RX'\n"
             "stats 'simulation.csv' using 3 nooutput name 'RY'\n"
             "stats 'simulation.csv' using 4 nooutput name 'RZ'\n"
@@ -172,6 +173,14 @@ static void axis_range(FILE *fp, const char *ax, const char *lo, const char *hi,
             "{ set %srange [mid(%s, %s) - 0.5 * %s : mid(%s, %s) + 0.5 * %s] }\n"
             "set %stics nice(max(%s - %s, %s) / 4)\n",
             lo, hi, w, ax, ax, lo, hi, w, lo, hi, w, ax, hi, lo, w);
+}
+
+/* the time axis: its ticks a quarter of the run apart, rounded as axis_range's (gnuplot's own
+ * choice runs a 1-ms run's labels into each other) */
+static void time_axis(FILE *fp)
+{
+    fprintf(fp, "set autoscale x; set format x '%%g'\n"
+                "if (T_max > T_min) { set xtics nice((T_max - T_min) / 4) } else { set xtics autofreq }\n");
 }
 
 /* the flux's unit for its size, W/m^2 to GW/m^2, and the scale that multiplies W/m^2 into it
@@ -276,6 +285,7 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
     range_helpers(fp, fscale);
     fprintf(fp, "set multiplot layout 3,3 title %s font ',13'\n", qtitle);
     if (relative) {
+        time_axis(fp);
         fprintf(fp, "set title 'reflector CM across the beam axis'; set xlabel 't (s)'; "
                     "set ylabel 'offset from the axis (m)'\n");
         axis_range(fp, "y", "min(AX_min, AY_min)", "max(AX_max, AY_max)", "2e-3");
@@ -308,20 +318,35 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
         axis_range(fp, "y", "RY_min", "RY_max", "2e-3");
         fprintf(fp, "plot 'simulation.csv' using 2:3 with lines lw 1 lc rgb '#0072b2' notitle\n");
     }
-    fprintf(fp, "set size noratio\n"
-                "set autoscale x\nset xtics autofreq\n"
-                "set title 'tilt of the reflector axis'; set xlabel 't (s)'; "
+    fprintf(fp, "set size noratio\n");
+    time_axis(fp);
+    fprintf(fp, "set title 'tilt of the reflector axis'; set xlabel 't (s)'; "
                 "set ylabel 'tilt (deg)'\n");
     axis_range(fp, "y", "TL_min", "TL_max", "0.02");
     fprintf(fp, "plot 'simulation.csv' using 1:12 with lines lc rgb '#0072b2' notitle\n"
                 "set title 'vehicle CM displacement'; set xlabel 't (s)'; set ylabel 'm'\n");
-    axis_range(fp, "y", "min(VX_min, min(VY_min, VZ_min))", "max(VX_max, max(VY_max, VZ_max))",
-               "2e-3");
-    fprintf(fp,
-            "plot 'simulation.csv' using 1:5 with lines lw 1.5 lc rgb '#0072b2' title 'x', "
-            "'' using 1:6 with lines lw 1.5 lc rgb '#d55e00' title 'y', "
-            "'' using 1:($7-cz0) with lines lw 1.5 lc rgb '#009e73' title 'z - z_0'\n"
-            "set title 'reflector CM speed'; set xlabel 't (s)'; set ylabel 'speed (m/s)'\n");
+    if (relative) {
+        /* along the beam on an axis of its own: a free sail's drift in the co-accelerating
+         * frame would flatten the lateral lines */
+        fprintf(fp, "set ylabel 'x, y (m)'; set y2label 'z - z_0 (m)'; set ytics nomirror; "
+                    "set y2tics\n");
+        axis_range(fp, "y", "min(VX_min, VY_min)", "max(VX_max, VY_max)", "2e-3");
+        axis_range(fp, "y2", "VZ_min", "VZ_max", "2e-3");
+        fprintf(fp,
+                "plot 'simulation.csv' using 1:5 with lines lw 1.5 lc rgb '#0072b2' title 'x', "
+                "'' using 1:6 with lines lw 1.5 lc rgb '#d55e00' title 'y', "
+                "'' using 1:($7-cz0) axes x1y2 with lines lw 1.5 lc rgb '#009e73' "
+                "title 'z - z_0 (right)'\n"
+                "unset y2tics; unset y2label; set autoscale y2; set ytics mirror\n");
+    } else {
+        axis_range(fp, "y", "min(VX_min, min(VY_min, VZ_min))",
+                   "max(VX_max, max(VY_max, VZ_max))", "2e-3");
+        fprintf(fp,
+                "plot 'simulation.csv' using 1:5 with lines lw 1.5 lc rgb '#0072b2' title 'x', "
+                "'' using 1:6 with lines lw 1.5 lc rgb '#d55e00' title 'y', "
+                "'' using 1:($7-cz0) with lines lw 1.5 lc rgb '#009e73' title 'z - z_0'\n");
+    }
+    fprintf(fp, "set title 'reflector CM speed'; set xlabel 't (s)'; set ylabel 'speed (m/s)'\n");
     axis_range(fp, "y", "SP_min", "SP_max", "2e-4");
     /* the parts after the reflector: the mast and the ball, or without a mast the CM */
     const char *parts = p->mast == BR_MAST_NONE
@@ -357,11 +382,12 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
             "set title 'vehicle seen along y'; set xlabel 'x_A (m)'; set ylabel 'z_A (m)'\n"
             "plot $along_y index 0 with lines lw 2 lc rgb '#0072b2' title 'reflector', '' %s\n"
             "set size noratio\n"
-            "set autoscale x; set autoscale y; set xtics autofreq; set ytics autofreq\n"
+            "set autoscale y; set ytics autofreq\n"
             "set datafile separator ','\n"
             "set title 'beam flux at the reflector CM'; set xlabel 't (s)'; "
             "set ylabel 'flux (%s)'\n",
             -0.5 * width, 0.5 * width, lo, hi, width, hi - lo, parts, parts, funit);
+    time_axis(fp);
     axis_range(fp, "y", "FL_min", "FL_max", "0.02");
     fprintf(fp,
             "plot 'simulation.csv' using 1:($24*%s) with lines lc rgb '#0072b2' notitle\n"
@@ -375,19 +401,22 @@ enum br_status br_plot_simulation(const char *dir, const struct br_model *m, dou
 
 const char *br_gnuplot_terminal(int width, int height, int font, char *out, size_t size)
 {
-    /* a vector figure: width / 200 inches, 8-point text (a journal's figure lettering) */
-    const double win = width / 200.0, hin = height / 200.0;
+    /* a vector figure: width / 200 inches unless width_in says (gnuplot -e "width_in = 3.4"
+     * for a journal's column), the aspect kept, 8-point text (a journal's figure lettering) */
+    const double win = width / 200.0;
     snprintf(out, size,
              "if (!exists('format')) format = 'png'\n"
+             "if (!exists('width_in')) width_in = %.4g\n"
              "if (format eq 'pdf') {\n"
-             "  set terminal pdfcairo noenhanced size %.3gin,%.3gin font ',8' linewidth 0.6 "
-             "pointscale 0.6\n"
+             "  set terminal pdfcairo noenhanced size width_in, width_in * %d / %d.0 font ',8' "
+             "linewidth 0.6 pointscale 0.6\n"
              "} else { if (format eq 'svg') {\n"
-             "  set terminal svg noenhanced size %d,%d dynamic font ',8' linewidth 0.6\n"
+             "  set terminal svg noenhanced size int(width_in * 72 + 0.5), "
+             "int(width_in * %d / %d.0 * 72 + 0.5) dynamic font ',8' linewidth 0.6\n"
              "} else {\n"
              "  set terminal pngcairo noenhanced size %d,%d font ',%d'\n"
              "} }\n",
-             win, hin, (int)lround(win * 72), (int)lround(hin * 72), width, height, font);
+             win, height, width, height, width, width, height, font);
     return out;
 }
 

@@ -44,11 +44,20 @@ figures op optimize
 
 "$br" overlay --out ov --format pdf "n 2.5=bnd" > /dev/null 2>&1
 figures ov overlay
+"$br" accelerate --case laser-gaussian --set power=100GW --set x0=0 --set y0=0 --to-beta 0.001 \
+  --format pdf --out acc --quiet > /dev/null 2>&1
+figures acc accelerate
+"$br" atlas --case p-star --fast --param power_index=2.4:2.6:0.2 --param height=0.058:0.06:0.002 \
+  --set final_time=5 --threads 1 --format pdf --out at --quiet > /dev/null 2>&1
+figures at atlas
 
 # the vector figure is sized for a journal page: 7.5 in wide for the Figure-18 layout
 if command -v pdfinfo > /dev/null; then
   size=$(pdfinfo sim/simulation.pdf | sed -n 's/^Page size: *\([0-9.]*\) x \([0-9.]*\) pts.*/\1 \2/p')
   check "[ \"$size\" = '540 504' ]" "simulation.pdf is 7.5 x 7 in (540 x 504 pt; got $size)"
+  (cd sw && gnuplot -e "format='pdf'; width_in=3.4; outfile='column.pdf'" sweep.gp > /dev/null 2>&1)
+  size=$(pdfinfo sw/column.pdf 2> /dev/null | sed -n 's/^Page size: *\([0-9.]*\) x \([0-9.]*\) pts.*/\1 \2/p')
+  check "awk -v s='$size' 'BEGIN { split(s, v, \" \"); exit !(v[1] >= 244 && v[1] <= 245 && v[2] >= 169 && v[2] <= 170) }'" "width_in=3.4 draws the sweep a column wide, its aspect kept (244.8 x 169.5 pt; got $size)"
 fi
 # figures that suit a free-flying sail: the motion relative to the beam's axis and along the
 # beam, the flux in the unit of its size, profiles that are not strips
@@ -58,6 +67,8 @@ check "grep -q \"set title 'reflector CM across the beam axis'\" $gp && grep -q 
 check "grep -q 'GW/m^2' $gp && grep -q 'using 1:(\$24\*1e-9)' $gp" "a 20 GW beam's flux in GW/m^2"
 aspect=$(sed -n 's/^set xrange \[\(.*\):\(.*\)\]; set yrange \[\(.*\):\(.*\)\]$/\1 \2 \3 \4/p' $gp)
 check "awk -v a='$aspect' 'BEGIN { split(a, v, \" \"); exit !((v[4] - v[3]) >= 0.39 * (v[2] - v[1])) }'" "the mast-less profile is at least 2:5 ($aspect)"
+check "grep -q \"axes x1y2 .*title 'z - z_0 (right)'\" $gp" "free flight: the drift along the beam on an axis of its own, not over the lateral lines"
+check "grep -q 'set xtics nice((T_max - T_min) / 4)' $gp" "time ticks a quarter of the run apart, rounded (not gnuplot's own, which run a 1-ms run's labels together)"
 check "[ -s free/simulation.png ]" "and is drawn"
 
 # a format that is none
