@@ -121,8 +121,10 @@ static int print_resolution(const struct br_params *p)
     if (!strcmp(r.decided, "the quadrature"))
         printf("  the verdict is decided by the quadrature, not the design: the growth rate is "
                "within its error, about %.2g 1/s, of the tolerance %.2g 1/s (or the state "
-               "balances at one split and not the other); set mesh_subdivision=%d or more\n",
-               r.quadrature_error, r.tolerance, r.level + 2);
+               "balances at one split and not the other); set mesh_subdivision=%d or more "
+               "(each split takes four times the work), or, where the facets approximate a "
+               "curved sail, mesh_normals=smooth (%s there)\n",
+               r.quadrature_error, r.tolerance, r.level + 2, br_verdict_name(r.verdict[2]));
     else if (!strcmp(r.decided, "the faceting"))
         printf("  the verdict is decided by the faceting: the facets' flat normals give it, the "
                "smooth surface through their vertices does not (if the facets are the design, "
@@ -551,6 +553,21 @@ int cmd_sweep(int argc, char **argv)
                           pts[at].value[1]);
         snprintf(where + n, sizeof where - (size_t)n, ")");
         cli_bounce_share(stdout, where, share, o.c.p.bounces);
+    }
+    /* a faceted reflector: how much the verdicts rest on its facets, at the middle point */
+    if (!strcmp(o.c.p.shape_kind, "mesh") && st != BR_INTERRUPTED) {
+        const int mid = total / 2;
+        struct br_params q = o.c.p;
+        struct br_error e = {0};
+        int ok = pts[mid].status == BR_OK;
+        for (int a = 0; a < naxes && ok; a++)
+            ok = !br_params_set_value(&q, axes[a].name, pts[mid].value[a], &e);
+        if (ok) {
+            printf("at the middle point (%s = %.6g", axes[0].name, pts[mid].value[0]);
+            if (naxes > 1) printf(", %s = %.6g", axes[1].name, pts[mid].value[1]);
+            printf("):\n");
+            if ((rc = print_resolution(&q))) goto free_points;
+        }
     }
     int first, failed = br_sweep_failures(pts, total, &first);
     if (failed)

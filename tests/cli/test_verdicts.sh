@@ -30,6 +30,21 @@ check "grep -q 'multiple reflections at the linearisation state: 100% .* SIGNIFI
 check "grep -q 'at the null state: 16.1% of the reflected power strikes' '$work/deep.txt'" \
   "info: the deep cone's converged share (0.1606), not the centres' 0.21"
 
+"$br" sweep $mesh --set mesh_file="$data/pyr8_h50.obj" --param beam_waist --from 0.4 --to 0.6 \
+  --step 0.1 --no-plot --out "$work/pyrsw" > "$work/pyrsw.txt" 2>&1
+check "grep -q 'multiple reflections at the worst point (beam_waist = 0.4): 100% .* SIGNIFICANT' '$work/pyrsw.txt'" \
+  "sweep with one bounce on the pyramid: the worst point's share, flagged significant"
+check "grep -q '^mesh resolution: unstable .* split once more' '$work/pyrsw.txt' && grep -q 'the design decides it' '$work/pyrsw.txt'" \
+  "a sweep on a mesh states its verdict's resolution at the middle point"
+
+# a round cap as 1984 flat facets: at the default split its Floquet verdict is the quadrature's,
+# and it says so (the exact sphere is neutral)
+"$br" floquet --set shape=mesh --set mesh_file="$data/lobed0.obj" --set areal_density=1 \
+  --set mast=none --set beam=gaussian --set beam_waist=0.5 --set frame=free --set power=200 \
+  --set spin=200000 --out "$work/lobed" > "$work/lobed.txt" 2>&1
+check "grep -q '^mesh resolution: ' '$work/lobed.txt' && grep -q 'decided by the quadrature, not the design' '$work/lobed.txt'" \
+  "the faceted round cap: the verdict says the quadrature decides it, not the design"
+
 # two bounces on the pyramid: the traced force jumps as facets enter the striking set; the
 # stall names what works, and it does
 "$br" simulate $mesh --set mesh_file="$data/pyr8_h50.obj" --set bounces=2 --set final_time=2 \
@@ -47,6 +62,18 @@ check "grep -q 'fell over at t = 0.04' '$work/fixed.txt'" \
   --set final_time=5 --no-plot --out "$work/shift" > /dev/null 2>&1
 check "grep -q '\"bound_radius\": 0.34' '$work/shift/run.json'" \
   "a mesh moved 5 m within its file: bound_radius 0.34 m (0.11 + the reach), not 5.11 + it"
+
+# the same cone levitated on the memo's beam: the bound is its own radius, 0.11 m (5.11 m when
+# measured from the file's origin)
+"$br" simulate --set shape=mesh --set mesh_file="$data/cone_shift5.obj" --set final_time=1 \
+  --no-plot --out "$work/shiftlev" > /dev/null 2>&1
+check "grep -q '\"bound_radius\": 0.110000' '$work/shiftlev/run.json'" \
+  "a mesh moved 5 m within its file, levitated: bound_radius 0.11 m, its own radius"
+# free flight: the bound is the mesh's extent (0.5 m) plus the reach, not the case's half-span
+"$br" simulate --case laser-gaussian --set shape=mesh --set mesh_file="$data/pyramid8.obj" \
+  --set x0=0.5 --set final_time=1 --no-plot --out "$work/wide" > "$work/wide.txt" 2>&1
+check "grep -q '\"bound_radius\": 0.73' '$work/wide/run.json' && ! grep -q 'at t = 0 s' '$work/wide.txt'" \
+  "a 1 m mesh sail 0.5 m off the axis: bound_radius 0.73 m (its 0.5 m + the reach), not gone at t = 0"
 
 # values a parameter cannot take, and limits a run reaches
 "$br" info --set power=nan > /dev/null 2> "$work/nan.txt"

@@ -53,6 +53,17 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 cmake --build "$build" -j2 --target fuzz >/dev/null
 
+# the fuzzers are only as good as the library's instrumentation: every object of the library
+# takes coverage counters and ASan's checks (a fuzz build that left them on a target without
+# sources of its own once ran blind)
+blind=$(nm -A "$build/libbeamrider.a" 2>/dev/null | awk -F: '{ all[$2] = 1 }
+    /__sanitizer_cov_8bit_counters_init/ { cov[$2] = 1 } /__asan_/ { asan[$2] = 1 }
+    END { for (o in all) if (!cov[o] || !asan[o]) print o; if (!length(all)) print "(no objects)" }')
+if [ -n "$blind" ]; then
+    echo "$0: the library in $build is not instrumented for fuzzing: $(echo $blind)" >&2
+    exit 1
+fi
+
 status=0
 summary=()
 for t in "${targets[@]}"; do

@@ -1,6 +1,6 @@
-/* fuzz target: the table files of the five readers. The first byte picks the reader (its value
- * mod 5: beam_table for beam=table and for beam=point-table, optics_table, profile_table,
- * spinup_table), the rest is the file, read as the model reads it. A table is refused with
+/* fuzz target: the table files of the seven readers. The first byte picks the reader (its value
+ * mod 7: beam_table for beam=table and for beam=point-table, optics_table, profile_table,
+ * spinup_table, force_table, grating_table), the rest is the file, read as the model reads it. A table is refused with
  * BR_ERR_INPUT naming its field and file, in a message without a control byte, or the model
  * builds (or cannot levitate, naming the beam), and a short run gives finite rows. A beam table
  * is relative: the same file with its values times 2^k gives the very same model, bit for bit. */
@@ -14,10 +14,17 @@
 #include "core/table.h"
 #include "fuzz_dir.h"
 
-enum { KINDS = 5 };
+enum { KINDS = 7 };
 
 static const char *const fields[KINDS] = {"beam_table", "beam_table", "optics_table",
-                                          "profile_table", "spinup_table"};
+                                          "profile_table", "spinup_table", "force_table",
+                                          "grating_table"};
+
+static void set(struct br_params *p, const char *name, const char *value)
+{
+    struct br_error err;
+    if (br_params_set(p, name, value, &err)) fuzz_fail("a harness parameter refused", err.message);
+}
 
 static struct br_params reading(int kind, const char *path)
 {
@@ -37,9 +44,22 @@ static struct br_params reading(int kind, const char *path)
         if (br_params_set(&p, "shape", "profile", NULL)) fuzz_fail("shape=profile refused", NULL);
         snprintf(p.profile_table, sizeof p.profile_table, "%s", path);
         break;
-    default:
+    case 4:
         if (br_params_set(&p, "spinup", "table", NULL)) fuzz_fail("spinup=table refused", NULL);
         snprintf(p.spinup_table, sizeof p.spinup_table, "%s", path);
+        break;
+    case 5: /* the force per unit power of a one-order grating, grooves along y_A */
+        set(&p, "optics", "force-table");
+        set(&p, "grating_grooves", "y");
+        set(&p, "force_table", path);
+        break;
+    default: /* two orders' efficiencies against the incidence angle */
+        set(&p, "optics", "grating");
+        set(&p, "grating_orders", "R1,R0");
+        set(&p, "grating_grooves", "y");
+        set(&p, "wavelength", "1064nm");
+        set(&p, "grating_period", "1.8e-6");
+        set(&p, "grating_table", path);
         break;
     }
     return p;
