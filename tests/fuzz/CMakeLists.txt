@@ -49,10 +49,6 @@ endforeach()
 add_executable(fuzz_checkpoint_seeds checkpoint_seeds.c)
 target_link_libraries(fuzz_checkpoint_seeds PRIVATE beamrider)
 
-# the mesh readers (and the mesh shape they feed) compiled into their harness, instrumented
-target_sources(fuzz_mesh PRIVATE ${PROJECT_SOURCE_DIR}/src/geometry/shapes/mesh_read.c
-  ${PROJECT_SOURCE_DIR}/src/geometry/shapes/mesh_overlap.c ${PROJECT_SOURCE_DIR}/src/geometry/shapes/mesh.c)
-target_compile_options(fuzz_mesh PRIVATE -Wno-pass-failed) # (the clear cones' omp simd loop)
-target_link_libraries(fuzz_mesh PRIVATE embree)
+target_link_libraries(fuzz_mesh PRIVATE embree) # (the harness builds models of what it reads)
 
 add_custom_target(fuzz DEPENDS ${BR_FUZZ_TARGETS} fuzz_checkpoint_seeds)
