@@ -111,7 +111,7 @@ int main(void)
     char path[] = "/tmp/beamrider-test-cap-XXXXXX.obj";
     int fd = mkstemps(path, 4);
     if (fd >= 0) close(fd);
-    double err_mesh[2];
+    double err_mesh[2], err_torque[2];
     for (int k = 0; k < 2; k++) {
         int rings = k ? 64 : 32, segments = k ? 256 : 128;
         write_cap_mesh(path, rings, segments);
@@ -121,14 +121,22 @@ int main(void)
         double fm[3], tm[3];
         forces(&q, 40, fm, tm, NULL);
         double d[3] = {fm[0] - f[0], fm[1] - f[1], fm[2] - f[2]};
+        double dt[3] = {tm[0] - t[0], tm[1] - t[1], tm[2] - t[2]};
         err_mesh[k] = norm3(d) / norm3(f);
-        printf("the cap as a mesh of %d triangles: force off the analytic cap's by %.2e\n",
-               segments * (2 * rings - 1), err_mesh[k]);
+        err_torque[k] = norm3(dt) / (norm3(t) + a * norm3(f));
+        printf("the cap as a mesh of %d triangles: force off the analytic cap's by %.2e, "
+               "torque by %.2e\n",
+               segments * (2 * rings - 1), err_mesh[k], err_torque[k]);
     }
     remove(path);
     /* (unshadowed the analytic cap was 1.2 % off the mesh) */
     CHECK(err_mesh[1] < 2e-3, "the mesh's force is the analytic cap's, to its faceting");
     CHECK(err_mesh[1] < 0.4 * err_mesh[0], "and closer as the facets shrink (second order)");
+    /* the torque about the reflector CM, on the scale |t| + a |f| (a force's lever across the
+     * cap): the faceted shell's own CM and the rim's facets move it too, so it converges less
+     * cleanly; unshadowed it was off by 1.2 % as the force was */
+    CHECK(err_torque[1] < 1e-3, "the mesh's torque is the analytic cap's, to its faceting");
+    CHECK(err_torque[1] < err_torque[0], "and closer as the facets shrink");
 
     /* 4. where nothing can be shadowed, nothing is searched: the memo's cone in its beam, the
      * shallow cap tilted 10 deg */
