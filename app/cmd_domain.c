@@ -481,7 +481,7 @@ static void shortest(double x, char *buf, size_t size)
  * input file's content, and last the checkpoint key, which holds them all to the bit */
 static char *shared_inputs(const struct run *r, const struct br_params *p,
                            const struct br_sweep_axis *axes, int naxes, int nrays, double ray_tol,
-                           const char *key)
+                           const char *adaptive, const char *key)
 {
     struct text t = {0};
     text_add(&t, "--out", r->rec.dir);
@@ -500,6 +500,7 @@ static char *shared_inputs(const struct run *r, const struct br_params *p,
     text_add(&t, "--rays", grid);
     shortest(ray_tol, grid, sizeof grid);
     text_add(&t, "--ray-tol", ray_tol > 0 ? grid : "the default");
+    text_add(&t, "--adaptive", adaptive);
     for (int i = 0; i < br_param_count(); i++) {
         char value[BR_PATH_MAX + 8];
         const char *name = br_param_at(i)->name;
@@ -770,7 +771,11 @@ int cmd_domain(int argc, char **argv)
         rc = cli_exit_code(err.status);
         goto setup_done;
     }
-    shared = shared_inputs(&r, p, axes, naxes, nrays, ray_tol, key);
+    char how[160] = "no";
+    if (adaptive)
+        snprintf(how, sizeof how, "yes (--coarse %d --check %d --horizon %d --seed %d)", coarse,
+                 check, horizon, seed);
+    shared = shared_inputs(&r, p, axes, naxes, nrays, ray_tol, how, key);
     if (!shared) {
         fprintf(stderr, "beamrider domain: no memory for the inputs' description\n");
         rc = EXIT_FAILURE_IO;

@@ -65,6 +65,7 @@ if command -v mpirun > /dev/null; then
   differ "axis count" "--axis (x0=-0.02:0.02:0.02 here" --axis x0=-0.02:0.02:0.02
   differ "--rays" "--rays (4 here, 0 on rank 0)" $grid --rays 4
   differ "--resume" "--resume (yes here, no on rank 0)" $grid --resume
+  differ "map kind" "--adaptive (yes (--coarse 0 --check 1000 --horizon 200 --seed 1) here, no on rank 0)" $grid --adaptive
   # a rank that refuses its own input: every rank exits 2 and nothing is left behind
   d="$work/mpi-refuse"
   ASAN_OPTIONS="${ASAN_OPTIONS:-}:detect_leaks=0" timeout -k 10 120 mpirun $root --oversubscribe \
