@@ -1127,10 +1127,6 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         return br_fail(err, bad, "max_temperature",
                        "a temperature limit needs the sail to radiate: give emissivity_front "
                        "and emissivity_back (their sum above 0)");
-    if (p->relativity && p->bounces > 1)
-        return br_fail(err, BR_ERR_UNSUPPORTED, "bounces",
-                       "relativity traces no second bounce yet: light reflected by a moving "
-                       "element is not followed (bounces=1 with relativity=1)");
     if (!(p->wavelength >= 0 && isfinite(p->wavelength)))
         return br_fail(err, bad, "wavelength", "must be zero (not given) or positive, got %g m",
                        p->wavelength);

@@ -15,7 +15,11 @@
  * power P along r, the surface with normal n (turned to face it) takes the optics kind's
  * response dF = (P / c) force(r, n) at the hit point, and the ray goes on with its reflected
  * share along r - 2 (r.n) n. Diffusely reflected and transmitted light is not traced. The back
- * of the surface has the front's optics. */
+ * of the surface has the front's optics. With relativity a ray leaves an element in that
+ * element's rest frame and is carried into the next one's by their relative velocity (the
+ * elements of a rigid sail differ by omega x (q - p), first order as the rest of the model),
+ * where its power is D^2 times, its wavelength 1/D times, and the force is brought back to the
+ * lab from there. */
 #include <math.h>
 #include <string.h>
 
@@ -214,10 +218,19 @@ static void primary_shadowed_region(const struct br_model *m, const struct br_be
 
 /* ---- secondary ----------------------------------------------------------------------------- */
 
-/* one ray of power P from surface point o (on a mesh: of facet `facet`) along r, hits 2 .. K:
- * its force (F, T: may be NULL) or where its power goes (book: may be NULL) */
-static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P, vec3 *F,
-                  vec3 *T, struct br_power_book *book)
+/* the frame a traced ray was reflected in: the element's velocity over c and the light's
+ * wavelength there (at rest: zero, and the optics' own wavelength) */
+struct ray_frame {
+    vec3 beta;
+    double wavelength;
+};
+
+/* one ray of power P from surface point o (on a mesh: of facet `facet`) along r, seen in frame
+ * `from`, hits 2 .. K: its force (F, T: may be NULL) or where its power goes (book: may be
+ * NULL; with relativity in each element's rest frame) */
+static void trace(const struct br_model *m, const struct br_beam_view *v, vec3 o, vec3 r,
+                  int facet, double P, struct ray_frame from, vec3 *F, vec3 *T,
+                  struct br_power_book *book)
 {
     for (int k = 2; k <= m->p.bounces; k++) {
         vec3 q, n;
@@ -225,15 +238,22 @@ static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P,
             if (book) book->escaped += P;
             return;
         }
+        struct ray_frame at = from;
+        if (v->moving) { /* into the rest frame of the element it strikes */
+            at.beta = v3_add(v->vel, v3_cross(v->omega, q));
+            struct br_light l = br_light_seen(r, P, from.wavelength, v3_sub(at.beta, from.beta));
+            r = l.k, P = l.intensity, at.wavelength = l.wavelength;
+        }
         double c = v3_dot(r, n);
         if (c < 0.0) {
             n = v3_scale(n, -1.0);
             c = -c;
         }
         struct br_optics_response re;
-        br_optics_respond(&m->optics, q, r, n, &re);
+        br_optics_answer(&m->optics, q, r, n, at.wavelength, &re);
         if (F) {
             vec3 dF = v3_scale(v3_load(re.force), P / BR_SPEED_OF_LIGHT);
+            if (v->moving) dF = br_force_from_rest(dF, at.beta);
             *F = v3_add(*F, dF);
             *T = v3_add(*T, v3_cross(q, dF));
         }
@@ -245,6 +265,7 @@ static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P,
         P *= re.reflected;
         r = v3_sub(r, v3_scale(n, 2.0 * c));
         o = q;
+        from = at;
         if (!(P > 0.0)) return;
     }
     if (book) {
@@ -255,14 +276,14 @@ static void trace(const struct br_model *m, vec3 o, vec3 r, int facet, double P,
 }
 
 /* the light a surface point p (normal n, area w) takes in, in its rest frame with relativity:
- * P = I cos(psi) w, into the book when given; returns the specularly reflected part of P (0 when unlit), and the direction r it leaves
- * along */
+ * P = I cos(psi) w, into the book when given; returns the specularly reflected part of P (0
+ * when unlit), the direction r it leaves along and the frame it leaves in (f: may be NULL) */
 static double take_in(const struct br_model *m, const struct br_beam_view *v, vec3 p, vec3 n,
-                      double w, vec3 *r, struct br_power_book *book)
+                      double w, vec3 *r, struct br_power_book *book, struct ray_frame *f)
 {
-    (void)m;
     struct element_light e;
     if (!element_light(v, p, n, &e)) return 0.0;
+    if (f) *f = (struct ray_frame){e.beta, v->moving ? e.seen.wavelength : m->optics.wavelength};
     const double P = e.seen.intensity * e.c * w, c = e.c;
     const vec3 u = e.seen.k;
     struct br_optics_response re;
@@ -280,7 +301,7 @@ static double take_in(const struct br_model *m, const struct br_beam_view *v, ve
 double br_specular_power(const struct br_model *m, const struct br_beam_view *v, vec3 p, vec3 n,
                          double w, vec3 *r)
 {
-    return take_in(m, v, p, n, w, r, NULL);
+    return take_in(m, v, p, n, w, r, NULL, NULL);
 }
 
 /* the rays from the lit elements base .. base + len - 1 of a kind with ray queries that strike
@@ -296,10 +317,12 @@ static void secondary_block(const struct br_model *m, const struct br_beam_view 
         const int i = base + j;
         if ((!strikes[j] && !book) || shadow[j]) continue;
         vec3 p = v3(el->px[i], el->py[i], el->pz[i]), r;
-        double out = take_in(m, v, p, v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book);
+        struct ray_frame f;
+        double out =
+            take_in(m, v, p, v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book, &f);
         if (!(out > 0.0)) continue;
         if (strikes[j] && m->p.bounces > 1)
-            trace(m, p, r, br_element_facet(el, i), out, F, T, book);
+            trace(m, v, p, r, br_element_facet(el, i), out, f, F, T, book);
         else if (book && strikes[j]) book->remainder += out;
         else if (book) book->escaped += out;
     }
@@ -318,10 +341,11 @@ static void striking_node(void *ctx, const struct br_strike_node *node)
 {
     struct striking_rays *s = ctx;
     vec3 r;
-    double out = take_in(s->m, s->v, node->p, node->n, node->w, &r, NULL);
+    struct ray_frame f;
+    double out = take_in(s->m, s->v, node->p, node->n, node->w, &r, NULL, &f);
     if (!(out > 0.0)) return;
     s->striking += out;
-    if (s->m->p.bounces > 1) trace(s->m, node->p, r, -1, out, s->F, s->T, s->book);
+    if (s->m->p.bounces > 1) trace(s->m, s->v, node->p, r, -1, out, f, s->F, s->T, s->book);
     else if (s->book) s->book->remainder += out;
 }
 
@@ -367,7 +391,7 @@ static void dark_book_node(void *ctx, const struct br_strike_node *node)
 {
     struct dark_book *d = ctx;
     vec3 r;
-    d->reflected += take_in(d->m, d->v, node->p, node->n, -node->w, &r, d->book);
+    d->reflected += take_in(d->m, d->v, node->p, node->n, -node->w, &r, d->book, NULL);
 }
 
 void br_radiation_power_book(const struct br_model *m, const struct br_beam_view *v,
@@ -391,7 +415,7 @@ void br_radiation_power_book(const struct br_model *m, const struct br_beam_view
     for (int i = 0; i < el->n; i++) {
         vec3 r;
         reflected += take_in(m, v, v3(el->px[i], el->py[i], el->pz[i]),
-                             v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book);
+                             v3(el->nx[i], el->ny[i], el->nz[i]), el->w[i], &r, book, NULL);
     }
     if (il.shadows) {
         struct dark_book d = {m, v, book, 0.0};

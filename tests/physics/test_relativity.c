@@ -174,6 +174,42 @@ static void turning(void)
               "turning absorber: torque -(a^2/2)(P/c)(omega/c)");
 }
 
+/* the 45-degree cone (a = h) in the wide tophat: with one bounce each ray leaves across the
+ * axis (I pi a^2 / c), with two it comes back along it (2 I pi a^2 / c). Moving along the beam
+ * at beta, in the frame of free flight or by its own velocity, each element's rest frame sees
+ * the light D^2 times and the traced ray keeps it (the elements share one velocity): both
+ * times (1 - beta)/(1 + beta), to the classical test's 1e-9 */
+static void second_bounces(void)
+{
+    const double a = 0.1, I = intensity(), zero[3] = {0, 0, 0};
+    for (int bounces = 1; bounces <= 2; bounces++)
+        for (int how = 0; how < 3; how++) {
+            const double beta = how ? 0.2 : 0.0, shift = (1 - beta) / (1 + beta);
+            struct br_params p = disc(1.0, how == 1 ? beta : 0.0);
+            p.half_span[0] = p.half_span[1] = a;
+            p.shape_terms = 2;
+            p.shape[1] = -a;
+            p.bounces = bounces;
+            const double v[3] = {0, 0, how == 2 ? beta * c_light : 0.0};
+            double f[3], t[3];
+            force(&p, v, zero, f, t);
+            char what[200];
+            snprintf(what, sizeof what,
+                     "45-degree cone, %d bounce%s, %s: F = %d I pi a^2 / c (1 - beta)/(1 + beta)",
+                     bounces, bounces > 1 ? "s" : "",
+                     how == 0 ? "at rest" : how == 1 ? "frame at 0.2c" : "moving at 0.2c",
+                     bounces);
+            CHECK_REL(f[2], bounces * I * M_PI * a * a / c_light * shift, 1e-9, what);
+            CHECK_NEAR(hypot(f[0], f[1]), 0, 1e-9 * f[2], "and nothing across the beam");
+            if (how == 0) { /* relativity at rest: the classical trace */
+                double f0[3], t0[3];
+                p.relativity = 0;
+                force(&p, v, zero, f0, t0);
+                CHECK_NEAR(f[2], f0[2], 1e-12 * f0[2], "relativity at rest traces as without it");
+            }
+        }
+}
+
 static void comoving_power(void)
 {
     /* P*'s cone on the collimated Gaussian, in free flight with relativity: at beta = 0.2, and
@@ -219,10 +255,6 @@ static void refusals(void)
     p.beta = 0.2;
     CHECK(br_params_check(&p, &err) == BR_ERR_INPUT && !strcmp(err.field, "beta"),
           "beta in levitation is refused");
-    p = disc(1.0, 0.2);
-    p.bounces = 2;
-    CHECK(br_params_check(&p, &err) == BR_ERR_UNSUPPORTED && !strcmp(err.field, "bounces"),
-          "relativity with traced bounces is refused, not silently wrong");
     p = disc(1.0, 1.0);
     CHECK(br_params_check(&p, &err) == BR_ERR_INPUT, "beta = 1 is refused");
 }
@@ -276,6 +308,7 @@ int main(void)
     along_the_beam();
     across_the_beam();
     turning();
+    second_bounces();
     comoving_power();
     refusals();
     kernel_as_elements();
