@@ -205,6 +205,9 @@ add_test(NAME cli_spinup
 # the acceleration run: ends, the law of its rows, classical, overheated, bad ends
 add_test(NAME cli_accelerate
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_accelerate.sh $<TARGET_FILE:beamrider-cli>)
+# the stability map over beta and the beam's width: its edge, the growth's scaling, the damping
+add_test(NAME cli_relativity_map
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_relativity_map.sh $<TARGET_FILE:beamrider-cli>)
 add_test(NAME cli_starshot
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_starshot.sh $<TARGET_FILE:beamrider-cli>)
 br_test(test_mastless physics/test_mastless.c)
