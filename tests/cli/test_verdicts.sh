@@ -44,6 +44,8 @@ check "grep -q '^mesh resolution: unstable .* split once more' '$work/pyrsw.txt'
   --set spin=200000 --out "$work/lobed" > "$work/lobed.txt" 2>&1
 check "grep -q '^mesh resolution: ' '$work/lobed.txt' && grep -q 'decided by the quadrature, not the design' '$work/lobed.txt'" \
   "the faceted round cap: the verdict says the quadrature decides it, not the design"
+check "grep -q '^multiple reflections at the start of the reference motion: none' '$work/lobed.txt'" \
+  "floquet states the share of reflected light that strikes again at its reference motion"
 
 # two bounces on the pyramid: the traced force jumps as facets enter the striking set; the
 # stall names what works, and it does
