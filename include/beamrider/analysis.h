@@ -764,13 +764,18 @@ struct br_flight_report {
     /* "beta", "distance", "time" (the end reached), "bound_tilt", "bound_radius",
      * "max_temperature", "non-finite state", "minimum step", "step budget", "interrupted", or
      * "speed out of reach" (BR_STALLED: the thrust below a hundredth of the start's and the
-     * speed still to gain over ten times what it gives over the run's time so far) */
+     * speed still to gain over ten times what it gives over the run's time so far, or the
+     * laser gone off below the speed, the run's only end) */
     const char *criterion;
     struct br_flight_sample last; /* the last row (its state NULL) */
     double peak_temperature;      /* K, over the rows, and where: lab time and distance */
     double peak_time, peak_distance;
     double offset_max, tilt_max;  /* over the rows: m, rad */
     long steps, samples;
+    /* 1 when the laser went off (laser_off_time, laser_off_distance or laser_off_beta: the
+     * first reached); at_off is the row there (its state NULL), else zeros */
+    int laser_went_off;
+    struct br_flight_sample at_off;
 };
 
 /* A sail in free flight (frame=free) from the start s (in the frame moving with it at the
@@ -1044,6 +1049,11 @@ struct br_mission_params {
     double max_distance; /* m, > 0 (0: 1e15 L0, 1e15 zR for a Gaussian beam, none without L0) */
     int classical;       /* 1: m dv/dt = F without the Doppler factor (beta may pass 1) */
     double tolerance;    /* the integrator's relative tolerance per step, > 0 (default 1e-13) */
+    /* the power rising from 0 over ramp_time s of lab time from the start (0: full at once):
+     * linearly, P t / T, or with ramp_smooth 1, P (1 - cos(pi t / T)) / 2 (the acceleration
+     * run's power_ramp_time and power_ramp) */
+    double ramp_time;
+    int ramp_smooth;
 };
 
 /* The defaults: a perfect mirror (R = 1, A = 0), a square array (alpha = 1), the capture beam,

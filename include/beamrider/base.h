@@ -13,7 +13,7 @@ extern "C" {
 #define BR_VERSION "0.1.0"
 /* The layout of the public structs: raised whenever one of them changes, so that a binding or a
  * program built against another header can tell (br_abi_version). */
-#define BR_ABI_VERSION 15
+#define BR_ABI_VERSION 16
 
 /* Largest number of shape polynomial coefficients c0..c(N-1). */
 #define BR_SHAPE_MAX 9

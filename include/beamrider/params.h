@@ -29,6 +29,10 @@ enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
  * along X, or a seeded Ornstein-Uhlenbeck process on X and Y. */
 enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
 
+/* How the acceleration run's power rises from 0 over power_ramp_time from the start (lab time
+ * t): linearly, P t / T, or smoothly, P (1 - cos(pi t / T)) / 2; both give the same energy. */
+enum br_power_ramp { BR_RAMP_LINEAR, BR_RAMP_SMOOTH };
+
 /* Longest path a table-file parameter may hold. */
 #define BR_PATH_MAX 1024
 
@@ -162,6 +166,14 @@ struct br_params {
     int relativity;
     double beta;
     double max_temperature; /* K: a run whose hottest element passes it ends overheated (0: none) */
+    /* the acceleration run's laser (docs/beams.md, the acceleration run): it goes off at the
+     * first of a lab time (s), a distance along the beam (m) or a speed (fraction of c) given
+     * (0: not that one; the time is when the last light reaches the sail), and its power rises
+     * from 0 over power_ramp_time s (0: at full power from the start) as power_ramp says
+     * (enum br_power_ramp) */
+    double laser_off_time, laser_off_distance, laser_off_beta;
+    int power_ramp;
+    double power_ramp_time;
 
     /* the reflector's shape kind (br_shape_name lists them; "polynomial" is the memo's, which
      * reads shape[]) and the other kinds' parameters */

@@ -46,6 +46,7 @@ enum br_frame { BR_FRAME_LEVITATION, BR_FRAME_FREE };
 enum br_mast { BR_MAST_TUBE, BR_MAST_NONE };
 enum br_waveform { BR_WAVE_SINE, BR_WAVE_PULSE };
 enum br_jitter { BR_JITTER_NONE, BR_JITTER_SINE, BR_JITTER_OU };
+enum br_power_ramp { BR_RAMP_LINEAR, BR_RAMP_SMOOTH };
 enum br_integrator_kind { BR_INTEGRATOR_RK4, BR_INTEGRATOR_RK8PD };
 
 struct br_initial {
@@ -118,6 +119,11 @@ struct br_params {
     int relativity;
     double beta;
     double max_temperature;
+    double laser_off_time;
+    double laser_off_distance;
+    double laser_off_beta;
+    int power_ramp;
+    double power_ramp_time;
     char shape_kind[24];
     double curvature_radius;
     double focal_length;
@@ -685,6 +691,8 @@ struct br_flight_report {
     double peak_time, peak_distance;
     double offset_max, tilt_max;
     long steps, samples;
+    int laser_went_off;
+    struct br_flight_sample at_off;
 };
 enum br_status br_accelerate(const struct br_model *m, const struct br_state *start,
                              const struct br_flight_end *end, double output_dt,
@@ -716,6 +724,8 @@ struct br_mission_params {
     double max_distance;
     int classical;
     double tolerance;
+    double ramp_time;
+    int ramp_smooth;
 };
 void br_mission_defaults(struct br_mission_params *p);
 double br_mission_sail_area(const struct br_mission_params *p);
@@ -828,7 +838,7 @@ def _open():
 lib, LIBRARY_PATH = _open()
 
 # the struct layout these declarations mirror (beamrider.h's BR_ABI_VERSION)
-ABI_VERSION = 15
+ABI_VERSION = 16
 if lib.br_abi_version() != ABI_VERSION:
     raise ImportError(f"beamrider: {LIBRARY_PATH} has struct layout {lib.br_abi_version()}, this "
                       f"package mirrors layout {ABI_VERSION}: use the package built with it")

@@ -19,6 +19,7 @@
 
 #include "core/error.h"
 #include "analysis/hooks.h"
+#include "analysis/ramp.h"
 #include "mechanics/equations.h"
 #include "model.h"
 #include "radiation/beam.h"
@@ -34,6 +35,7 @@ struct flight {
     const struct br_model *m;
     int relativity;
     double unit; /* s: c / a0 */
+    int laser_on; /* 0 once the laser has gone off: the sail coasts */
 };
 
 static double flight_beta(const struct flight *f, double eta)
@@ -48,7 +50,12 @@ static struct br_beam_view flight_view(const struct flight *f, const double *y)
     const int n = m->nstate;
     const struct br_frame_motion fm = {flight_beta(f, y[n + FL_RAPIDITY]),
                                        y[n + FL_TRAVEL] * BR_SPEED_OF_LIGHT * f->unit};
-    return br_beam_view_moving(m, y[n + FL_TIME] * f->unit, y, m->power, &fm);
+    const double t = y[n + FL_TIME] * f->unit;
+    /* the power: ramped up from the start, none once the laser is off */
+    const double share = f->laser_on ? br_ramp_share(t, m->p.power_ramp_time,
+                                                     m->p.power_ramp == BR_RAMP_SMOOTH)
+                                     : 0.0;
+    return br_beam_view_moving(m, t, y, m->power * share, &fm);
 }
 
 /* the thrust's acceleration along the axis for the force fa (frame A) at y */
@@ -226,6 +233,54 @@ static enum br_status locate_end(struct br_integrator *it, const struct flight *
     return br_integrator_evaluate(it, hi, y);
 }
 
+/* the run's events between its start and its end: the laser going off, the ramp's end */
+struct events {
+    struct br_flight_end off;  /* the laser's: a speed, a distance, a lab time (0: not that) */
+    struct br_flight_end ramp; /* the ramp's end: a lab time */
+};
+
+/* the proper time to the nearest pending event (the laser off, the ramp's end) at the present
+ * rates, a little over it so that the step reaches it: no step then straddles the change of
+ * the force law by more than a millionth of its length; INFINITY when none is pending */
+static double to_events(const struct flight *f, const struct events *ev, int ramping,
+                        const double *y, const struct br_system *sys, double tau)
+{
+    const int n = f->m->nstate;
+    if (!f->laser_on && !ramping) return INFINITY;
+    double dy[BR_STATE_MAX + FL_EXTRA];
+    if (sys->f(tau, y, dy, sys->ctx)) return INFINITY;
+    double v[3], rate[3];
+    frame_of(f, y, &v[0], &v[2], &v[1]);
+    /* d beta, d distance, d time per proper time (the speed's in rapidity) */
+    rate[0] = dy[n + FL_RAPIDITY];
+    rate[1] = dy[n + FL_TRAVEL] * BR_SPEED_OF_LIGHT * f->unit;
+    rate[2] = dy[n + FL_TIME] * f->unit;
+    const double eta = y[n + FL_RAPIDITY];
+    double h = INFINITY;
+    for (int k = 0; k < 3; k++) {
+        const double off[3] = {ev->off.beta, ev->off.distance, ev->off.time};
+        double gap = NAN;
+        if (f->laser_on && off[k] > 0)
+            gap = k == 0 ? (f->relativity ? atanh(off[0]) : off[0]) - eta : off[k] - v[k];
+        if (k == 2 && ramping && (isnan(gap) || ev->ramp.time - v[2] < gap))
+            gap = ev->ramp.time - v[2];
+        if (gap > 0 && rate[k] > 0) h = fmin(h, gap / rate[k]);
+    }
+    return (1 + 1e-6) * h;
+}
+
+/* a fresh integrator for the flight from an event on (its dense output must not reach back
+ * across the change of the force law) */
+static enum br_status restart(struct br_integrator **it, int n, double tolerance,
+                              struct br_error *err)
+{
+    br_integrator_free(*it);
+    *it = NULL;
+    enum br_status st = br_integrator_create(&br_rk8pd, n, it, err);
+    if (!st) br_integrator_set_tolerance(*it, tolerance);
+    return st;
+}
+
 enum br_status br_accelerate(const struct br_model *m, const struct br_state *start,
                              const struct br_flight_end *end, double output_dt,
                              const struct br_flight_observer *obs,
@@ -248,19 +303,25 @@ enum br_status br_accelerate(const struct br_model *m, const struct br_state *st
         return br_fail(err, BR_ERR_INPUT, "end",
                        "the end's speed %g is not above the start's (beta = %g)", end->beta,
                        p->beta);
+    if (p->laser_off_beta > 0 && p->laser_off_beta <= p->beta)
+        return br_fail(err, BR_ERR_INPUT, "laser_off_beta",
+                       "the laser's last speed %g is not above the start's (beta = %g)",
+                       p->laser_off_beta, p->beta);
     if (!(output_dt > 0) || !isfinite(output_dt))
         return br_fail(err, BR_ERR_INPUT, "output_dt",
                        "the interval between rows must be above 0 s, got %g", output_dt);
     enum br_status st = br_state_check(m, start, err);
     if (st) return st;
-    struct flight f = {m, p->relativity, BR_SPEED_OF_LIGHT / m->acceleration};
+    struct flight f = {m, p->relativity, BR_SPEED_OF_LIGHT / m->acceleration, 1};
+    const struct events ev = {{p->laser_off_beta, p->laser_off_distance, p->laser_off_time},
+                              {0, 0, p->power_ramp_time}};
+    int ramping = p->power_ramp_time > 0;
     const int n = m->nstate, N = n + FL_EXTRA;
     double y[BR_STATE_MAX + FL_EXTRA] = {0}, at[BR_STATE_MAX + FL_EXTRA];
     memcpy(y, start->x, (size_t)n * sizeof *y);
     y[n + FL_RAPIDITY] = f.relativity ? atanh(p->beta) : p->beta;
-    struct br_integrator *it;
-    if ((st = br_integrator_create(&br_rk8pd, N, &it, err))) return st;
-    br_integrator_set_tolerance(it, p->tolerance);
+    struct br_integrator *it = NULL;
+    if ((st = restart(&it, N, p->tolerance, err))) return st;
     const struct br_system sys = {N, flight_f, flight_post_step, &f};
     struct br_state state;
     struct br_flight_sample s;
@@ -287,7 +348,9 @@ enum br_status br_accelerate(const struct br_model *m, const struct br_state *st
             break;
         }
         const double tau0 = tau, eta0 = y[n + FL_RAPIDITY];
-        status = br_integrator_advance(it, &sys, &tau, y, p->max_step);
+        const double h = fmax(fmin(p->max_step, to_events(&f, &ev, ramping, y, &sys, tau)),
+                              1e-10 * fmax(1.0, tau));
+        status = br_integrator_advance(it, &sys, &tau, y, h);
         r->steps++;
         if (status) {
             criterion = "non-finite state";
@@ -304,7 +367,23 @@ enum br_status br_accelerate(const struct br_model *m, const struct br_state *st
         if (end_reached >= 0 &&
             (status = locate_end(it, &f, end, end_reached, tau0, tau, &tau_end, at)))
             break;
-        while (!stop && k * output_dt < tau_end) {
+        /* the laser going off or the ramp's end inside the step, before the end: the force
+         * law changes there, and the flight goes on from there */
+        const int off = f.laser_on ? reached(&f, &ev.off, y) : -1;
+        const int ramp_end = ramping ? reached(&f, &ev.ramp, y) : -1;
+        double tau_event = INFINITY;
+        int event = 0; /* 1 the laser off, 2 the ramp's end */
+        if (off >= 0 && (status = locate_end(it, &f, &ev.off, off, tau0, tau, &tau_event, at)))
+            break;
+        if (off >= 0) event = 1;
+        if (ramp_end >= 0) {
+            double tau_ramp;
+            if ((status = locate_end(it, &f, &ev.ramp, 2, tau0, tau, &tau_ramp, at))) break;
+            if (tau_ramp < tau_event) tau_event = tau_ramp, event = 2;
+        }
+        if (event && end_reached >= 0 && tau_end <= tau_event) event = 0;
+        const double tau_rows = event ? tau_event : tau_end;
+        while (!stop && k * output_dt < tau_rows) {
             if ((status = br_integrator_evaluate(it, k * output_dt, at))) break;
             fill_sample(&f, k * output_dt, at, &state, &s);
             stop = emit(m, &s, obs, r);
@@ -312,6 +391,31 @@ enum br_status br_accelerate(const struct br_model *m, const struct br_state *st
             k++;
         }
         if (stop || status) break;
+        if (event) {
+            /* the flight from the event's instant on, with the new force law */
+            if ((status = br_integrator_evaluate(it, tau_event, y))) break;
+            tau = tau_event;
+            if ((st = restart(&it, N, p->tolerance, err))) return st;
+            if (event == 2) {
+                ramping = 0;
+                continue;
+            }
+            f.laser_on = 0;
+            ramping = 0;
+            fill_sample(&f, tau, y, &state, &s);
+            r->laser_went_off = 1;
+            r->at_off = s;
+            r->at_off.state = NULL;
+            stop = emit(m, &s, obs, r);
+            if ((status = judge(m, &s, &criterion))) break;
+            /* a speed as the only end, not reached: the sail coasts at this speed for ever */
+            if (end->beta > 0 && !(end->distance > 0) && !(end->time > 0)) {
+                status = BR_STALLED;
+                criterion = "speed out of reach";
+                break;
+            }
+            continue;
+        }
         if (end_reached >= 0) {
             if ((status = br_integrator_evaluate(it, tau_end, at))) break;
             fill_sample(&f, tau_end, at, &state, &s);
@@ -321,8 +425,10 @@ enum br_status br_accelerate(const struct br_model *m, const struct br_state *st
         }
         /* a speed out of reach: the thrust has fallen below a hundredth of the start's, and
          * the speed still to gain is over ten times what the present acceleration gives over
-         * the run's time so far (a beam that spreads: the sail coasts toward its last speed) */
-        if (end->beta > 0) {
+         * the run's time so far (a beam that spreads: the sail coasts toward its last speed);
+         * not while the power ramps up, nor once the laser is off (the run goes on to its
+         * distance or its time) */
+        if (end->beta > 0 && f.laser_on && !ramping) {
             double now[3];
             frame_of(&f, y, &now[0], &now[2], &now[1]);
             const double a = BR_SPEED_OF_LIGHT * (y[n + FL_RAPIDITY] - eta0) / (tau - tau0);

@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "core/gsl_quiet.h"
+#include "analysis/ramp.h"
 
 #define LIGHT_SPEED 299792458.0 /* m/s */
 #define ABSOLUTE_FLOOR 1e-30    /* the integrator's absolute tolerance, scaled units: no more
@@ -132,6 +133,12 @@ static enum br_status check_params(const struct br_mission_params *p, struct br_
     if (!(p->max_distance == 0 || positive(p->max_distance)))
         return br_fail(err, BR_ERR_INPUT, "max_distance", "0 (the default) or above 0 m, got %g",
                        p->max_distance);
+    if (!(isfinite(p->ramp_time) && p->ramp_time >= 0))
+        return br_fail(err, BR_ERR_INPUT, "ramp_time",
+                       "a lab time of 0 s (no ramp) or more, got %g", p->ramp_time);
+    if (p->ramp_smooth != 0 && p->ramp_smooth != 1)
+        return br_fail(err, BR_ERR_INPUT, "ramp_smooth", "0 (linear) or 1 (smooth), got %d",
+                       p->ramp_smooth);
     if (!positive(p->tolerance) || p->tolerance >= 1e-3)
         return br_fail(err, BR_ERR_INPUT, "tolerance", "a relative tolerance in (0, 1e-3), got %g",
                        p->tolerance);
@@ -148,11 +155,12 @@ struct mission {
     double rayleigh;      /* zR, scaled (Gaussian) */
     double waist;         /* w0, scaled */
     double half_size;     /* D / 2, scaled */
+    double ramp;          /* the ramp's duration, scaled (0: none) */
     int laser_on;
 };
 
-/* the share of P on the sail at scaled distance x while the laser is on */
-static double power_share(const struct mission *m, double x)
+/* the share of P on the sail at scaled distance x while the laser is on, full power */
+static double beam_share(const struct mission *m, double x)
 {
     if (!m->laser_on) return 0;
     switch (m->p->beam) {
@@ -172,11 +180,16 @@ static double power_share(const struct mission *m, double x)
     }
 }
 
+/* the share of P on the sail at scaled time s and distance x: the beam's, times the ramp's */
+static double power_share(const struct mission *m, double s, double x)
+{
+    return beam_share(m, x) * br_ramp_share(s, m->ramp, m->p->ramp_smooth);
+}
+
 static int equations(double s, const double y[], double dy[], void *params)
 {
-    (void)s;
     const struct mission *m = params;
-    double f = power_share(m, y[X]);
+    double f = power_share(m, s, y[X]);
     if (m->p->classical) {
         dy[RAPIDITY] = f;
         dy[X] = y[RAPIDITY];
@@ -210,7 +223,7 @@ static struct br_mission_point point_of(const struct mission *m, double s, const
 static struct br_mission_row row_of(const struct mission *m, double s, const double *y)
 {
     struct br_mission_row r = {.at = point_of(m, s, y)};
-    r.power_on_sail = m->p->power * power_share(m, y[X]);
+    r.power_on_sail = m->p->power * power_share(m, s, y[X]);
     double doppler = m->p->classical ? 1 : exp(-2 * y[RAPIDITY]);
     r.thrust = r.power_on_sail / LIGHT_SPEED * (2 * m->p->reflectance + m->p->absorptance)
                * doppler;
@@ -295,7 +308,7 @@ static int locate(struct mission *m, gsl_odeiv2_step *step, gsl_odeiv2_system *s
  * d gamma = that work, and d beta / beta = d gamma / (gamma^3 beta^2) (classical: d(b^2/2)). */
 static double still_to_gain(const struct mission *m, const double *y)
 {
-    double f = power_share(m, y[X]);
+    double f = beam_share(m, y[X]);
     if (f == 0) return 0;
     double work = f * y[X];
     if (m->p->classical) return work / (y[RAPIDITY] * y[RAPIDITY]);
@@ -341,6 +354,7 @@ enum br_status br_mission_run(const struct br_mission_params *p, br_mission_row_
                     ? p->array_size * p->sail_size / (2 * p->wavelength * p->alpha) : 0;
     m.l0 = l0 / m.length;
     m.half_size = 0.5 * p->sail_size / m.length;
+    m.ramp = p->ramp_time / m.time;
     if (p->beam == BR_MISSION_GAUSSIAN) {
         m.waist = p->waist / m.length;
         m.rayleigh = M_PI * p->waist * p->waist / (p->m2 * p->wavelength) / m.length;
@@ -375,6 +389,7 @@ enum br_status br_mission_run(const struct br_mission_params *p, br_mission_row_
     if (p->beam == BR_MISSION_GAUSSIAN) h = 1e-3 * fmin(sqrt(2 * m.rayleigh), 1.0);
     if (end.kind == BR_MISSION_TIME) h = fmin(h, 1e-3 * end.at);
     if (off.kind == BR_MISSION_TIME) h = fmin(h, 1e-3 * off.at);
+    if (m.ramp > 0) h = fmin(h, 1e-3 * m.ramp);
     if (emit(row, ctx, &m, s, y)) goto interrupted;
 
     struct event *events[4] = {&at_l0, &off, &end, &farthest}; /* in the order they count */
@@ -410,7 +425,7 @@ enum br_status br_mission_run(const struct br_mission_params *p, br_mission_row_
         if (finished) break;
         /* settled: the speed still to gain is below the bound (or, with an end at a speed,
          * too little to reach it) */
-        if (far_field(&m, y[X]) && (p->end == BR_MISSION_NONE || p->end == BR_MISSION_BETA)) {
+        if (s >= m.ramp && far_field(&m, y[X]) && (p->end == BR_MISSION_NONE || p->end == BR_MISSION_BETA)) {
             double gain = still_to_gain(&m, y);
             if (p->end == BR_MISSION_NONE && gain < p->settled) {
                 out->ending = BR_MISSION_ENDED_SETTLED;
@@ -427,6 +442,7 @@ enum br_status br_mission_run(const struct br_mission_params *p, br_mission_row_
         double s_stop = INFINITY;
         if (!off.done && off.kind == BR_MISSION_TIME) s_stop = fmin(s_stop, off.at);
         if (end.kind == BR_MISSION_TIME) s_stop = fmin(s_stop, end.at);
+        if (s < m.ramp) s_stop = fmin(s_stop, m.ramp); /* (the linear ramp's kink) */
         double s0 = s, y0[NSTATE];
         memcpy(y0, y, sizeof y);
         double s1 = isfinite(s_stop) ? s_stop : s + 1e6 * (s + h);
@@ -437,7 +453,10 @@ enum br_status br_mission_run(const struct br_mission_params *p, br_mission_row_
             goto done;
         }
         out->steps++;
-        if (s1 == s_stop && s >= s_stop) s = s_stop;
+        if (s1 == s_stop && s >= s_stop) {
+            s = s_stop;
+            if (s == m.ramp) gsl_odeiv2_evolve_reset(evolve);
+        }
 
         /* the earliest event at a distance or a speed crossed in the step: the state there */
         double s_first = INFINITY, y_first[NSTATE];

@@ -254,6 +254,15 @@ int br_param_no_effect(const struct br_params *p, const char *name, char *why, s
     if (!p->relativity && !strcmp(name, "beta"))
         return NO_EFFECT("the co-moving frame's speed; this run takes light at rest "
                          "(relativity=1 transforms it)");
+    if (p->frame != BR_FRAME_FREE &&
+        names_one_of(name, "laser_off_time laser_off_distance laser_off_beta power_ramp "
+                           "power_ramp_time"))
+        return NO_EFFECT("the acceleration run's laser (beamrider accelerate, in free flight); "
+                         "this run levitates under a steady beam (frame=free selects free "
+                         "flight)");
+    if (p->power_ramp_time == 0.0 && !strcmp(name, "power_ramp"))
+        return NO_EFFECT("the power ramp's shape; this run's power is full from the start "
+                         "(power_ramp_time, the ramp's duration, turns it on)");
     if (p->frame == BR_FRAME_FREE && !strncmp(name, "gravity", 7))
         return NO_EFFECT("gravity; in free flight the beam's acceleration takes its place "
                          "(frame=levitation selects gravity)");

@@ -353,6 +353,18 @@ struct entry {
     X(REAL, max_temperature, "K", "the sail's hottest element may not pass it: the run ends "     \
       "overheated (0: no limit)",                                                               \
       p->max_temperature)                                                                       \
+    X(REAL, laser_off_time, "s", "the acceleration run: the laser off at this lab time (the last "  \
+      "light reaching the sail; 0: not by time)",                                               \
+      p->laser_off_time)                                                                        \
+    X(REAL, laser_off_distance, "m", "the acceleration run: the laser off once the sail is this "   \
+      "far along the beam (0: not by distance)",                                                \
+      p->laser_off_distance)                                                                    \
+    X(REAL, laser_off_beta, "", "the acceleration run: the laser off once the sail reaches this "  \
+      "speed, fraction of c (0: not by speed)",                                                 \
+      p->laser_off_beta)                                                                        \
+    X(REAL, power_ramp_time, "s", "the acceleration run: the power rises from 0 over this lab "     \
+      "time from the start (power_ramp; 0: full power at once)",                                \
+      p->power_ramp_time)                                                                       \
     X(INTEGER, bounces, "", "hits traced per specular ray (1: the memo's single bounce)",      \
       p->bounces)                                                                               \
     X(REAL, spinup_torque, "N m", "spin-up torque about z_A on the reflector (ramp: its mean)",  \
@@ -478,6 +490,8 @@ static void set_power(struct br_params *p, double v)
 }
 static double get_waveform(const struct br_params *p) { return p->power_waveform; }
 static void set_waveform(struct br_params *p, double v) { p->power_waveform = (enum br_waveform)v; }
+static double get_power_ramp(const struct br_params *p) { return p->power_ramp; }
+static void set_power_ramp(struct br_params *p, double v) { p->power_ramp = (int)v; }
 static double get_jitter(const struct br_params *p) { return p->jitter; }
 static void set_jitter(struct br_params *p, double v) { p->jitter = (enum br_jitter)v; }
 static double get_spinup(const struct br_params *p) { return p->spinup; }
@@ -508,6 +522,7 @@ static const char *const quadrature_words[] = {"memo", "gauss", NULL};
 static const char *const integrator_words[] = {"rk4", "rk8pd", NULL};
 static const char *const waveform_words[] = {"sine", "pulse", NULL};
 static const char *const jitter_words[] = {"none", "sine", "ou", NULL};
+static const char *const power_ramp_words[] = {"linear", "smooth", NULL};
 static const char *const frame_words[] = {"levitation", "free", NULL};
 static const char *const spinup_words[] = {"none", "constant", "ramp", "table", NULL};
 static const char *const mast_words[] = {"tube", "none", NULL};
@@ -607,6 +622,9 @@ static const struct entry table[] = {
       G, 1},
      CHOICE, get_frame, set_frame, frame_words, 0, 0},
     BEYOND_PARAMS(BEYOND_ROW)
+    {{"power_ramp", "", "the acceleration run's power ramp over power_ramp_time: linear (P t/T) "
+      "or smooth (P (1 - cos(pi t/T))/2)", G, 1},
+     CHOICE, get_power_ramp, set_power_ramp, power_ramp_words, 0, 0},
     {{"array_shape", "", "array, capture: the laser array's aperture, circle or square", G, 1},
      CHOICE, get_array_shape, set_array_shape, array_shape_words, 0, 0},
     {{"spinup", "", "spin-up torque about z_A: none, constant (tau over T), ramp (a smooth "
@@ -1127,6 +1145,19 @@ enum br_status br_params_check(const struct br_params *p, struct br_error *err)
         return br_fail(err, bad, "max_temperature",
                        "a temperature limit needs the sail to radiate: give emissivity_front "
                        "and emissivity_back (their sum above 0)");
+    const struct { const char *field; double v; } laser[] = {
+        {"laser_off_time", p->laser_off_time}, {"laser_off_distance", p->laser_off_distance},
+        {"power_ramp_time", p->power_ramp_time}};
+    for (int i = 0; i < 3; i++)
+        if (!(laser[i].v >= 0) || !isfinite(laser[i].v))
+            return br_fail(err, bad, laser[i].field, "%s above 0 (0: none), got %g",
+                           i == 1 ? "a distance in m" : "a lab time in s", laser[i].v);
+    if (!(p->laser_off_beta >= 0 && p->laser_off_beta < 1))
+        return br_fail(err, bad, "laser_off_beta",
+                       "a speed from 0 (none) to below 1 (a fraction of c), got %g",
+                       p->laser_off_beta);
+    if (p->power_ramp != BR_RAMP_LINEAR && p->power_ramp != BR_RAMP_SMOOTH)
+        return br_fail(err, bad, "power_ramp", "linear or smooth, got %d", p->power_ramp);
     if (p->relativity && p->bounces > 1)
         return br_fail(err, BR_ERR_UNSUPPORTED, "bounces",
                        "relativity traces no second bounce yet: light reflected by a moving "
