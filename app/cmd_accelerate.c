@@ -103,13 +103,18 @@ static int take_axial(void *ctx, const struct br_mission_row *m)
 
 struct axial_options {
     int on;
-    double array_size, alpha, wavelength;
+    double array_size, alpha, wavelength, payload;
+    const char *sweep; /* NAME=FROM:TO:STEP */
 };
 
-/* the 1-D mission run of the model's sail to the first end given; prints its summary */
-static int run_axial(struct cli_case *c, const struct br_model *m, const struct br_flight_end *end,
-                     const struct axial_options *ax, struct cli_flight_rows *rows, struct cli_run *run,
-                     int plot, int quiet)
+/* the quantities --sweep takes: the name, its unit (the values' and the column's) */
+static const struct { const char *name, *unit; } sweepable[] = {
+    {"power", "MW"}, {"payload", "kg"}, {"sail_size", "m"}, {"areal_density", "kg/m^2"}};
+
+/* the 1-D mission of the model's sail to the first end given, into mp; an exit status */
+static int axial_params(struct cli_case *c, const struct br_model *m,
+                        const struct br_flight_end *end, const struct axial_options *ax,
+                        struct br_mission_params *out)
 {
     struct br_mission_params mp;
     br_mission_defaults(&mp);
@@ -152,6 +157,183 @@ static int run_axial(struct cli_case *c, const struct br_model *m, const struct 
     if (end->beta > 0) mp.end = BR_MISSION_BETA, mp.end_at = end->beta;
     else if (end->distance > 0) mp.end = BR_MISSION_DISTANCE, mp.end_at = end->distance;
     else mp.end = BR_MISSION_TIME, mp.end_at = end->time;
+    /* the laser off (the 1-D run's one limit) and the power ramp, as in the 3-D run */
+    const struct { double at; enum br_mission_limit kind; } off[] = {
+        {c->p.laser_off_time, BR_MISSION_TIME}, {c->p.laser_off_distance, BR_MISSION_DISTANCE},
+        {c->p.laser_off_beta, BR_MISSION_BETA}};
+    for (int k = 0; k < 3; k++) {
+        if (!(off[k].at > 0)) continue;
+        if (mp.laser_off != BR_MISSION_NONE) {
+            fprintf(stderr, "beamrider accelerate: --axial: the 1-D run's laser goes off at one "
+                            "of a time, a distance or a speed, not two (laser_off_time, "
+                            "laser_off_distance, laser_off_beta)\n");
+            return EXIT_BAD_INPUT;
+        }
+        mp.laser_off = off[k].kind;
+        mp.laser_off_at = off[k].at;
+    }
+    mp.ramp_time = c->p.power_ramp_time;
+    mp.ramp_smooth = c->p.power_ramp == BR_RAMP_SMOOTH;
+    mp.payload_mass = ax->payload;
+    *out = mp;
+    return EXIT_OK;
+}
+
+/* the values of --sweep NAME=FROM:TO:STEP into *values (allocated), the name's index into
+ * *which; an exit status (2 with the option named) */
+static int sweep_values(const char *arg, int *which, double **values, long *count)
+{
+    const char *eq = strchr(arg, '=');
+    size_t len = eq ? (size_t)(eq - arg) : 0;
+    *which = -1;
+    for (int k = 0; k < (int)(sizeof sweepable / sizeof sweepable[0]); k++)
+        if (eq && strlen(sweepable[k].name) == len && !strncmp(arg, sweepable[k].name, len))
+            *which = k;
+    if (*which < 0) {
+        fprintf(stderr, "beamrider accelerate: --sweep %s: expected NAME=FROM:TO:STEP with NAME "
+                        "power (MW, or with a unit: 100GW), payload (kg), sail_size (m) or "
+                        "areal_density (kg/m^2)\n", arg);
+        return EXIT_BAD_INPUT;
+    }
+    double v[3];
+    const char *c = eq + 1;
+    for (int k = 0; k < 3; k++) {
+        char *end;
+        v[k] = strtod(c, &end);
+        double factor = 1;
+        if (*which == 0 && end != c && *end && *end != ':') {
+            /* a power with its unit, as --set power takes it */
+            char suffix[16];
+            size_t n = strcspn(end, ":");
+            if (n < sizeof suffix) {
+                memcpy(suffix, end, n);
+                suffix[n] = 0;
+                if (br_unit_factor("MW", suffix, &factor)) v[k] *= factor, end += n;
+            }
+        }
+        if (end == c || !isfinite(v[k]) || (k < 2 ? *end != ':' : *end != 0)) {
+            fprintf(stderr, "beamrider accelerate: --sweep %s: a range is FROM:TO:STEP, numbers "
+                            "(%s in %s)\n", arg, sweepable[*which].name, sweepable[*which].unit);
+            return EXIT_BAD_INPUT;
+        }
+        c = end + (k < 2);
+    }
+    const int positive = *which != 1; /* (a payload may be 0) */
+    if (!(v[2] > 0) || !(v[1] >= v[0]) || (positive ? !(v[0] > 0) : !(v[0] >= 0))) {
+        fprintf(stderr, "beamrider accelerate: --sweep %s: FROM <= TO, FROM %s 0 and a step "
+                        "above 0\n", arg, positive ? "above" : "at least");
+        return EXIT_BAD_INPUT;
+    }
+    const double span = (v[1] - v[0]) / v[2];
+    if (span > 10000) {
+        fprintf(stderr, "beamrider accelerate: --sweep %s: more than 10000 designs\n", arg);
+        return EXIT_BAD_INPUT;
+    }
+    *count = (long)floor(span * (1 + 1e-12) + 1e-9) + 1;
+    *values = malloc(sizeof **values * (size_t)*count);
+    if (!*values) return EXIT_FAILURE_IO;
+    for (long k = 0; k < *count; k++) (*values)[k] = v[0] + (double)k * v[2];
+    return EXIT_OK;
+}
+
+/* --axial --sweep: the 1-D run at each design, mission_sweep.csv and its figure */
+static int run_sweep(struct cli_case *c, const struct br_model *m,
+                     const struct br_mission_params *base, const struct axial_options *ax,
+                     struct cli_run *run, int plot, int quiet, volatile sig_atomic_t *stop)
+{
+    int which;
+    double *values = NULL;
+    long n = 0;
+    int rc = sweep_values(ax->sweep, &which, &values, &n);
+    if (rc) return rc;
+    struct br_mission_params *params = calloc((size_t)n, sizeof *params);
+    struct br_mission_result *res = calloc((size_t)n, sizeof *res);
+    rc = EXIT_FAILURE_IO;
+    if (!params || !res) goto out;
+    struct cli_progress pg;
+    cli_progress_start(&pg, "accelerate", quiet);
+    struct br_hooks hooks = cli_hooks(&pg, stop);
+    const double area = br_mission_sail_area(base);
+    struct br_error err = {0};
+    for (long k = 0; k < n; k++) {
+        struct br_mission_sweep_point pt = {NAN, NAN, NAN, NAN, 0};
+        const double v = values[k];
+        switch (which) {
+        case 0: /* the case's power: the array's, or scaled, the power the sail takes in */
+            pt.power = base->beam == BR_MISSION_CAPTURE ? v * 1e6
+                                                         : base->power * v * 1e6 / c->p.power_w;
+            break;
+        case 1: pt.payload_mass = v; break;
+        case 2: /* the sail's mass scales with its area */
+            pt.sail_size = v;
+            pt.areal_density = base->sail_mass / area;
+            break;
+        default: pt.areal_density = v; break;
+        }
+        enum br_status st = br_mission_sweep_params(base, &pt, &params[k], &err);
+        if (!st) st = br_mission_sweep(base, &pt, 1, &res[k], &err);
+        if (st) {
+            cli_progress_end(&pg);
+            fprintf(stderr, "beamrider accelerate: --sweep %s=%g: %s%s%s\n",
+                    sweepable[which].name, v, err.field[0] ? err.field : "",
+                    err.field[0] ? ": " : "", err.message);
+            rc = cli_exit_code(st);
+            goto out;
+        }
+        if (hooks.progress) hooks.progress(hooks.ctx, "designs", (double)(k + 1), (double)n);
+        if (*stop) {
+            cli_progress_end(&pg);
+            fprintf(stderr, "beamrider accelerate: interrupted; nothing written\n");
+            rc = EXIT_INTERRUPTED;
+            goto out;
+        }
+    }
+    cli_progress_end(&pg);
+    if (cli_run_start(run)) goto out;
+    if (br_write_mission_sweep(run->out, cli_title(c), sweepable[which].name,
+                               sweepable[which].unit, values, params, res, n, plot, &hooks,
+                               &err)) {
+        cli_report(&err);
+        if (!strstr(err.message, "gnuplot")) {
+            rc = cli_run_finish(run, c, NULL, NULL, rc);
+            goto out;
+        }
+        plot = 0;
+    }
+    snprintf(run->results, sizeof run->results,
+             "\"axial\": 1, \"sweep\": \"%s\", \"designs\": %ld, \"from\": %.10g, "
+             "\"to\": %.10g, \"relativity\": %d",
+             sweepable[which].name, n, values[0], values[n - 1], c->p.relativity);
+    rc = cli_run_finish(run, c, cli_used(m, &c->p), "1-D sweep done", EXIT_OK);
+    if (rc == EXIT_OK) {
+        char heading[400];
+        printf("beamrider accelerate --axial --sweep: %s, %s, %ld designs over %s %g to %g %s\n",
+               cli_heading(c, heading, sizeof heading),
+               c->p.relativity ? "relativistic" : "classical", n, sweepable[which].name,
+               values[0], values[n - 1], sweepable[which].unit);
+        for (long k = 0; k < n; k++)
+            printf("  %s %-10g  %.6g s, %.6g m, final %.6g c%s\n", sweepable[which].name,
+                   values[k], res[k].end.t, res[k].end.x, res[k].end.beta,
+                   res[k].ending == BR_MISSION_ENDED_SHORT ? " (short of the end)" : "");
+        if (!quiet)
+            printf("wrote %s/mission_sweep.csv%s\n", run->dir, plot ? " and mission_sweep.png" : "");
+    }
+out:
+    free(values);
+    free(params);
+    free(res);
+    return rc;
+}
+
+/* the 1-D mission run of the model's sail to the first end given; prints its summary */
+static int run_axial(struct cli_case *c, const struct br_model *m, const struct br_flight_end *end,
+                     const struct axial_options *ax, struct cli_flight_rows *rows, struct cli_run *run,
+                     int plot, int quiet)
+{
+    struct br_mission_params mp;
+    int prc = axial_params(c, m, end, ax, &mp);
+    if (prc) return prc;
+    if (ax->sweep) return run_sweep(c, m, &mp, ax, run, plot, quiet, &interrupted);
     struct br_mission_result r;
     struct br_error err = {0};
     enum br_status st = br_mission_run(&mp, take_axial, rows, &r, &err);
@@ -203,11 +385,20 @@ int cmd_accelerate(int argc, char **argv)
         {"name", required_argument, 0, CLI_OPT_NAME}, {"quiet", no_argument, 0, 'q'},
         {"axial", no_argument, 0, 'A'},          {"array-size", required_argument, 0, 'D'},
         {"array-shape", required_argument, 0, 'S'}, {"wavelength", required_argument, 0, 'L'},
+        {"payload", required_argument, 0, 'P'},  {"sweep", required_argument, 0, 'W'},
+        {"laser-off-at-time", required_argument, 0, 'T'},
+        {"laser-off-at-distance", required_argument, 0, 'X'},
+        {"laser-off-at-beta", required_argument, 0, 'B'},
+        {"ramp", required_argument, 0, 'R'},
         {"help", no_argument, 0, 'h'},           {0, 0, 0, 0}};
     struct cli_case c = {0};
     struct br_flight_end end = {0, 0, 0};
     double every = 0;
-    struct axial_options axial = {0, 0, 1.0, 0};
+    struct axial_options axial = {0, 0, 1.0, 0, 0, NULL};
+    /* the laser's options, as --set of their parameters */
+    static const char *const laser_params[] = {"laser_off_time", "laser_off_distance",
+                                               "laser_off_beta", "power_ramp_time"};
+    char laser_sets[4][96];
     const char *out = NULL;
     int quiet = 0, plot = 1, opt;
     optind = 1;
@@ -249,6 +440,36 @@ int cmd_accelerate(int argc, char **argv)
         case 'L':
             if (parse_positive("--wavelength", optarg, &axial.wavelength)) return EXIT_BAD_INPUT;
             break;
+        case 'P':
+            {
+                char *e;
+                axial.payload = strtod(optarg, &e);
+                if (e == optarg || *e || !isfinite(axial.payload) || axial.payload < 0) {
+                    fprintf(stderr, "beamrider accelerate: --payload: a mass in kg of 0 or "
+                                    "more, got '%s'\n", optarg);
+                    return EXIT_BAD_INPUT;
+                }
+            }
+            break;
+        case 'W': axial.sweep = optarg; break;
+        case 'T':
+        case 'X':
+        case 'B':
+        case 'R': {
+            const int k = opt == 'T' ? 0 : opt == 'X' ? 1 : opt == 'B' ? 2 : 3;
+            static const char *const names[] = {"--laser-off-at-time", "--laser-off-at-distance",
+                                                "--laser-off-at-beta", "--ramp"};
+            double v;
+            if (parse_positive(names[k], optarg, &v)) return EXIT_BAD_INPUT;
+            if (k == 2 && v >= 1) {
+                fprintf(stderr, "beamrider accelerate: --laser-off-at-beta: a speed below 1 (a "
+                                "fraction of c), got %g\n", v);
+                return EXIT_BAD_INPUT;
+            }
+            snprintf(laser_sets[k], sizeof laser_sets[k], "%s=%.17g", laser_params[k], v);
+            if (cli_common_option(&c, 's', laser_sets[k]) < 0) return EXIT_BAD_INPUT;
+            break;
+        }
         case 'N': plot = 0; break;
         case 'o': out = optarg; break;
         case 'q': quiet = 1; break;
@@ -263,10 +484,19 @@ int cmd_accelerate(int argc, char **argv)
         return EXIT_BAD_INPUT;
     }
     if (!(end.beta > 0 || end.distance > 0 || end.time > 0)) end.beta = 0.2;
-    if ((axial.array_size > 0 || axial.wavelength > 0) && !axial.on) {
-        fprintf(stderr, "beamrider accelerate: --array-size and --wavelength are the 1-D run's "
-                        "(--axial)\n");
+    if ((axial.array_size > 0 || axial.wavelength > 0 || axial.payload > 0 || axial.sweep) &&
+        !axial.on) {
+        fprintf(stderr, "beamrider accelerate: --array-size, --wavelength, --payload and --sweep "
+                        "are the 1-D run's (--axial)\n");
         return EXIT_BAD_INPUT;
+    }
+    if (axial.sweep) { /* its syntax refused before anything runs */
+        int which;
+        double *values = NULL;
+        long count;
+        int src = sweep_values(axial.sweep, &which, &values, &count);
+        free(values);
+        if (src) return src;
     }
     int rc = cli_load(&c);
     if (rc) goto done;
@@ -280,7 +510,10 @@ int cmd_accelerate(int argc, char **argv)
     cli_run_init(&run, "accelerate", argc, argv, &c, out);
     if (axial.on) {
         struct cli_flight_rows rows = {0};
+        struct cli_signals old;
+        cli_signals_catch(&old, on_signal);
         rc = run_axial(&c, m, &end, &axial, &rows, &run, plot, quiet);
+        cli_signals_restore(&old);
         free(rows.row);
         br_model_free(m);
         goto done;

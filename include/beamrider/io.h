@@ -384,6 +384,17 @@ struct br_flight_row {
 enum br_status br_write_flight(const char *dir, const char *title,
                                const struct br_flight_row *rows, long n, int plot,
                                const struct br_hooks *hooks, struct br_error *err);
+/* A sweep of the 1-D mission (br_mission_sweep) over one quantity: mission_sweep.csv, a row per
+ * design (the value swept, in `unit`; the sail's size, mass and payload, the power, a0, L0; the
+ * lab time, proper time, distance and speed at the end; the time and speed at L0 and at the
+ * laser going off, 0 where not reached; how the run ended) and, with `plot`, mission_sweep.gp
+ * and mission_sweep.png (the final speed and the speed at L0 against the value, the time to the
+ * end on the right); each file atomically. hooks: see br_run_figure. */
+enum br_status br_write_mission_sweep(const char *dir, const char *title, const char *name,
+                                      const char *unit, const double *values,
+                                      const struct br_mission_params *params,
+                                      const struct br_mission_result *results, long n, int plot,
+                                      const struct br_hooks *hooks, struct br_error *err);
 /* The numeric columns `names` of a CSV file with a header row (simulation.csv, ...), column by
  * column: column k is value + k * nrows. Refused (BR_ERR_INPUT) when a column is missing or a
  * row holds no number under one of them; br_columns_free releases it. */

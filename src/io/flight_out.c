@@ -80,3 +80,70 @@ enum br_status br_write_flight(const char *dir, const char *title,
     if (!s && plot) s = write_figure(dir, title, temperature, hooks, err);
     return s;
 }
+
+/* ---- a sweep of the 1-D mission ------------------------------------------------------------ */
+
+static const char *ending_name(enum br_mission_ending e)
+{
+    switch (e) {
+    case BR_MISSION_ENDED_AT_LIMIT: return "end";
+    case BR_MISSION_ENDED_SETTLED: return "settled";
+    case BR_MISSION_ENDED_SHORT: return "short";
+    case BR_MISSION_ENDED_FAR: return "far";
+    }
+    return "?";
+}
+
+enum br_status br_write_mission_sweep(const char *dir, const char *title, const char *name,
+                                      const char *unit, const double *values,
+                                      const struct br_mission_params *params,
+                                      const struct br_mission_result *results, long n, int plot,
+                                      const struct br_hooks *hooks, struct br_error *err)
+{
+    struct br_atomic_file f;
+    enum br_status s = br_atomic_open(&f, dir, "mission_sweep.csv", err);
+    if (s) return s;
+    fprintf(f.fp, "%s%s%s,sail_size_m,sail_mass_kg,payload_kg,power_W,a0_m_s2,l0_m,time_s,"
+                  "proper_time_s,distance_m,beta,time_l0_s,beta_l0,time_off_s,beta_off,ending\n",
+            name, unit[0] ? "_" : "", unit);
+    for (long k = 0; k < n; k++) {
+        const struct br_mission_params *p = &params[k];
+        const struct br_mission_result *r = &results[k];
+        fprintf(f.fp,
+                "%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,%.12g,"
+                "%.12g,%.12g,%s\n",
+                values[k], p->sail_size, p->sail_mass, p->payload_mass, p->power, r->a0, r->l0,
+                r->end.t, r->end.tau, r->end.x, r->end.beta, r->at_l0.t, r->at_l0.beta,
+                r->at_off.t, r->at_off.beta, ending_name(r->ending));
+    }
+    s = br_atomic_commit(&f, err);
+    if (s || !plot) return s;
+    if ((s = br_atomic_open(&f, dir, "mission_sweep.gp", err))) return s;
+    char term[600], quoted[400], label[200], qlabel[260];
+    snprintf(label, sizeof label, "%s%s%s%s", name, unit[0] ? " (" : "", unit, unit[0] ? ")" : "");
+    int l0 = 0;
+    for (long k = 0; k < n; k++) l0 |= results[k].reached_l0;
+    fprintf(f.fp,
+            "# beamrider accelerate --axial --sweep; run again with: gnuplot mission_sweep.gp\n"
+            "%s"
+            "if (!exists('outfile')) outfile = 'mission_sweep.png'\n"
+            "set output outfile\n"
+            "set datafile separator ','\n"
+            "set grid\n"
+            "set key top left font ',9'\n"
+            "set title %s\n"
+            "set xlabel %s\nset ylabel 'speed (fraction of c)'\n"
+            "set y2label 'lab time to the end (s)'\nset y2tics\nset ytics nomirror\n"
+            "plot 'mission_sweep.csv' using 1:11 with linespoints lw 1.5 pt 7 ps 0.6 "
+            "lc rgb '#1b9e77' title 'final speed'%s, "
+            "'' using 1:8 axes x1y2 with linespoints lw 1.5 pt 5 ps 0.6 lc rgb '#d95f02' "
+            "title 'time to the end'\n",
+            br_gnuplot_terminal(1000, 700, 10, term, sizeof term),
+            br_gnuplot_quote(title, quoted, sizeof quoted),
+            br_gnuplot_quote(label, qlabel, sizeof qlabel),
+            l0 ? ", '' using 1:13 with linespoints lw 1.5 pt 9 ps 0.6 lc rgb '#7570b3' "
+                 "title 'speed at L0'"
+               : "");
+    if ((s = br_atomic_commit(&f, err))) return s;
+    return br_run_figure(dir, "mission_sweep.gp", "mission_sweep.png", hooks, err);
+}
