@@ -130,6 +130,7 @@ target_compile_definitions(test_beam_kernels PRIVATE DATA_DIR="${CMAKE_CURRENT_S
 br_test(test_relativity physics/test_relativity.c)
 br_test(test_relativistic_damping physics/test_relativistic_damping.c)
 br_test(test_flight physics/test_flight.c)
+br_test(test_laser_off physics/test_laser_off.c)
 br_test(test_beam_propagation physics/test_beam_propagation.c)
 br_test(test_caller_kinds physics/test_caller_kinds.c)
 br_test(test_optics_kinds physics/test_optics_kinds.c)
