@@ -11,7 +11,10 @@
 
 static const char help[] =
     "usage: beamrider accelerate [CASE_DIR] [--to-beta B] [--to-distance M] [--to-time S]\n"
-    "                            [--every S] [--axial [--array-size D] [--array-shape S]]\n"
+    "                            [--every S] [--laser-off-at-time S] [--laser-off-at-distance M]\n"
+    "                            [--laser-off-at-beta B] [--ramp S]\n"
+    "                            [--axial [--array-size D] [--array-shape S] [--payload KG]\n"
+    "                                     [--sweep NAME=FROM:TO:STEP]]\n"
     "                            [--no-plot] [--format LIST] [--out DIR]\n"
     "                            [--set NAME=VALUE]... [--case NAME] [--memo-numerics] [--quiet]\n"
     "\n"
@@ -29,12 +32,20 @@ static const char help[] =
     "gamma, distance m, thrust N, power taken in and absorbed W in the elements' frames,\n"
     "offset from the beam axis m, tilt deg, hottest element K (with emissivities), x, y m,\n"
     "vx, vy m/s across the beam) and flight.png (flight.gp redraws it).\n"
-    "\n"
+    "\n";
+static const char help_options[] =
     "options:\n"
     "  --to-beta B         end at this speed, a fraction of c (default 0.2 when no end is given)\n"
     "  --to-distance M     end at this distance along the beam, m\n"
     "  --to-time S         end at this lab time, s\n"
     "  --every S           proper time between rows, s (default: about 1000 rows to the end)\n"
+    "  --laser-off-at-time S, --laser-off-at-distance M, --laser-off-at-beta B\n"
+    "                      the laser off at the first of these the sail reaches (lab time,\n"
+    "                      distance along the beam, speed; --set laser_off_time=... and so on):\n"
+    "                      the sail coasts on to the run's end; an end at a speed it no longer\n"
+    "                      reaches ends the run there, 'speed out of reach'\n"
+    "  --ramp S            the power rises from 0 over S s of lab time (power_ramp_time;\n"
+    "                      linearly, or --set power_ramp=smooth: P (1 - cos(pi t/S)) / 2)\n"
     "  --axial             the 1-D mission calculator instead: the sail held on the beam's\n"
     "                      axis: its mass, its thrust per watt taken in at the start (shape\n"
     "                      and optics), its reflector as a disc of the span's diameter; the\n"
@@ -46,7 +57,15 @@ static const char help[] =
     "  --array-shape S     square (alpha 1, default) or circle (alpha 1.22)\n"
     "  --wavelength M      the array's wavelength for the capture model, m (default the case's\n"
     "                      wavelength)\n"
-    "  --no-plot           no flight.gp and flight.png\n"
+    "  --payload KG        with --axial: a payload added to the sail's mass (default 0)\n"
+    "  --sweep NAME=FROM:TO:STEP\n"
+    "                      with --axial: the 1-D run at each value of NAME: power (MW, or\n"
+    "                      with a unit, 50GW:150GW:25GW), payload (kg), sail_size (m, the\n"
+    "                      sail's mass growing with its area) or areal_density (kg/m^2);\n"
+    "                      writes mission_sweep.csv (a row per design: time, distance and\n"
+    "                      speed at the end, time and speed at L0 and at the laser going off)\n"
+    "                      and mission_sweep.png\n"
+    "  --no-plot           no flight.gp and flight.png (mission_sweep.gp and .png)\n"
     CLI_CASE_OPTIONS
     "\n"
     "Example: beamrider accelerate --case laser-gaussian --set power=100GW --to-beta 0.2\n"
@@ -362,8 +381,13 @@ static int run_axial(struct cli_case *c, const struct br_model *m, const struct 
         if (mp.beam == BR_MISSION_CAPTURE && r.reached_l0)
             printf("  at L0 = %s: %.6g s, %.6g c\n", cli_length(r.l0, dist, sizeof dist),
                    r.at_l0.t, r.at_l0.beta);
-        printf("  end after %.6g s (lab), %.6g s (proper), %s: %.6g c\n", r.end.t, r.end.tau,
-               cli_length(r.end.x, dist, sizeof dist), r.end.beta);
+        if (r.laser_went_off)
+            printf("  laser off after %.6g s (lab), %s: %.6g c\n", r.at_off.t,
+                   cli_length(r.at_off.x, dist, sizeof dist), r.at_off.beta);
+        printf("  end after %.6g s (lab), %.6g s (proper), %s: %.6g c%s\n", r.end.t, r.end.tau,
+               cli_length(r.end.x, dist, sizeof dist), r.end.beta,
+               r.ending == BR_MISSION_ENDED_SHORT ? " (short of the end: the speed out of reach)"
+                                                  : "");
         if (!quiet) printf("wrote %s/flight.csv%s\n", run->dir, plot ? " and flight.png" : "");
     }
     return rc;
@@ -473,8 +497,8 @@ int cmd_accelerate(int argc, char **argv)
         case 'N': plot = 0; break;
         case 'o': out = optarg; break;
         case 'q': quiet = 1; break;
-        case 'h': fputs(help, stdout); return EXIT_OK;
-        default: fputs(help, stderr); return EXIT_BAD_INPUT;
+        case 'h': fputs(help, stdout), fputs(help_options, stdout); return EXIT_OK;
+        default: fputs(help, stderr), fputs(help_options, stderr); return EXIT_BAD_INPUT;
         }
     }
     if (optind < argc) c.dir = argv[optind++];
@@ -563,10 +587,13 @@ int cmd_accelerate(int argc, char **argv)
              "\"outcome\": \"%s\", \"criterion\": \"%s\", \"relativity\": %d, "
              "\"time_s\": %.10g, \"proper_time_s\": %.10g, \"distance_m\": %.10g, "
              "\"beta\": %.10g, \"peak_temperature_K\": %.8g, \"offset_max_m\": %.6g, "
-             "\"tilt_max_deg\": %.6g, \"steps\": %ld, \"rows\": %ld",
+             "\"tilt_max_deg\": %.6g, \"steps\": %ld, \"rows\": %ld, "
+             "\"laser_off\": %d, \"off_time_s\": %.10g, \"off_distance_m\": %.10g, "
+             "\"off_beta\": %.10g",
              outcome(&r), r.criterion ? r.criterion : "", c.p.relativity, e->time,
              e->proper_time, e->distance, e->beta, r.peak_temperature, r.offset_max,
-             r.tilt_max * 180 / M_PI, r.steps, rows.n);
+             r.tilt_max * 180 / M_PI, r.steps, rows.n, r.laser_went_off, r.at_off.time,
+             r.at_off.distance, r.at_off.beta);
     char status[120];
     snprintf(status, sizeof status, "%s (%s)", outcome(&r), r.criterion ? r.criterion : "");
     rc = cli_run_finish(&run, &c, cli_used(m, &c.p), status,
@@ -579,6 +606,10 @@ int cmd_accelerate(int argc, char **argv)
         printf("  %s: %s after %.6g s (lab), %.6g s (proper), %s along the beam\n",
                outcome(&r), r.criterion ? r.criterion : "", e->time, e->proper_time,
                cli_length(e->distance, dist, sizeof dist));
+        if (r.laser_went_off)
+            printf("  laser off after %.6g s (lab), %s along the beam, at %.6g c; coasting "
+                   "since\n", r.at_off.time, cli_length(r.at_off.distance, dist, sizeof dist),
+                   r.at_off.beta);
         printf("  final speed %.6g c (gamma %.8g), thrust %.6g N\n", e->beta, e->gamma,
                e->thrust);
         if (r.peak_temperature > 0)
