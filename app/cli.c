@@ -324,7 +324,13 @@ int cli_load(struct cli_case *c)
         char name[128], why[400];
         size_t n = strcspn(c->sets[i], "=");
         snprintf(name, sizeof name, "%.*s", (int)n, c->sets[i]);
-        if (br_param_no_effect(&c->p, name, why, sizeof why)) {
+        /* (the laser's limits and ramp act in the acceleration run alone) */
+        const int laser = !strncmp(name, "laser_off_", 10) || !strncmp(name, "power_ramp", 10);
+        if (laser && !c->accelerates && c->p.frame == BR_FRAME_FREE)
+            snprintf(why, sizeof why, "the acceleration run's laser (beamrider accelerate); "
+                                      "this command's beam stays on at its power");
+        if ((laser && !c->accelerates && c->p.frame == BR_FRAME_FREE) ||
+            br_param_no_effect(&c->p, name, why, sizeof why)) {
             char set[300];
             fprintf(stderr, "beamrider: --set %s has no effect: it sets %s\n",
                     shown(name, set, sizeof set), why);

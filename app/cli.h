@@ -51,6 +51,7 @@ struct cli_case {
     char label[256];       /* the case as titles name it: dir as typed, "." as its folder's name */
     struct br_params p;
     struct br_provenance *pv;
+    int accelerates;       /* 1: the acceleration run (the laser's limits and ramp are its) */
 };
 
 /* common options; returns 1 if `opt` was one of them (and consumed `arg`), 0 if not,

@@ -490,7 +490,7 @@ int cmd_accelerate(int argc, char **argv)
                                 "fraction of c), got %g\n", v);
                 return EXIT_BAD_INPUT;
             }
-            snprintf(laser_sets[k], sizeof laser_sets[k], "%s=%.17g", laser_params[k], v);
+            snprintf(laser_sets[k], sizeof laser_sets[k], "%s=%.60s", laser_params[k], optarg);
             if (cli_common_option(&c, 's', laser_sets[k]) < 0) return EXIT_BAD_INPUT;
             break;
         }
@@ -522,6 +522,7 @@ int cmd_accelerate(int argc, char **argv)
         free(values);
         if (src) return src;
     }
+    c.accelerates = 1;
     int rc = cli_load(&c);
     if (rc) goto done;
     /* free flight, and relativity unless the classical run is asked for */
