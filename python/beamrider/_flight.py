@@ -76,7 +76,8 @@ class Flight:
     ...), `criterion` (what ended it: "beta", "distance", "time", "bound_tilt",
     "bound_radius", "max_temperature", ...), `peak_temperature` (K) with `peak_time` (s) and
     `peak_distance` (m), `offset_max` (m), `tilt_max` (deg), `steps`, `a0` (m/s^2, the start's
-    acceleration), `every` (s), `relativity`."""
+    acceleration), `every` (s), `relativity`; `laser_off`, (lab time s, distance m, beta)
+    where the laser went off, or None."""
 
     columns = FLIGHT_COLUMNS
 
@@ -96,6 +97,11 @@ class Flight:
         self.tilt_max = math.degrees(report.tilt_max)
         self.steps = report.steps
         self.a0, self.every, self.relativity = a0, every, relativity
+        # where the laser went off (laser_off_time, laser_off_distance, laser_off_beta): lab
+        # time s, distance m, beta; None when it did not
+        off = report.at_off
+        self.laser_off = ((off.time, off.distance, off.beta) if report.laser_went_off
+                          else None)
 
     @property
     def ok(self):
@@ -216,7 +222,7 @@ _ENDINGS = {lib.BR_MISSION_ENDED_AT_LIMIT: "at limit", lib.BR_MISSION_ENDED_SETT
             lib.BR_MISSION_ENDED_SHORT: "short", lib.BR_MISSION_ENDED_FAR: "far"}
 _NUMBERS = ("sail_mass", "payload_mass", "sail_size", "reflectance", "absorptance", "power",
             "wavelength", "array_size", "alpha", "waist", "m2", "settled", "max_distance",
-            "tolerance")
+            "tolerance", "ramp_time")
 MISSION_COLUMNS = ("t", "x", "tau", "beta", "gamma", "thrust", "power_on_sail")
 
 
@@ -251,7 +257,7 @@ def _mission_params(values):
                 setattr(mp, key, float(v))
             except (TypeError, ValueError):
                 raise _input_error(key, f"{key}: a number, got {v!r}") from None
-        elif key in ("sail_disc", "classical"):
+        elif key in ("sail_disc", "classical", "ramp_smooth"):
             setattr(mp, key, 1 if v else 0)
         elif key == "beam":
             if v not in _BEAMS:
@@ -316,6 +322,7 @@ def _params_dict(mp):
     out = {k: getattr(mp, k) for k in _NUMBERS}
     out["sail_disc"] = bool(mp.sail_disc)
     out["classical"] = bool(mp.classical)
+    out["ramp_smooth"] = bool(mp.ramp_smooth)
     out["beam"] = {v: k for k, v in _BEAMS.items()}.get(mp.beam, mp.beam)
     for key in ("laser_off", "end"):
         kinds = {v: k for k, v in _LIMITS.items()}
@@ -328,7 +335,8 @@ def _params_dict(mp):
 def mission(sail_mass=None, payload_mass=None, sail_size=None, sail_disc=None,
             reflectance=None, absorptance=None, power=None, wavelength=None, array_size=None,
             alpha=None, beam=None, waist=None, m2=None, laser_off=None, end=None, settled=None,
-            max_distance=None, classical=None, tolerance=None, rows=True, progress=None):
+            max_distance=None, classical=None, tolerance=None, ramp_time=None, ramp_smooth=None,
+            rows=True, progress=None):
     """The 1-D mission calculator (br_mission_run, docs/mission.md): a sail of `sail_mass` +
     `payload_mass` kg and size `sail_size` m (a square's side, or a disc's diameter with
     `sail_disc`), `reflectance` R and `absorptance` A, held on the axis of a laser of `power`
@@ -337,6 +345,8 @@ def mission(sail_mass=None, payload_mass=None, sail_size=None, sail_disc=None,
     "constant" (all of P everywhere: the closed forms) or "gaussian" (`waist` w0 m, `m2`).
     `laser_off` and `end`: None or (kind, value), kind "time" (s), "distance" (m) or "beta";
     end None runs to the asymptotic speed (`settled`, `max_distance`). `classical`: m dv/dt = F.
+    `ramp_time` s: the power rising from 0 over that lab time, linearly or with `ramp_smooth`
+    as P (1 - cos(pi t / T)) / 2.
     Unset arguments keep br_mission_defaults' (a perfect mirror, square array, capture beam,
     M^2 = 1, relativistic, tolerance 1e-13). `rows=False` keeps no rows. `progress(t, 0)` at
     every row; True stops the run (BeamriderError "interrupted"). Bad input raises InputError
@@ -346,7 +356,8 @@ def mission(sail_mass=None, payload_mass=None, sail_size=None, sail_disc=None,
                   sail_disc=sail_disc, reflectance=reflectance, absorptance=absorptance,
                   power=power, wavelength=wavelength, array_size=array_size, alpha=alpha,
                   beam=beam, waist=waist, m2=m2, laser_off=laser_off, end=end, settled=settled,
-                  max_distance=max_distance, classical=classical, tolerance=tolerance)
+                  max_distance=max_distance, classical=classical, tolerance=tolerance,
+                  ramp_time=ramp_time, ramp_smooth=ramp_smooth)
     mp = _mission_params(values)
     kept = []
     control = Control(progress, _AS_IS)

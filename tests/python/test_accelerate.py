@@ -135,3 +135,14 @@ def test_to_pandas():
     assert list(df.columns[:3]) == ["proper_time_s", "beta", "gamma"]
     assert df["x_m"].iloc[-1] == f.state[-1, 0]
     assert f["tilt_deg"] is f.tilt
+
+
+def test_laser_off_coasts():
+    """The laser off at a speed (laser_off_beta), on to a lab time: Flight.laser_off says where;
+    the rows after it keep that speed to the bit and carry no thrust."""
+    p = _case(laser_off_beta=2e-5)
+    f = br.accelerate(p, to_time=0.2)
+    assert f.ok and f.laser_off is not None and abs(f.laser_off[2] / 2e-5 - 1) < 1e-12
+    after = f.time >= f.laser_off[0]
+    assert after.sum() > 100 and np.all(f.beta[after] == f.beta[after][0])
+    assert np.all(f.thrust[after] == 0)

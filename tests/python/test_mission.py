@@ -108,3 +108,14 @@ def test_rows_off_and_pandas():
     pytest.importorskip("pandas")
     df = br.mission(beam="constant", end=("beta", 0.01), **SAIL).to_pandas()
     assert df.index.name == "t" and "power_on_sail" in df.columns
+
+
+def test_ramp_closed_form():
+    """A linear or smooth ramp over T: (u^3 + 3u - 4) / 6 = a0 T / (2c) at its end, u = e^phi
+    (its 1e-13 a step: 1e-12)."""
+    for smooth in (False, True):
+        m = br.mission(beam="constant", end=("time", 50.0), ramp_time=50.0, ramp_smooth=smooth,
+                       **SAIL)
+        g = m.a0 * 50.0 / (2 * 299792458.0)
+        u = math.sqrt((1 + m.beta_final) / (1 - m.beta_final))
+        assert abs((u**3 + 3 * u - 4) / 6 / g - 1) < 1e-12
