@@ -253,6 +253,66 @@ static long shown_index(long n, long every, long j)
     return i < n ? i : n - 1;
 }
 
+/* the beam's 1/e^2 radius at the inertial point `on` of its axis: the outermost distance along
+ * `across` (a unit vector across the axis) where the intensity falls to e^-2 of its largest
+ * value on that line, sampled on a logarithmic ladder from a thousandth of the span and then
+ * bisected; works for any kind, since it asks only the model's intensity */
+static double beam_width(const struct br_model *m, double t, vec3 on, vec3 across, double span)
+{
+    enum { LADDER = 160 };
+    const double lo = 1e-3 * span, step = pow(1e8, 1.0 / LADDER); /* out to 1e5 spans */
+    double r[LADDER + 1], e[LADDER + 1], peak = 0;
+    for (int k = 0; k <= LADDER; k++) {
+        double at[3];
+        r[k] = k ? lo * pow(step, k) : 0.0;
+        v3_store(v3_add(on, v3_scale(across, r[k])), at);
+        e[k] = br_model_intensity(m, t, at, NULL);
+        peak = fmax(peak, e[k]);
+    }
+    if (!(peak > 0)) return 0.0;
+    const double edge = peak * exp(-2.0);
+    int last = -1;
+    for (int k = 0; k <= LADDER; k++)
+        if (e[k] >= edge) last = k;
+    if (last == LADDER) return r[LADDER];
+    double in = r[last], out = r[last + 1];
+    for (int i = 0; i < 50 && out - in > 1e-9 * out; i++) {
+        double mid = 0.5 * (in + out), at[3];
+        v3_store(v3_add(on, v3_scale(across, mid)), at);
+        if (br_model_intensity(m, t, at, NULL) >= edge) in = mid;
+        else out = mid;
+    }
+    return 0.5 * (in + out);
+}
+
+/* in free flight, the beam where the sail is, per shown frame: the point of the beam's axis
+ * nearest the reflector CM, the CM's offset from it and the beam's 1/e^2 radius there */
+static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br_drawing *d,
+                             const struct br_track *tr, long every, long shown, double *work)
+{
+    double *on = work, *offset = work + 3 * shown, *width = work + 4 * shown;
+    /* across the axis: inertial X made square to it (Y when the axis lies along X) */
+    vec3 axis = v3_load(d->beam_axis), x = fabs(axis.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
+    vec3 across = v3_sub(x, v3_scale(axis, v3_dot(x, axis)));
+    across = v3_scale(across, 1.0 / v3_norm(across));
+    for (long j = 0; j < shown; j++) {
+        const struct br_track_row *r = &tr->row[shown_index(tr->n, every, j)];
+        br_model_beam_axis(m, r->t, r->pos, on + 3 * j, &offset[j]);
+        width[j] = beam_width(m, r->t, v3_load(on + 3 * j), across, d->span);
+    }
+    fputs(",\"beam\":{\"across\":", fp);
+    double a[3];
+    v3_store(across, a);
+    br_page_numbers(fp, a, 3, 8);
+    fputs(",\"axis_at\":", fp);
+    br_page_numbers(fp, on, 3 * shown, 8);
+    fputs(",\"offset\":", fp);
+    br_page_numbers(fp, offset, shown, 6);
+    fputs(",\"width\":", fp);
+    br_page_numbers(fp, width, shown, 6);
+    fputc('}', fp);
+}
+
 enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struct br_track *tr,
                                  const char *title, const char *outcome, int max_frames,
                                  struct br_error *err)
@@ -280,7 +340,9 @@ enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struc
     double *irr = malloc(sizeof(double) * (size_t)d->nvertices * (size_t)nirr);
     unsigned char *irr8 = malloc((size_t)d->nvertices * (size_t)nirr);
     double irr_max = 0;
-    if (!pose || !t || !tilt || !flux || !origins || !irr || !irr8) {
+    const int free_flight = br_model_params(m)->frame == BR_FRAME_FREE;
+    double *beam = free_flight ? malloc(sizeof(double) * 5 * (size_t)shown) : NULL;
+    if (!pose || !t || !tilt || !flux || !origins || !irr || !irr8 || (free_flight && !beam)) {
         s = br_fail(err, BR_ERR_NOMEM, NULL, "no memory for %ld frames", shown);
         goto done;
     }
@@ -376,7 +438,12 @@ enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struc
     br_page_numbers(fp, &tr->row[0].pos[2], 1, 10);
     fputs(",\"centre\":", fp);
     br_page_numbers(fp, centre, 2, 10);
-    fputs("},\"geometry\":", fp);
+    fputc('}', fp);
+    if (par->frame == BR_FRAME_FREE) {
+        fputs(",\"frame\":\"free\"", fp);
+        put_beam_at_sail(fp, m, d, tr, every, shown, beam);
+    }
+    fputs(",\"geometry\":", fp);
     put_geometry(fp, m, d);
     fputc('}', fp);
 done:
@@ -387,6 +454,7 @@ done:
     free(origins);
     free(irr);
     free(irr8);
+    free(beam);
     br_drawing_free(d);
     return s;
 }

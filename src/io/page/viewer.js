@@ -6,6 +6,9 @@
 function beamriderView(container, run, opt) {
   opt = opt || {};
   var g = run.geometry, F = g.frames, M = run.t.length;
+  // free flight: the sail in the co-accelerating frame, framed by its own size and followed,
+  // with the beam where the sail is (the library's 1/e^2 radius and axis, run.beam)
+  var free = run.frame === "free" && !!run.beam;
   var scene = new THREE.Scene();
   scene.background = new THREE.Color(opt.test ? 0x000000 : 0x10141c);
   var width = container.clientWidth || window.innerWidth, height = container.clientHeight || window.innerHeight;
@@ -151,6 +154,31 @@ function beamriderView(container, run, opt) {
   var rays = new THREE.LineSegments(rayGeo, new THREE.LineBasicMaterial({color: 0xfde047, transparent: true, opacity: 0.45}));
   scene.add(rays);
 
+  // free flight: the beam about the sail - a translucent cylinder of its 1/e^2 radius from
+  // upstream to just past the sail, that radius's circle in the sail's plane, and the line from
+  // the axis to the reflector CM (the offset); each moved and sized per frame
+  var beamAt = null, beamTube = null, beamRing = null, offsetGeo = null, offsetLine = null;
+  var offsetPos = new Float32Array(6), upstream = 4 * g.span, downstream = 0.5 * g.span;
+  if (free) {
+    beamAt = new THREE.Group();
+    beamAt.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), axis);
+    beamTube = new THREE.Mesh(new THREE.CylinderGeometry(1, 1, upstream + downstream, 48, 1, true),
+      new THREE.MeshBasicMaterial({color: 0xfacc15, transparent: true, opacity: 0.16, depthWrite: false}));
+    beamTube.position.y = 0.5 * (downstream - upstream);
+    var circle = [];
+    for (var c = 0; c < 96; c++) circle.push(new THREE.Vector3(Math.cos(c * Math.PI / 48), 0, Math.sin(c * Math.PI / 48)));
+    beamRing = new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(circle),
+      new THREE.LineBasicMaterial({color: 0xfde047}));
+    beamAt.add(beamTube);
+    beamAt.add(beamRing);
+    scene.add(beamAt);
+    offsetGeo = new THREE.BufferGeometry();
+    offsetGeo.setAttribute("position", new THREE.BufferAttribute(offsetPos, 3));
+    offsetLine = new THREE.Line(offsetGeo, new THREE.LineBasicMaterial({color: 0x38bdf8, depthTest: false, transparent: true}));
+    offsetLine.renderOrder = 9;
+    scene.add(offsetLine);
+  }
+
   // where the run would stop: the cylinder about the beam axis and the height band
   var b = run.bounds, boundsObj = null;
   if (b && b.radius > 0 && b.height > 0) {
@@ -170,33 +198,60 @@ function beamriderView(container, run, opt) {
   // by default everything the run visits and the source, seen from the side
   var box = new THREE.Box3().setFromPoints([origin, start]);
   for (var i = 0; i < M; i++) box.expandByPoint(new THREE.Vector3(trailPos[3 * i], trailPos[3 * i + 1], trailPos[3 * i + 2]));
+  // in free flight the sail alone, from its drawing at the first frame: the look point keeps
+  // its place relative to the reflector CM, and the camera stands off by the sail's size
+  var sailBox = new THREE.Box3();
+  function sailExtent() {
+    var p = new THREE.Vector3();
+    sailBox.makeEmpty();
+    frames.forEach(function (grp) { grp.updateMatrixWorld(true); });
+    for (var i = 0; i < g.vertices.length; i += 3)
+      sailBox.expandByPoint(p.set(g.vertices[i], g.vertices[i + 1], g.vertices[i + 2]).applyMatrix4(frames[g.surface_frame].matrixWorld));
+    g.parts.forEach(function (q) {
+      if (q.kind === "surface") return;
+      sailBox.expandByPoint(vec(q.a).applyMatrix4(frames[q.frame].matrixWorld));
+      if (q.kind === "tube") sailBox.expandByPoint(vec(q.b).applyMatrix4(frames[q.frame].matrixWorld));
+    });
+    return sailBox;
+  }
   function home() {
+    if (free) {
+      var sb = sailExtent(), at = sb.getCenter(new THREE.Vector3());
+      var reach = Math.max(sb.getSize(new THREE.Vector3()).length() / 2, 1e-3 * g.span);
+      var stand = 1.15 * reach / Math.sin(camera.fov * Math.PI / 360);
+      camera.position.copy(at).add(new THREE.Vector3(0.55, -0.82, 0.12).normalize().multiplyScalar(stand));
+      return at;
+    }
     var mid = box.getCenter(new THREE.Vector3());
     var dist = Math.max(box.getSize(new THREE.Vector3()).length(), g.span) * 1.7;
     camera.position.copy(mid).add(new THREE.Vector3(0.55, -0.82, 0.12).multiplyScalar(dist));
     return mid;
   }
-  var look = home();
-  if (opt.camera) camera.position.copy(vec(opt.camera));
-  if (opt.look) look = vec(opt.look);
-  camera.lookAt(look);
-  var controls = null;
-  if (THREE.OrbitControls && !opt.test) {
-    controls = new THREE.OrbitControls(camera, renderer.domElement);
-    controls.target.copy(look);
-    controls.update();
+  var look = new THREE.Vector3(), controls = null;
+  function aim() { // the camera at home (or where the URL puts it), after the first frame is placed
+    look = home();
+    if (opt.camera) camera.position.copy(vec(opt.camera));
+    if (opt.look) look = vec(opt.look);
+    camera.lookAt(look);
+    if (THREE.OrbitControls && !opt.test) {
+      controls = new THREE.OrbitControls(camera, renderer.domElement);
+      controls.target.copy(look);
+      controls.update();
+    }
   }
 
   // a pose between shown frames: positions linear, attitudes along the great circle
   var qa = new THREE.Quaternion(), qb = new THREE.Quaternion();
-  var state = {time: run.t[0], index: 0, follow: false, trail: true, rays: true};
+  // free flight follows the sail unless the URL placed the camera
+  var state = {time: run.t[0], index: 0, follow: free && !opt.camera, trail: true, rays: true,
+    bounds: !free};
   function frameAt(t) { // last shown frame at or before t
     var lo = 0, hi = M - 1;
     if (t >= run.t[hi]) return hi;
     while (hi - lo > 1) { var mid = (lo + hi) >> 1; if (run.t[mid] <= t) lo = mid; else hi = mid; }
     return lo;
   }
-  var cm = new THREE.Vector3(), last = new THREE.Vector3();
+  var cm = start.clone(), last = start.clone();
   function place(t) {
     var i = frameAt(t), j = Math.min(i + 1, M - 1);
     var w = j > i && run.t[j] > run.t[i] ? Math.min(1, Math.max(0, (t - run.t[i]) / (run.t[j] - run.t[i]))) : 0;
@@ -223,10 +278,30 @@ function beamriderView(container, run, opt) {
     }
     rayGeo.attributes.position.needsUpdate = true;
     paintIrradiance(i);
-    if (state.follow && controls) {
+    if (free) {
+      var b = run.beam, at = new THREE.Vector3(), wi = b.width[i] + w * (b.width[j] - b.width[i]);
+      for (var k = 0; k < 3; k++) at.setComponent(k, b.axis_at[3 * i + k] + w * (b.axis_at[3 * j + k] - b.axis_at[3 * i + k]));
+      beamAt.position.copy(at);
+      beamTube.scale.set(wi, 1, wi);
+      beamRing.scale.set(wi, 1, wi);
+      beamTube.visible = beamRing.visible = state.rays && wi > 0;
+      offsetPos.set([at.x, at.y, at.z, cm.x, cm.y, cm.z]);
+      offsetGeo.attributes.position.needsUpdate = true;
+      // the axis as a line through the sail's place, not from a source that may lie far away
+      var ends = axisGeo.attributes.position;
+      ends.setXYZ(0, at.x - 40 * g.span * axis.x, at.y - 40 * g.span * axis.y, at.z - 40 * g.span * axis.z);
+      ends.setXYZ(1, at.x + 4 * g.span * axis.x, at.y + 4 * g.span * axis.y, at.z + 4 * g.span * axis.z);
+      ends.needsUpdate = true;
+      axisLine.computeLineDistances();
+      state.width = wi;
+      state.offset = b.offset[i] + w * (b.offset[j] - b.offset[i]);
+    }
+    if (state.follow) {
       var d = cm.clone().sub(last);
       camera.position.add(d);
-      controls.target.add(d);
+      look.add(d);
+      if (controls) controls.target.add(d);
+      else camera.lookAt(look);
     }
     state.time = t;
     state.index = i;
@@ -244,9 +319,42 @@ function beamriderView(container, run, opt) {
     render: function () { if (controls) controls.update(); renderer.render(scene, camera); },
     setFollow: function (on) { state.follow = on; },
     setTrail: function (on) { trail.visible = on; },
-    setRays: function (on) { rays.visible = on; axisLine.visible = on; },
+    setRays: function (on) {
+      state.rays = on;
+      rays.visible = on;
+      axisLine.visible = on;
+      if (free) {
+        beamTube.visible = beamRing.visible = on && state.width > 0;
+        offsetLine.visible = on;
+      }
+    },
     setIrradiance: function (on) { irrOn = on && !!irr; irrShown = -2; paintIrradiance(state.index); },
-    setBounds: function (on) { if (boundsObj) boundsObj.visible = on; grid.visible = on; },
+    setBounds: function (on) { state.bounds = on; if (boundsObj) boundsObj.visible = on; grid.visible = on; },
+    // where the sail and the beam are on the canvas (px, x right, y down), for the page's tests:
+    // the projected box of the surface's vertices, and of the beam's circle at the sail when
+    // drawn (null when hidden or not in free flight)
+    probe: function () {
+      var W = renderer.domElement.width, H = renderer.domElement.height, p = new THREE.Vector3();
+      function boxOf(points, m) {
+        var b = [Infinity, Infinity, -Infinity, -Infinity];
+        m.updateMatrixWorld(true);
+        points.forEach(function (v) {
+          p.copy(v).applyMatrix4(m.matrixWorld).project(camera);
+          var x = (p.x + 1) / 2 * W, y = (1 - p.y) / 2 * H;
+          b = [Math.min(b[0], x), Math.min(b[1], y), Math.max(b[2], x), Math.max(b[3], y)];
+        });
+        return b.map(Math.round);
+      }
+      var surface = [];
+      for (var k = 0; k < g.vertices.length; k += 3) surface.push(new THREE.Vector3(g.vertices[k], g.vertices[k + 1], g.vertices[k + 2]));
+      var out = {sail: boxOf(surface, frames[g.surface_frame]), beam: null};
+      if (free && beamRing.visible) {
+        var ring = [], pos = beamRing.geometry.attributes.position;
+        for (var k = 0; k < pos.count; k++) ring.push(new THREE.Vector3().fromBufferAttribute(pos, k));
+        out.beam = boxOf(ring, beamRing);
+      }
+      return out;
+    },
     resize: function () {
       var w = container.clientWidth || window.innerWidth, h = container.clientHeight || window.innerHeight;
       camera.aspect = w / h;
@@ -256,6 +364,7 @@ function beamriderView(container, run, opt) {
     },
     resetCamera: function () {
       var at = home();
+      look.copy(at);
       if (controls) { controls.target.copy(at); controls.update(); }
       camera.lookAt(at);
     },
@@ -264,6 +373,9 @@ function beamriderView(container, run, opt) {
       if (renderer.domElement.parentNode) renderer.domElement.parentNode.removeChild(renderer.domElement);
     }
   };
+  place(run.t[0]);
+  aim();
+  if (!state.bounds) view.setBounds(false);
   view.setTime(run.t[0]);
   return view;
 }
@@ -295,7 +407,9 @@ function beamriderPlayer(root, run, opt) {
     var x = p[i * F * 7] * 1e3, y = p[i * F * 7 + 1] * 1e3, z = p[i * F * 7 + 2] * 1e3;
     readout.textContent = "t = " + t.toFixed(3) + " s of " + t1.toFixed(3) + " s   tilt " + tilt +
       "   reflector CM at (" + x.toFixed(2) + ", " + y.toFixed(2) + ", " + z.toFixed(2) + ") mm" +
-      (run.flux ? "   flux at CM " + (run.flux[i] / 1e4).toPrecision(4) + " W/cm\u00b2" : "");
+      (run.flux ? "   flux at CM " + (run.flux[i] / 1e4).toPrecision(4) + " W/cm\u00b2" : "") +
+      (run.beam ? "   offset from the beam axis " + (run.beam.offset[i] * 1e3).toPrecision(4) +
+        " mm, beam 1/e\u00b2 radius there " + (run.beam.width[i] * 1e3).toPrecision(4) + " mm" : "");
     return i;
   }
   function tick(now) {
@@ -320,6 +434,10 @@ function beamriderPlayer(root, run, opt) {
   play.addEventListener("click", function () { setPlaying(!playing); });
   slider.addEventListener("input", function () { setPlaying(false); show(t0 + (t1 - t0) * slider.value / 10000); });
   var toggle = function (sel, fn) { var c = el(sel); if (c) c.addEventListener("change", function () { fn(c.checked); }); };
+  var mark = function (sel, on) { var c = el(sel); if (c) c.checked = on; };
+  mark(".br-follow", view.state.follow); // free flight starts following the sail
+  mark(".br-bounds", view.state.bounds);
+  mark(".br-rays", view.state.rays);
   toggle(".br-follow", view.setFollow);
   toggle(".br-trail", view.setTrail);
   toggle(".br-rays", view.setRays);
