@@ -253,12 +253,12 @@ static long shown_index(long n, long every, long j)
     return i < n ? i : n - 1;
 }
 
-/* the beam's 1/e^2 radius at the inertial point `on` of its axis: the outermost distance along
- * `across` (a unit vector across the axis) where the intensity falls to e^-2 of its largest
- * value on that line, sampled on a logarithmic ladder from a thousandth of the span and then
- * bisected; works for any kind, since it asks only the model's intensity */
-static double beam_width(const struct br_model *m, double t, vec3 on, vec3 across, double span)
+/* sampled on a logarithmic ladder, then bisected: it asks only the model's intensity, so it
+ * serves any beam kind */
+double br_beam_width_at(const struct br_model *m, double t, const double point[3],
+                        const double direction[3], double span)
 {
+    const vec3 on = v3_load(point), across = v3_load(direction);
     enum { LADDER = 160 };
     const double lo = 1e-3 * span, step = pow(1e8, 1.0 / LADDER); /* out to 1e5 spans */
     double r[LADDER + 1], e[LADDER + 1], peak = 0;
@@ -294,15 +294,14 @@ static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br
     /* across the axis: inertial X made square to it (Y when the axis lies along X) */
     vec3 axis = v3_load(d->beam_axis), x = fabs(axis.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
     vec3 across = v3_sub(x, v3_scale(axis, v3_dot(x, axis)));
-    across = v3_scale(across, 1.0 / v3_norm(across));
+    double a[3];
+    v3_store(v3_scale(across, 1.0 / v3_norm(across)), a);
     for (long j = 0; j < shown; j++) {
         const struct br_track_row *r = &tr->row[shown_index(tr->n, every, j)];
         br_model_beam_axis(m, r->t, r->pos, on + 3 * j, &offset[j]);
-        width[j] = beam_width(m, r->t, v3_load(on + 3 * j), across, d->span);
+        width[j] = br_beam_width_at(m, r->t, on + 3 * j, a, d->span);
     }
     fputs(",\"beam\":{\"across\":", fp);
-    double a[3];
-    v3_store(across, a);
     br_page_numbers(fp, a, 3, 8);
     fputs(",\"axis_at\":", fp);
     br_page_numbers(fp, on, 3 * shown, 8);
