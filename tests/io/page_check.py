@@ -8,6 +8,12 @@
   page_check.py pixel PNG X Y                       -> "r g b" of the pixel (x right, y down)
   page_check.py near PNG X Y R                      -> the most magenta pixel's distance from
                                                       (X, Y) within R pixels, or -1
+  page_check.py extent PNG KIND                     -> "x0 y0 x1 y1 n": the box of the pixels of
+                                                      KIND (lit: not black, blue: the movie's
+                                                      surface, gold: the movie's beam) and their
+                                                      count, or "-1 -1 -1 -1 0"
+  page_check.py differ PNG1 PNG2                    -> how many pixels differ by more than 24 in
+                                                      a channel
 
 The projection is a pinhole camera at CAMERA looking at LOOK with +Z up and a vertical field
 of view FOV (deg), computed here from the run's own rows, independent of the page."""
@@ -65,6 +71,25 @@ def pixel(img, x, y):
 def magenta(rgb):
     r, g, b = rgb
     return r > 200 and b > 200 and g < 80
+
+
+KINDS = {
+    "lit": lambda r, g, b: max(r, g, b) > 40,
+    "blue": lambda r, g, b: b > r + 50 and b > g + 20,
+    "gold": lambda r, g, b: r > 150 and g > 110 and b < 90 and r > b + 90,
+}
+
+
+def extent(img, kind):
+    width, height, bpp, rows = img
+    test, box, n = KINDS[kind], [width, height, -1, -1], 0
+    for y in range(height):
+        line = rows[y]
+        for x in range(width):
+            if test(line[x * bpp], line[x * bpp + 1], line[x * bpp + 2]):
+                n += 1
+                box = [min(box[0], x), min(box[1], y), max(box[2], x), max(box[3], y)]
+    return box + [n] if n else [-1, -1, -1, -1, 0]
 
 
 def row_at(csv, t):
@@ -132,6 +157,17 @@ def main(argv):
                 if d <= r and magenta(pixel(img, x, y)) and (best < 0 or d < best):
                     best = d
         print("%.1f" % best)
+    elif argv[1] == "extent":
+        print("%d %d %d %d %d" % tuple(extent(read_png(argv[2]), argv[3])))
+    elif argv[1] == "differ":
+        a, b = read_png(argv[2]), read_png(argv[3])
+        assert a[:2] == b[:2], "pictures of different sizes"
+        n = 0
+        for y in range(a[1]):
+            for x in range(a[0]):
+                if max(abs(p - q) for p, q in zip(pixel(a, x, y), pixel(b, x, y))) > 24:
+                    n += 1
+        print(n)
 
 
 if __name__ == "__main__":

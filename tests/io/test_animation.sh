@@ -90,6 +90,75 @@ if command -v ffmpeg > /dev/null; then
   check "! ls -a run | grep -q '^\\.movie-'" "the movie's frames are cleaned up"
 fi
 
+# free flight: the page frames the sail by its size and follows it, and draws the beam there.
+# The 4 m starshot sail 10 km from its array: a view framed by the run's reach (the source and
+# the bounds) shows it as nothing at all
+"$br" simulate --case starshot --set final_time=0.2 --out star --no-plot --quiet --animate > /dev/null 2> star.err
+check "[ -s star/animation.html ] && grep -q '\"frame\":\"free\"' star/animation.html" "simulate --animate in free flight writes a free-flight page"
+check "! grep -q '\"frame\":\"free\"' run/animation.html" "a levitation page is not one"
+probe() { # probe PAGE QUERY: the page's own projection of the sail and the beam, from its title
+  chrome "file://$work/$1?test=1&probe=1&$2" --dump-dom 2>> probe.log | grep -o 'canvas=[0-9x]* sail_px=[-0-9,]* beam_px=[-0-9,a-z]*'
+}
+fraction() { # fraction "canvas=WxH sail_px=x0,y0,x1,y1 ...": the share of the canvas's width
+  # that the sail's box spans on the canvas (0 when it lies wholly above or below it)
+  echo "$1" | python3 -c '
+import re, sys
+s = sys.stdin.read()
+w, h = (int(v) for v in re.search(r"canvas=(\d+)x(\d+)", s).groups())
+b = [int(v) for v in re.search(r"sail_px=([-0-9,]+)", s).group(1).split(",")]
+print("%.3f" % (max(0, min(b[2], w) - max(b[0], 0)) / w if b[3] >= 0 and b[1] <= h else 0))'
+}
+pr=$(probe star/animation.html frame=0)
+f=$(fraction "$pr")
+check "python3 -c 'import sys; sys.exit(not $f >= 0.05)'" "starshot, first frame: the sail spans $f of the canvas's width by the page's projection ($pr), at least 0.05"
+check "echo '$pr' | grep -q 'beam_px=[0-9]'" "starshot, first frame: the beam's circle at the sail is drawn"
+chrome "file://$work/star/animation.html?test=1&frame=0&beam=0" --screenshot="$work/star0.png" > /dev/null 2>&1
+chrome "file://$work/star/animation.html?test=1&frame=0" --screenshot="$work/star0beam.png" > /dev/null 2>&1
+read -r sx0 sy0 sx1 sy1 sn <<< "$(python3 "$here/page_check.py" extent star0.png lit)"
+f=$(python3 -c "print('%.3f' % (($sx1 - $sx0 + 1) / $W))")
+check "python3 -c 'import sys; sys.exit(not $f >= 0.05)'" "starshot, first frame, beam hidden: the lit pixels (the sail) span $f of the screenshot's width, at least 0.05 ($sn pixels)"
+nd=$(python3 "$here/page_check.py" differ star0.png star0beam.png)
+check "[ $nd -gt $((W * H / 100)) ]" "starshot, first frame: drawing the beam changes $nd pixels, more than 1% of the picture"
+
+if command -v ffmpeg > /dev/null; then
+  # free flight: the sail and the beam fill the movie's frames, not the box from the source
+  "$br" animate star --quiet --movie-frames 4 > /dev/null 2> movie2.err
+  ffmpeg -loglevel error -y -i star/animation.mp4 -vf "select=eq(n\\,0)" -vframes 1 star-m0.png
+  read -r mx0 my0 mx1 my1 mn <<< "$(python3 "$here/page_check.py" extent star-m0.png blue)"
+  f=$(python3 -c "print('%.3f' % (($mx1 - $mx0 + 1) / 960))")
+  check "python3 -c 'import sys; sys.exit(not $f >= 0.05)'" "starshot's movie, first frame: the sail's lines span $f of the width ($mn pixels)"
+  read -r bx0 by0 bx1 by1 bn <<< "$(python3 "$here/page_check.py" extent star-m0.png gold)"
+  # the beam's 1/e^2 circle (2 m) about as wide as the 4 m sail, and centred on it
+  check "python3 -c 'import sys; sys.exit(not ($bn > 300 and $bx1 - $bx0 > 0.7 * ($mx1 - $mx0) and abs($bx0 + $bx1 - $mx0 - $mx1) < 0.2 * ($mx1 - $mx0)))'" "starshot's movie, first frame: the beam's lines ($bn pixels, x $bx0 to $bx1) across the sail (x $mx0 to $mx1)"
+fi
+
+# the 11 cm Gaussian beam (waist w = a), the sail started 14 cm off its axis: it falls over and
+# falls metres down the co-accelerating frame; the page follows it, and says the beam's 1/e^2
+# radius at the sail is the waist
+"$br" simulate --case laser-gaussian --set final_time=5 --set x0=0 --set y0=-0.14 --out lg --no-plot --quiet > /dev/null 2>&1
+"$br" animate lg --no-movie --quiet > /dev/null 2>&1
+w0=$(python3 -c "import json, re; d = json.loads(re.search(r'id=\"br-run\">(.*?)</script>', open('lg/animation.html').read(), re.S).group(1)); print(d['beam']['width'][0], d['beam']['offset'][0])")
+check "python3 -c 'import sys; w, o = map(float, \"$w0\".split()); sys.exit(not (abs(w - 0.11) < 1e-5 and abs(o - 0.14) < 1e-9))'" "laser-gaussian: the beam's 1/e^2 radius at the sail is the 0.11 m waist and the offset 0.14 m (width, offset: $w0)"
+zl=$(tail -1 lg/simulation.csv | cut -d, -f4)
+check "python3 -c 'import sys; sys.exit(not abs($zl) > 1)'" "laser-gaussian off the axis: the sail ends $zl m from its start along the beam"
+for k in 0 last; do
+  pr=$(probe lg/animation.html frame=$k)
+  f=$(fraction "$pr")
+  check "python3 -c 'import sys; sys.exit(not $f >= 0.05)'" "laser-gaussian, frame $k: the sail spans $f of the canvas's width ($pr), followed by the camera"
+  check "echo '$pr' | grep -q 'beam_px=[0-9]'" "laser-gaussian, frame $k: the beam's circle at the sail is drawn"
+done
+pr=$(probe run/animation.html frame=0)
+check "echo '$pr' | grep -q 'beam_px=none'" "levitation: no beam circle, the page as before ($pr)"
+dom=$(chrome "file://$work/lg/animation.html?frame=last" --dump-dom 2> console6.log)
+check "echo \"\$dom\" | grep -q '<title>beamrider animation: ready frame [0-9]* of [0-9]* t=' && ! grep -Eq 'ERROR:CONSOLE|Uncaught' console6.log" "the free-flight page loads without error"
+# domain.html in free flight shows its runs as the animation page does: the sail that falls
+# metres down the beam followed to its last frame
+"$br" domain --case laser-gaussian --fast --set final_time=5 --rays 8 --out lgmap --quiet > /dev/null 2>&1
+pr=$(chrome "file://$work/lgmap/domain.html?test=1&probe=1&run=1&frame=last" --dump-dom 2>> probe.log | grep -o 'canvas=[0-9x]* sail_px=[-0-9,]* beam_px=[-0-9,a-z]*')
+f=$(fraction "$pr")
+check "python3 -c 'import sys; sys.exit(not $f >= 0.05)'" "free-flight domain.html, its second run's last frame: the sail spans $f of the canvas's width ($pr)"
+check "echo '$pr' | grep -q 'beam_px=[0-9]'" "free-flight domain.html: the beam's circle at the sail is drawn"
+
 # domain.html: the basin map, each start's outcome on hover, and two starts across the
 # boundary animated (the unbounded start nearest the origin and the bounded one nearest it)
 "$br" domain --case p-star --fast --set final_time=20 --rays 24 --out map --quiet > /dev/null 2>&1

@@ -330,7 +330,7 @@ function beamriderView(container, run, opt) {
     },
     setIrradiance: function (on) { irrOn = on && !!irr; irrShown = -2; paintIrradiance(state.index); },
     setBounds: function (on) { state.bounds = on; if (boundsObj) boundsObj.visible = on; grid.visible = on; },
-    // where the sail and the beam are on the canvas (px, x right, y down), for the page's tests:
+    // the canvas (px) and where the sail and the beam are on it (x right, y down), for the tests:
     // the projected box of the surface's vertices, and of the beam's circle at the sail when
     // drawn (null when hidden or not in free flight)
     probe: function () {
@@ -347,7 +347,7 @@ function beamriderView(container, run, opt) {
       }
       var surface = [];
       for (var k = 0; k < g.vertices.length; k += 3) surface.push(new THREE.Vector3(g.vertices[k], g.vertices[k + 1], g.vertices[k + 2]));
-      var out = {sail: boxOf(surface, frames[g.surface_frame]), beam: null};
+      var out = {canvas: [W, H], sail: boxOf(surface, frames[g.surface_frame]), beam: null};
       if (free && beamRing.visible) {
         var ring = [], pos = beamRing.geometry.attributes.position;
         for (var k = 0; k < pos.count; k++) ring.push(new THREE.Vector3().fromBufferAttribute(pos, k));
