@@ -67,7 +67,8 @@ enum { C_SURFACE = 1, C_TUBE = 2, C_RAY = 3, C_AXIS = 4, C_BEAM = 5, C_OFFSET = 
 /* the part of the segment a-b inside the box lo-hi (Liang-Barsky): 0 when none is */
 static int clip_segment(vec3 *a, vec3 *b, vec3 lo, vec3 hi)
 {
-    double t0 = 0, t1 = 1, p0[3] = {a->x, a->y, a->z}, d[3] = {b->x - a->x, b->y - a->y, b->z - a->z};
+    double t0 = 0, t1 = 1, p0[3] = {a->x, a->y, a->z},
+           d[3] = {b->x - a->x, b->y - a->y, b->z - a->z};
     double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
     for (int i = 0; i < 3; i++) {
         if (d[i] == 0) {
@@ -75,9 +76,8 @@ static int clip_segment(vec3 *a, vec3 *b, vec3 lo, vec3 hi)
             continue;
         }
         double ta = (l[i] - p0[i]) / d[i], tb = (h[i] - p0[i]) / d[i];
-        if (ta > tb) { double x = ta; ta = tb; tb = x; }
-        t0 = fmax(t0, ta);
-        t1 = fmin(t1, tb);
+        t0 = fmax(t0, fmin(ta, tb));
+        t1 = fmin(t1, fmax(ta, tb));
         if (t0 > t1) return 0;
     }
     vec3 s = *a, step = v3_sub(*b, *a);
@@ -104,10 +104,10 @@ static double vehicle_reach(const struct br_model *m, const struct br_drawing *d
     br_state_from_pose(m, r->t, r->pos, r->quat, r->hinge, r->slider, &st);
     double p[BR_STATE_MAX][3], q[BR_STATE_MAX][4], reach = 0;
     br_state_frame_poses(m, &st, p, q, d->frames);
-    vec3 cm = v3_load(r->pos);
+    vec3 cm = v3_load(r->pos), origin = v3_load(p[d->surface_frame]);
+    mat3 Rs = q_to_m3(q_load(q[d->surface_frame]));
     for (int v = 0; v < d->nvertices; v++) {
-        vec3 at = v3_add(v3_load(p[d->surface_frame]),
-                         m3_mul_v(q_to_m3(q_load(q[d->surface_frame])), v3_load(d->vertices + 3 * v)));
+        vec3 at = v3_add(origin, m3_mul_v(Rs, v3_load(d->vertices + 3 * v)));
         reach = fmax(reach, v3_norm(v3_sub(at, cm)));
     }
     for (int i = 0; i < d->nparts; i++) {
@@ -136,14 +136,15 @@ static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br
     vec3 w = v3_cross(axis, u), c = v3_load(on);
     double ua[3];
     v3_store(u, ua);
-    *width = br_beam_width_at(m, r->t, on, ua, d->span);
+    const double radius = br_beam_width_at(m, r->t, on, ua, d->span);
+    *width = radius;
     double far = 4.0 * v3_norm(v3_sub(box[1], box[0]));
     put_segment(fp, v3_sub(c, v3_scale(axis, far)), v3_add(c, v3_scale(axis, far)), C_AXIS, box);
     enum { ARCS = 64 };
-    for (int k = 0; k < ARCS && *width > 0; k++) {
+    for (int k = 0; k < ARCS && radius > 0; k++) {
         double a0 = 2 * M_PI * k / ARCS, a1 = 2 * M_PI * (k + 1) / ARCS;
-        vec3 p0 = v3_add(c, v3_add(v3_scale(u, *width * cos(a0)), v3_scale(w, *width * sin(a0))));
-        vec3 p1 = v3_add(c, v3_add(v3_scale(u, *width * cos(a1)), v3_scale(w, *width * sin(a1))));
+        vec3 p0 = v3_add(c, v3_add(v3_scale(u, radius * cos(a0)), v3_scale(w, radius * sin(a0))));
+        vec3 p1 = v3_add(c, v3_add(v3_scale(u, radius * cos(a1)), v3_scale(w, radius * sin(a1))));
         put_segment(fp, p0, p1, C_BEAM, box);
         if (k % (ARCS / 4) == 0) put_segment(fp, p0, v3_sub(p0, v3_scale(axis, far)), C_BEAM, box);
     }
@@ -196,7 +197,8 @@ enum br_status br_write_animation_movie(const char *run_dir, const char *out_dir
     }
     double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
     double *times = malloc(sizeof(double) * 6 * (size_t)frames);
-    double *centre = times + frames, *offset = times + 4 * (size_t)frames, *width = times + 5 * (size_t)frames;
+    double *centre = times + frames, *offset = times + 4 * (size_t)frames,
+           *width = times + 5 * (size_t)frames;
     const double t0 = tr.row[0].t, t1 = tr.row[tr.n - 1].t;
     long row = 0;
     for (int k = 0; k < frames && times; k++) {
@@ -315,7 +317,8 @@ enum br_status br_write_animation_movie(const char *run_dir, const char *out_dir
         fprintf(gp, "H = %.7g\narray X[%d]\narray Y[%d]\narray Z[%d]\narray OFF[%d]\narray W[%d]\n",
                 half_free, frames, frames, frames, frames, frames);
         for (int k = 0; k < frames; k++)
-            fprintf(gp, "X[%d] = %.10g; Y[%d] = %.10g; Z[%d] = %.10g; OFF[%d] = %.6g; W[%d] = %.6g\n",
+            fprintf(gp,
+                    "X[%d] = %.10g; Y[%d] = %.10g; Z[%d] = %.10g; OFF[%d] = %.6g; W[%d] = %.6g\n",
                     k + 1, centre[3 * k], k + 1, centre[3 * k + 1], k + 1, centre[3 * k + 2], k + 1,
                     offset[k] * 1e3, k + 1, width[k] * 1e3);
         snprintf(moving, sizeof moving,
