@@ -10,6 +10,7 @@
 #include "core/vecmath.h"
 #include "io.h"
 #include "model.h"
+#include "radiation/beam.h"
 #include "radiation/optics.h"
 #include "page_animation.h"
 #include "page_viewer.h"
@@ -253,38 +254,6 @@ static long shown_index(long n, long every, long j)
     return i < n ? i : n - 1;
 }
 
-/* sampled on a logarithmic ladder, then bisected: it asks only the model's intensity, so it
- * serves any beam kind */
-double br_beam_width_at(const struct br_model *m, double t, const double point[3],
-                        const double direction[3], double span)
-{
-    const vec3 on = v3_load(point), across = v3_load(direction);
-    enum { LADDER = 160 };
-    const double lo = 1e-3 * span, step = pow(1e8, 1.0 / LADDER); /* out to 1e5 spans */
-    double r[LADDER + 1], e[LADDER + 1], peak = 0;
-    for (int k = 0; k <= LADDER; k++) {
-        double at[3];
-        r[k] = k ? lo * pow(step, k) : 0.0;
-        v3_store(v3_add(on, v3_scale(across, r[k])), at);
-        e[k] = br_model_intensity(m, t, at, NULL);
-        peak = fmax(peak, e[k]);
-    }
-    if (!(peak > 0)) return 0.0;
-    const double edge = peak * exp(-2.0);
-    int last = -1;
-    for (int k = 0; k <= LADDER; k++)
-        if (e[k] >= edge) last = k;
-    if (last == LADDER) return r[LADDER];
-    double in = r[last], out = r[last + 1];
-    for (int i = 0; i < 50 && out - in > 1e-9 * out; i++) {
-        double mid = 0.5 * (in + out), at[3];
-        v3_store(v3_add(on, v3_scale(across, mid)), at);
-        if (br_model_intensity(m, t, at, NULL) >= edge) in = mid;
-        else out = mid;
-    }
-    return 0.5 * (in + out);
-}
-
 /* in free flight, the beam where the sail is, per shown frame: the point of the beam's axis
  * nearest the reflector CM, the CM's offset from it and the beam's 1/e^2 radius there */
 static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br_drawing *d,
@@ -299,7 +268,7 @@ static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br
     for (long j = 0; j < shown; j++) {
         const struct br_track_row *r = &tr->row[shown_index(tr->n, every, j)];
         br_model_beam_axis(m, r->t, r->pos, on + 3 * j, &offset[j]);
-        width[j] = br_beam_width_at(m, r->t, on + 3 * j, a, d->span);
+        width[j] = br_model_beam_width(m, r->t, on + 3 * j, a, d->span);
     }
     fputs(",\"beam\":{\"across\":", fp);
     br_page_numbers(fp, a, 3, 8);

@@ -74,12 +74,6 @@ int br_track_push(struct br_track *tr, const struct br_track_row *r);
 /* an observer's sample callback that appends to the track ctx */
 int br_track_sample(void *ctx, const struct br_model *m, const struct br_sample *s);
 void br_track_free(struct br_track *tr);
-/* the beam's 1/e^2 radius (m) at the inertial point `on` of its axis at time t, along the unit
- * vector `across` square to the axis: the outermost distance where the intensity falls to e^-2
- * of its largest value on that line (0 when the beam does not reach the line); span sizes the
- * search (a thousandth of it to 1e5 times it) */
-double br_beam_width_at(const struct br_model *m, double t, const double on[3],
-                        const double across[3], double span);
 /* one run as the pages' JSON: decimated to max_frames, poses of every frame, the drawing */
 enum br_status br_track_put_json(FILE *fp, const struct br_model *m, const struct br_track *tr,
                                  const char *title, const char *outcome, int max_frames,

@@ -11,6 +11,7 @@
 #include "core/error.h"
 #include "core/vecmath.h"
 #include "io.h"
+#include "radiation/beam.h"
 
 enum { INTERRUPTED = -2 };
 
@@ -136,7 +137,7 @@ static void put_beam_at_sail(FILE *fp, const struct br_model *m, const struct br
     vec3 w = v3_cross(axis, u), c = v3_load(on);
     double ua[3];
     v3_store(u, ua);
-    const double radius = br_beam_width_at(m, r->t, on, ua, d->span);
+    const double radius = br_model_beam_width(m, r->t, on, ua, d->span);
     *width = radius;
     double far = 4.0 * v3_norm(v3_sub(box[1], box[0]));
     put_segment(fp, v3_sub(c, v3_scale(axis, far)), v3_add(c, v3_scale(axis, far)), C_AXIS, box);

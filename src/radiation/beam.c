@@ -469,6 +469,38 @@ double br_model_intensity(const struct br_model *m, double t, const double r[3],
     return I;
 }
 
+/* sampled on a logarithmic ladder, then bisected: it asks only the model's intensity, so it
+ * serves any beam kind */
+double br_model_beam_width(const struct br_model *m, double t, const double point[3],
+                           const double direction[3], double span)
+{
+    const vec3 on = v3_load(point), across = v3_load(direction);
+    enum { LADDER = 160 };
+    const double lo = 1e-3 * span, step = pow(1e8, 1.0 / LADDER); /* out to 1e5 spans */
+    double r[LADDER + 1], e[LADDER + 1], peak = 0;
+    for (int k = 0; k <= LADDER; k++) {
+        double at[3];
+        r[k] = k ? lo * pow(step, k) : 0.0;
+        v3_store(v3_add(on, v3_scale(across, r[k])), at);
+        e[k] = br_model_intensity(m, t, at, NULL);
+        peak = fmax(peak, e[k]);
+    }
+    if (!(peak > 0)) return 0.0;
+    const double edge = peak * exp(-2.0);
+    int last = -1;
+    for (int k = 0; k <= LADDER; k++)
+        if (e[k] >= edge) last = k;
+    if (last == LADDER) return r[LADDER];
+    double in = r[last], out = r[last + 1];
+    for (int i = 0; i < 50 && out - in > 1e-9 * out; i++) {
+        double mid = 0.5 * (in + out), at[3];
+        v3_store(v3_add(on, v3_scale(across, mid)), at);
+        if (br_model_intensity(m, t, at, NULL) >= edge) in = mid;
+        else out = mid;
+    }
+    return 0.5 * (in + out);
+}
+
 double br_model_flux(const struct br_model *m, const double r[3])
 {
     return br_model_intensity(m, 0.0, r, NULL);

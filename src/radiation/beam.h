@@ -154,4 +154,11 @@ double br_beam_density(double power, const double n[2], vec3 s);
 
 #define BR_SPEED_OF_LIGHT 299792458.0
 
+/* the beam's 1/e^2 radius (m) at the inertial point `on` of its axis at time t, along the unit
+ * vector `across` square to the axis: the outermost distance where the intensity falls to e^-2
+ * of its largest value on that line (0 when the beam does not reach the line); span sizes the
+ * search (a thousandth of it to 1e5 times it) */
+double br_model_beam_width(const struct br_model *m, double t, const double on[3],
+                           const double across[3], double span);
+
 #endif
