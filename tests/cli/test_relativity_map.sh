@@ -29,9 +29,10 @@ ratio=$(awk -F, 'NR > 1 { g[$1] = $6 } END { printf "%.9f", g[0.2] / g[0] }' wid
 check "awk -v r=$ratio 'BEGIN { e = r - sqrt(2 / 3); exit !(e < 2e-6 && e > -2e-6) }'" \
   "beyond the edge the growth at 0.2c is sqrt((1 - beta)/(1 + beta)) = 0.8164966 of the growth at rest (got $ratio)"
 
-# below the edge: without relativity the pendulum pairs are undamped to rounding; with it one
-# pair grows and the other decays, each at about 1e-5 1/s (1e-7 of its frequency, far above
-# the differences' 1e-10)
+# below the edge: without relativity the pendulum pairs are undamped to what the central
+# differences resolve (about 1e-10 of the 87 rad/s frequency: 1e-8 1/s; 2.8e-14 measured with
+# AVX-512, 6.6e-10 with SSE2); with it one pair grows and the other decays, each at about 1e-5
+# 1/s (1e-7 of its frequency)
 "$br" linearize "${cap[@]}" --set beam_waist=1.16 --out lin > lin.txt 2>&1
 "$br" linearize "${cap[@]}" --set beam_waist=1.16 --set relativity=0 --out lin0 > lin0.txt 2>&1
 # (eigenvalues.csv: form, index, re, im, |lambda|, frequency in rad/s, ...)
@@ -39,6 +40,6 @@ mode() { awk -F, -v lo=$2 -v hi=$3 '$1 == "tangent" && $6 > lo && $6 < hi { prin
 grow=$(mode lin/eigenvalues.csv 80 90)
 decay=$(mode lin/eigenvalues.csv 90 100)
 rest=$(awk -F, '$1 == "tangent" && $6 > 80 { a = $3 < 0 ? -$3 : $3; if (a > m) m = a } END { print m + 0 }' lin0/eigenvalues.csv)
-check "awk -v g='$grow' -v d='$decay' -v r='$rest' 'BEGIN { exit !(g > 5e-6 && g < 2e-5 && d < -1e-5 && d > -4e-5 && r < 1e-10) }'" \
+check "awk -v g='$grow' -v d='$decay' -v r='$rest' 'BEGIN { exit !(g > 5e-6 && g < 2e-5 && d < -1e-5 && d > -4e-5 && r < 1e-8) }'" \
   "at 1.16 m the 87 rad/s pair grows ($grow 1/s), the 95 rad/s pair decays ($decay 1/s); without relativity both $rest"
 check_summary
