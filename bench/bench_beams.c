@@ -250,7 +250,7 @@ static void prerefactor(int s, int k, int o, double evaluations, double *sink)
 
 int main(int argc, char **argv)
 {
-    double evaluations = argc > 1 ? atof(argv[1]) : 3e5;
+    double evaluations = bench_arg(argc, argv, 1, 3e5, "[element_evaluations_per_timing=3e5] [beam kind label]");
     if (!(evaluations >= 1e4 && evaluations <= 1e10)) evaluations = 3e5;
     const char *only = argc > 2 ? argv[2] : NULL;
     char text[2048] = "# theta (deg), relative G: cos^2.5 theta\n";

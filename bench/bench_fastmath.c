@@ -90,7 +90,7 @@ static double worst_ulp(void (*loop)(void), const double *in, long double (*ref)
 
 int main(int argc, char **argv)
 {
-    int repeats = argc > 1 ? atoi(argv[1]) : 40;
+    int repeats = (int)bench_arg(argc, argv, 1, 40, "[repeats=40]");
     if (repeats < 1) repeats = 40;
     fill();
     struct {

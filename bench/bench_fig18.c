@@ -54,7 +54,7 @@ static void run(const struct br_params *p, int reps, const char *dir, double *be
 
 int main(int argc, char **argv)
 {
-    int reps = argc > 1 ? atoi(argv[1]) : 5;
+    int reps = (int)bench_arg(argc, argv, 1, 5, "[repeats=5]");
     if (reps < 1 || reps > 100) reps = 5;
     struct br_params memo, dflt;
     br_params_case("fig18", &dflt, NULL);

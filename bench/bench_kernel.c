@@ -38,7 +38,8 @@ static double time_kernel(kernel_fn *fn, const struct br_model *m, int calls, do
 
 int main(int argc, char **argv)
 {
-    int n = argc > 1 ? atoi(argv[1]) : 25, calls = argc > 2 ? atoi(argv[2]) : 20000;
+    const char *usage = "[elements_per_half_span=25] [calls=20000]";
+    int n = (int)bench_arg(argc, argv, 1, 25, usage), calls = (int)bench_arg(argc, argv, 2, 20000, usage);
     struct br_params p;
     br_params_case("fig18", &p, NULL);
     br_params_use_memo_numerics(&p);

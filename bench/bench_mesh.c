@@ -60,7 +60,7 @@ static double run(const struct br_params *p, int reps, long *steps)
 
 int main(int argc, char **argv)
 {
-    int reps = argc > 1 ? atoi(argv[1]) : 3;
+    int reps = (int)bench_arg(argc, argv, 1, 3, "[repeats=3]");
     if (reps < 1 || reps > 100) reps = 3;
     char dir[] = "/tmp/bench_mesh_XXXXXX";
     if (!mkdtemp(dir)) return 1;

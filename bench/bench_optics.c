@@ -81,7 +81,7 @@ static double model_ns(const struct br_params *p, int repeats, double *sink)
 
 int main(int argc, char **argv)
 {
-    const int repeats = argc > 1 ? atoi(argv[1]) : 20;
+    const int repeats = (int)bench_arg(argc, argv, 1, 20, "[repeats=20]");
     /* elements lit from 0 to 85 deg about a normal along z */
     for (int i = 0; i < ELEMENTS; i++) {
         const double psi = 85.0 * M_PI / 180.0 * i / (ELEMENTS - 1), phi = 0.7 * i;

@@ -16,7 +16,7 @@ static int cmp(const void *a, const void *b)
 
 int main(int argc, char **argv)
 {
-    int reps = argc > 1 ? atoi(argv[1]) : 20;
+    int reps = (int)bench_arg(argc, argv, 1, 20, "[repeats=20]");
     if (reps < 1 || reps > 1000) reps = 20;
     double *times = malloc(sizeof *times * (size_t)reps);
     struct br_params p;

@@ -71,7 +71,7 @@ static double force_ns(const struct br_model *m, int per_element, int repeats, d
 
 int main(int argc, char **argv)
 {
-    const int repeats = argc > 1 ? atoi(argv[1]) : 20;
+    const int repeats = (int)bench_arg(argc, argv, 1, 20, "[repeats=20]");
     double sink = 0.0;
     struct br_model *rest = model(0, "0.8"), *moved = model(1, "0.8");
     const double at_rest = force_ns(rest, 0, repeats, &sink);

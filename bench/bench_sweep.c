@@ -23,7 +23,7 @@ static double best_of(int threads, const struct br_params *p, struct br_sweep_ax
 
 int main(int argc, char **argv)
 {
-    int n = argc > 1 ? atoi(argv[1]) : 101;
+    int n = (int)bench_arg(argc, argv, 1, 101, "[points=101]");
     if (n < 2) n = 101;
     struct br_params p = br_params_default();
     br_params_use_memo_numerics(&p);

@@ -2,7 +2,33 @@
 #ifndef BENCH_UTIL_H
 #define BENCH_UTIL_H
 
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
+
+/* argument i of a benchmark's command line as a positive number (the fallback when it is not
+ * given); anything else, --help too, prints the usage and ends the program (status 2 for a bad
+ * argument, 0 for --help) */
+static inline double bench_arg(int argc, char **argv, int i, double fallback, const char *usage)
+{
+    for (int k = 1; k < argc; k++)
+        if (!strcmp(argv[k], "--help") || !strcmp(argv[k], "-h")) {
+            printf("usage: %s %s\n", argv[0], usage);
+            exit(0);
+        }
+    if (argc <= i) return fallback;
+    char *end;
+    errno = 0;
+    const double v = strtod(argv[i], &end);
+    if (end == argv[i] || *end || errno || !(v > 0) || v > 1e12) {
+        fprintf(stderr, "%s: argument %d '%s' is not a positive number\nusage: %s %s\n", argv[0],
+                i, argv[i], argv[0], usage);
+        exit(2);
+    }
+    return v;
+}
 
 static inline double bench_now(void)
 {
