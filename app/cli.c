@@ -366,23 +366,35 @@ const char *cli_case_name(const struct cli_case *c)
     return c->dir ? c->dir : (c->builtin ? c->builtin : br_default_case());
 }
 
-/* a directory typed as ".", "..", or ending in one of them, is titled by its folder's own name */
-static void make_label(struct cli_case *c)
+/* the last name of a directory's path, trailing slashes aside (1); "." and ".." as the folder
+ * they stand for (2; 0 when that cannot be resolved) */
+static int folder_name(const char *dir, char *out, size_t size)
 {
-    c->label[0] = '\0';
-    if (!c->dir) return;
     char copy[1024];
-    snprintf(copy, sizeof copy, "%s", c->dir);
+    snprintf(copy, sizeof copy, "%s", dir);
     size_t n = strlen(copy);
     while (n > 1 && copy[n - 1] == '/') copy[--n] = '\0';
     const char *base = strrchr(copy, '/');
     base = base ? base + 1 : copy;
-    if (strcmp(base, ".") && strcmp(base, "..")) return;
-    char *real = realpath(c->dir, NULL);
-    if (!real) return;
+    if (strcmp(base, ".") && strcmp(base, "..")) {
+        snprintf(out, size, "%s", base);
+        return 1;
+    }
+    char *real = realpath(dir, NULL);
+    if (!real) return 0;
     const char *b = strrchr(real, '/');
-    snprintf(c->label, sizeof c->label, "%s", b && b[1] ? b + 1 : real);
+    snprintf(out, size, "%s", b && b[1] ? b + 1 : real);
     free(real);
+    return 2;
+}
+
+/* a directory typed as ".", "..", or ending in one of them, is titled by its folder's own name */
+static void make_label(struct cli_case *c)
+{
+    c->label[0] = '\0';
+    char name[256];
+    if (c->dir && folder_name(c->dir, name, sizeof name) == 2)
+        snprintf(c->label, sizeof c->label, "%s", name);
 }
 
 void cli_case_free(struct cli_case *c)
@@ -625,20 +637,8 @@ static int is_example(const char *dir, char *name, size_t size)
     if (!fp) return 0;
     int got = fscanf(fp, "%255s", word) == 1;
     fclose(fp);
-    char copy[1024];
-    snprintf(copy, sizeof copy, "%s", dir);
-    size_t n = strlen(copy);
-    while (n > 1 && copy[n - 1] == '/') copy[--n] = '\0';
-    const char *base = strrchr(copy, '/');
-    base = base ? base + 1 : copy;
-    if (!strcmp(base, ".")) { /* run from inside the example: its folder's own name */
-        char cwd[1024];
-        if (!getcwd(cwd, sizeof cwd)) return 0;
-        const char *b = strrchr(cwd, '/');
-        snprintf(copy, sizeof copy, "%s", b ? b + 1 : cwd);
-        base = copy;
-    }
-    if (!got || strcmp(base, word)) return 0;
+    char base[256]; /* (run from inside the example: its folder's own name) */
+    if (!got || !folder_name(dir, base, sizeof base) || strcmp(base, word)) return 0;
     snprintf(name, size, "%s", word);
     return 1;
 }
