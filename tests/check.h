@@ -50,6 +50,24 @@ static inline struct br_model *test_model(const struct br_params *p)
     }
     return m;
 }
+
+/* the acceleration run of p's model from rest at the origin to `end` (br_accelerate), rows to
+ * obs; the model's a0 into *a0 */
+static inline enum br_status test_fly_from_rest(const struct br_params *p,
+                                                const struct br_flight_end *end, double every,
+                                                const struct br_flight_observer *obs,
+                                                struct br_flight_report *r, double *a0)
+{
+    struct br_model *m = test_model(p);
+    struct br_initial ic = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    struct br_state s;
+    br_state_from_initial(m, &ic, &s);
+    struct br_error err = {0};
+    enum br_status st = br_accelerate(m, &s, end, every, obs, r, &err);
+    *a0 = br_model_acceleration(m);
+    br_model_free(m);
+    return st;
+}
 #endif
 
 static inline int check_summary(void)

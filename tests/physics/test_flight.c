@@ -68,16 +68,9 @@ static int take(void *ctx, const struct br_model *m, const struct br_flight_samp
 static struct br_flight_report run(const struct br_params *p, const struct br_flight_end *end,
                                    double output_dt, struct rows *rows, double *a0)
 {
-    struct br_model *m = test_model(p);
-    struct br_initial ic = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    struct br_state s;
-    br_state_from_initial(m, &ic, &s);
     struct br_flight_observer obs = {rows, take, {0}};
     struct br_flight_report r;
-    struct br_error err = {0};
-    CHECK(br_accelerate(m, &s, end, output_dt, &obs, &r, &err) == BR_OK, "the run starts");
-    *a0 = br_model_acceleration(m);
-    br_model_free(m);
+    CHECK(test_fly_from_rest(p, end, output_dt, &obs, &r, a0) == BR_OK, "the run starts");
     return r;
 }
 

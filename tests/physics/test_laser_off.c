@@ -74,17 +74,10 @@ static int take(void *ctx, const struct br_model *m, const struct br_flight_samp
 static struct br_flight_report fly(const struct br_params *p, const struct br_flight_end *end,
                                    double every, struct coast *coast, double *a0)
 {
-    struct br_model *m = test_model(p);
-    struct br_initial ic = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    struct br_state s;
-    br_state_from_initial(m, &ic, &s);
     memset(coast, 0, sizeof *coast);
     struct br_flight_observer obs = {coast, take, {0}};
     struct br_flight_report r;
-    struct br_error err = {0};
-    CHECK(br_accelerate(m, &s, end, every, &obs, &r, &err) == BR_OK, "the 3-D run starts");
-    *a0 = br_model_acceleration(m);
-    br_model_free(m);
+    CHECK(test_fly_from_rest(p, end, every, &obs, &r, a0) == BR_OK, "the 3-D run starts");
     return r;
 }
 
